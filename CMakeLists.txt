@@ -1,0 +1,93 @@
+# minnorm: learning min-norm stabilizing controllers for systems with unknown dynamics.
+# Core: header-only INTERFACE target minnorm::minnorm (Eigen only).
+# Optional: minnorm::bullet, the compiled Bullet plant for RABBIT (src/bullet).
+cmake_minimum_required(VERSION 3.20)
+project(minnorm VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MINNORM_TOP_LEVEL ON)
+else()
+  set(MINNORM_TOP_LEVEL OFF)
+endif()
+
+option(MINNORM_NATIVE "Compile our own targets with -march=native" ON)
+option(MINNORM_BUILD_TESTS "Build the tests" ${MINNORM_TOP_LEVEL})
+option(MINNORM_BUILD_APPS "Build the apps" ${MINNORM_TOP_LEVEL})
+option(MINNORM_WITH_BULLET "Build the Bullet plant (needs libbullet-dev, double precision)" ON)
+option(MINNORM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MINNORM_FUZZ "Build libFuzzer targets (clang only)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
+
+add_library(minnorm INTERFACE)
+add_library(minnorm::minnorm ALIAS minnorm)
+target_include_directories(minnorm INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(minnorm INTERFACE Eigen3::Eigen)
+target_compile_features(minnorm INTERFACE cxx_std_20)
+target_compile_definitions(minnorm INTERFACE
+  $<BUILD_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models">
+  $<INSTALL_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/minnorm/models">)
+
+# Flags for our own targets only (never pushed onto consumers).
+add_library(minnorm_project_flags INTERFACE)
+target_compile_options(minnorm_project_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(MINNORM_NATIVE)
+  target_compile_options(minnorm_project_flags INTERFACE -march=native)
+endif()
+if(MINNORM_SANITIZE)
+  target_compile_options(minnorm_project_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(minnorm_project_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(MINNORM_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet/CMakeLists.txt)
+  add_subdirectory(src/bullet)
+endif()
+
+# Helper: link an app or test against the Bullet target when its source includes a minnorm_bullet header.
+function(minnorm_link_for_source target source)
+  target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)
+  file(STRINGS ${source} uses_bullet REGEX "#include [<\"]minnorm_bullet/")
+  if(uses_bullet)
+    if(TARGET minnorm_bullet)
+      target_link_libraries(${target} PRIVATE minnorm::bullet)
+    else()
+      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+      set(${target}_SKIPPED ON PARENT_SCOPE)
+    endif()
+  endif()
+endfunction()
+
+if(MINNORM_BUILD_APPS)
+  file(GLOB minnorm_apps CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+  foreach(src ${minnorm_apps})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    minnorm_link_for_source(${name} ${src})
+  endforeach()
+endif()
+
+if(MINNORM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Packaging: find_package(minnorm CONFIG) gives minnorm::minnorm.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/minnorm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/minnorm/models)
+install(TARGETS minnorm EXPORT minnormTargets)
+install(EXPORT minnormTargets NAMESPACE minnorm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+configure_package_config_file(cmake/minnormConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/minnormConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/minnormConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minnormConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/minnormConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)

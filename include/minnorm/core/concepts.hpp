@@ -1,0 +1,82 @@
+// The small compile-time interfaces where systems, CLFs, policies, plants and learners meet.
+// A system is control affine, xdot = f(x) + g(x) u; a CLF gives V, grad V and the rate sigma;
+// a plant only answers "from x, hold u for one control period dt: where do we land?".
+#pragma once
+
+#include <concepts>
+
+#include "minnorm/core/random.hpp"
+#include "minnorm/core/types.hpp"
+
+namespace minnorm {
+
+// xdot = f(x) + g(x) u with fixed sizes. Example: systems/double_pendulum.hpp.
+//   struct S { static constexpr int nx = 4, nu = 2; using State = Vector<4>; using Input = Vector<2>;
+//              State f(const State&) const; Matrix<4, 2> g(const State&) const; };
+template <class S>
+concept ControlAffineSystem = requires(const S& s, const typename S::State& x) {
+  requires std::same_as<std::remove_cv_t<decltype(S::nx)>, int>;
+  requires std::same_as<std::remove_cv_t<decltype(S::nu)>, int>;
+  typename S::State;
+  typename S::Input;
+  { s.f(x) } -> std::convertible_to<Vector<S::nx>>;
+  { s.g(x) } -> std::convertible_to<Matrix<S::nx, S::nu>>;
+};
+
+// A control Lyapunov function over states of size N: V(x), grad V(x) as a row, and the required
+// decrease rate sigma(x) (we ask dV/dt <= -sigma(x)).
+template <class C, int N>
+concept Clf = requires(const C& c, const Vector<N>& x) {
+  { c.value(x) } -> std::convertible_to<double>;
+  { c.gradient(x) } -> std::convertible_to<Matrix<1, N>>;
+  { c.sigma(x) } -> std::convertible_to<double>;
+};
+
+// A state-feedback controller: u = act(x).
+template <class P, class State>
+concept Policy = requires(const P& p, const State& x) {
+  { p.act(x) };
+};
+
+// A policy linear in its parameters: u(x, theta) = u0(x) + Phi(x) theta. Phi is nu x num_params.
+// The penalty loss of such a policy is convex in theta (the paper's lemma).
+template <class P, class State>
+concept LinearInParameters = Policy<P, State> && requires(const P& p, const State& x, const VectorX& theta) {
+  { p.num_params() } -> std::convertible_to<int>;
+  { p.features(x) } -> std::convertible_to<MatrixX>;
+  { p.offset(x) };
+  { p.act(x, theta) };
+};
+
+// What a learner may see of a plant: from state x, hold input u for one control period dt,
+// observe the next state. Learners never call f or g.
+template <class P>
+concept TransitionPlant = requires(const P& p, const typename P::State& x, const typename P::Input& u) {
+  typename P::State;
+  typename P::Input;
+  { p.dt() } -> std::convertible_to<double>;
+  { p.transition(x, u) } -> std::convertible_to<typename P::State>;
+};
+
+// One step of an episodic environment, as reinforcement learners see it. "terminated" is a true
+// end (a fall, a goal): no bootstrap; "truncated" is a time limit: bootstrap from the next value.
+template <class Observation>
+struct StepResult {
+  Observation observation;
+  double reward = 0.0;
+  bool terminated = false;
+  bool truncated = false;
+};
+
+// Environment: actions are normalized to [-1, 1]^action_dim; the environment scales them.
+template <class E>
+concept Environment = requires(E& e, Rng& rng, const typename E::Action& a) {
+  typename E::Observation;
+  typename E::Action;
+  { e.observation_dim() } -> std::convertible_to<int>;
+  { e.action_dim() } -> std::convertible_to<int>;
+  { e.reset(rng) } -> std::convertible_to<typename E::Observation>;
+  { e.step(a) } -> std::convertible_to<StepResult<typename E::Observation>>;
+};
+
+}  // namespace minnorm

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The README's two set-up commands, for a fresh Debian machine:
+#   bash setup.sh run    install what is missing, build in Release, run train_pendulum with defaults
+#   bash setup.sh test   install what is missing, build in Release, run the test suite
+# Extra: bash setup.sh sanitize   the same tests built with -fsanitize=address,undefined
+set -euo pipefail
+cd "$(dirname "$0")"
+mode=${1:-}
+case "$mode" in run|test|sanitize) ;; *) echo "usage: bash setup.sh run|test|sanitize" >&2; exit 2 ;; esac
+
+need=()
+for pkg in cmake g++ make libeigen3-dev libbullet-dev; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
+done
+if [ ${#need[@]} -gt 0 ]; then
+  echo "installing missing packages: ${need[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${need[@]}"
+fi
+
+jobs=$(nproc)
+case "$mode" in
+  run)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build -j"$jobs" --target train_pendulum
+    ./build/train_pendulum
+    ;;
+  test)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build -j"$jobs"
+    ctest --test-dir build --output-on-failure -j"$jobs"
+    ;;
+  sanitize)
+    # Sanitized code is slow: the slow learning tests are left to the Release run above.
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMINNORM_SANITIZE=ON -DMINNORM_NATIVE=OFF >/dev/null
+    cmake --build build-sanitize -j"$jobs"
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE slow
+    ;;
+esac

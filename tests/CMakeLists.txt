@@ -1,0 +1,31 @@
+# One executable per tested header, mirroring include/: tests/<dir>/<name>_test.cpp.
+# A test whose first lines contain "// label: slow" is labelled slow (ctest -LE slow skips it).
+file(GLOB_RECURSE minnorm_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER minnorm_tests EXCLUDE REGEX "/consumer/")
+foreach(src ${minnorm_tests})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
+  get_filename_component(dir ${rel} DIRECTORY)
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "/" "_" prefix "${dir}")
+  set(target test_${prefix}_${name})
+  add_executable(${target} ${src})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  minnorm_link_for_source(${target} ${src})
+  if(NOT ${target}_SKIPPED)
+    add_test(NAME ${prefix}/${name} COMMAND ${target})
+    file(STRINGS ${src} slow REGEX "^// label: slow")
+    if(slow)
+      set_tests_properties(${prefix}/${name} PROPERTIES LABELS slow)
+    endif()
+  endif()
+endforeach()
+
+# Packaging cannot rot: install to a scratch prefix, then configure and build a consumer with
+# find_package, and another with add_subdirectory.
+add_test(NAME packaging/find_package
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+          -DMODE=find_package -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME packaging/add_subdirectory
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir
+          -DMODE=add_subdirectory -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(packaging/find_package packaging/add_subdirectory PROPERTIES TIMEOUT 300)

@@ -1,0 +1,12 @@
+# A user's project: uses minnorm through find_package (default) or add_subdirectory.
+cmake_minimum_required(VERSION 3.20)
+project(minnorm_consumer LANGUAGES CXX)
+set(MINNORM_SOURCE_DIR "" CACHE PATH "If set, use add_subdirectory on this minnorm checkout")
+if(MINNORM_SOURCE_DIR)
+  set(MINNORM_WITH_BULLET OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${MINNORM_SOURCE_DIR} minnorm)
+else()
+  find_package(minnorm CONFIG REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE minnorm::minnorm)
