@@ -7,7 +7,7 @@ foreach(src ${minnorm_tests})
   get_filename_component(dir ${rel} DIRECTORY)
   get_filename_component(name ${src} NAME_WE)
   string(REPLACE "/" "_" prefix "${dir}")
-  set(target test_${prefix}_${name})
+  set(target ${prefix}_${name})
   add_executable(${target} ${src})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   minnorm_link_for_source(${target} ${src})
@@ -29,3 +29,8 @@ add_test(NAME packaging/add_subdirectory
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir
           -DMODE=add_subdirectory -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(packaging/find_package packaging/add_subdirectory PROPERTIES TIMEOUT 300)
+
+# libFuzzer targets (clang only): tests/fuzz/CMakeLists.txt, built with -DMINNORM_FUZZ=ON.
+if(MINNORM_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
