@@ -1,0 +1,55 @@
+// RABBIT five-link planar biped: the physical parameters (FACTS 2; Westervelt, Grizzle et al.,
+// "Feedback Control of Dynamic Bipedal Robot Locomotion", 2007, as in FROST five_link_walker.urdf).
+// Coordinates q = [x_hip, z_hip, theta_T, q1R, q2R, q1L, q2L], right leg in stance, x forward, z up,
+// rotations about +y; a point at distance d along a link at absolute angle phi is at
+// d (sin phi, cos phi) from the link's proximal joint; q1 = pi is a leg straight down.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "minnorm/core/require.hpp"
+
+namespace minnorm::rabbit {
+
+// com: distance of the COM from the proximal joint along the link; inertia about the COM (kg m^2).
+struct Link {
+  double mass, length, com, inertia;
+};
+
+struct Model {
+  Link torso{12.0, 0.625, 0.24, 1.33}, femur{6.8, 0.4, 0.11, 0.47}, tibia{3.2, 0.4, 0.24, 0.20};
+  double gear_ratio = 50.0, rotor_inertia = 3.32e-4, gravity = 9.81, mass_scale = 1.0;
+  // Not from a primary source: public code bounds each joint torque by 100 or 150 N m (FACTS 2).
+  double torque_limit = 150.0;
+
+  // Rotor inertia reflected through the gear onto each actuated joint: I_r N^2 (0.83 at scale 1).
+  double reflected_inertia() const { return rotor_inertia * gear_ratio * gear_ratio; }
+
+  // Masses, link inertias and rotor inertia all times s (s = 2: the paper's true plant).
+  Model scaled(double s) const {
+    MINNORM_REQUIRE(s > 0.0, "Model::scaled: scale is ", s, ", expected > 0");
+    Model m = *this;
+    for (Link* l : {&m.torso, &m.femur, &m.tibia}) {
+      l->mass *= s;
+      l->inertia *= s;
+    }
+    m.rotor_inertia *= s;
+    m.mass_scale *= s;
+    return m;
+  }
+
+  // Torso + 2 femurs + 2 tibias (32 kg at scale 1).
+  double total_mass() const { return torso.mass + 2.0 * (femur.mass + tibia.mass); }
+};
+
+inline Model default_model(double mass_scale = 1.0) { return Model{}.scaled(mass_scale); }
+
+constexpr int nq = 7;  // q = [x_hip, z_hip, theta_T, q1R, q2R, q1L, q2L], right leg in stance
+constexpr int nu = 4;  // torques on q1R, q2R, q1L, q2L (hips and knees)
+using Q = Eigen::Matrix<double, 7, 1>;
+using U = Eigen::Matrix<double, 4, 1>;
+
+// Index of each coordinate in q.
+enum Coord : int { kX = 0, kZ = 1, kTorso = 2, kQ1R = 3, kQ2R = 4, kQ1L = 5, kQ2L = 6 };
+
+}  // namespace minnorm::rabbit
