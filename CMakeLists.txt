@@ -40,6 +40,11 @@ add_library(minnorm_project_flags INTERFACE)
 target_compile_options(minnorm_project_flags INTERFACE -Wall -Wextra -Wpedantic)
 if(MINNORM_NATIVE)
   target_compile_options(minnorm_project_flags INTERFACE -march=native)
+  # GCC 12's AVX-512 intrinsics headers warn about their own _mm512_undefined_* values once inlined
+  # into Eigen code (GCC bug 105593, fixed in GCC 13): silence only that false positive there.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(minnorm_project_flags INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized)
+  endif()
 endif()
 if(MINNORM_SANITIZE)
   target_compile_options(minnorm_project_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -65,8 +65,8 @@ inline int report() {
 #define CHECK_MATRIX_NEAR(A, B, tol)                                             \
   do {                                                                           \
     ++minnorm_test::checks();                                                    \
-    const auto& A_ = (A);                                                        \
-    const auto& B_ = (B);                                                        \
+    const auto A_ = ((A)).eval();                                                        \
+    const auto B_ = ((B)).eval();                                                        \
     if (A_.rows() != B_.rows() || A_.cols() != B_.cols()) {                      \
       std::ostringstream os_;                                                    \
       os_ << #A << " is " << A_.rows() << "x" << A_.cols() << ", " << #B         \

@@ -1,7 +1,7 @@
 // Eigen aliases used throughout: fixed sizes where a system fixes them, dynamic elsewhere.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 namespace minnorm {
 
