@@ -120,21 +120,26 @@ int main() {
     for (int i = 0; i < 4; ++i) u(i) = uniform(rng, -50, 50);
     const StanceAcceleration s = stance_dynamics(m, q, v, u);
     const Jac J = toe_jacobian(m, q, Leg::right);
-    CHECK_MATRIX_NEAR(J * s.qddot + toe_jdot_qdot(m, q, v, Leg::right), Vec2::Zero(), 1e-9);
-    CHECK_MATRIX_NEAR(mass_matrix(m, q) * s.qddot + nonlinear_effects(m, q, v),
-                      input_matrix() * u + J.transpose() * s.force, 1e-9);
+    const Vec2 toe_acc = J * s.qddot + toe_jdot_qdot(m, q, v, Leg::right);
+    CHECK_MATRIX_NEAR(toe_acc, Vec2::Zero(), 1e-9);
+    // (Eigen expressions holding temporaries must be evaluated before CHECK_MATRIX_NEAR binds them.)
+    const Q lhs = mass_matrix(m, q) * s.qddot + nonlinear_effects(m, q, v);
+    const Q rhs = input_matrix() * u + J.transpose() * s.force;
+    CHECK_MATRIX_NEAR(lhs, rhs, 1e-9);
   }
-  // Standing still on the stance leg: vertical force = weight.
+  // Newton on the whole robot: total mass times COM acceleration = F + m g (v = 0, so a_com = J_com qddot).
   {
-    const Q v = Q::Zero();
-    const StanceAcceleration s = stance_dynamics(m, q_gait(), v, U::Zero());
-    (void)s;
-    // The robot is not in equilibrium, but its COM acceleration obeys m a_com = F + m g.
-    Q qd = Q::Zero();
-    const double h = 1e-5;
-    const Vec2 c_acc = (center_of_mass(m, q_gait() + h * h * s.qddot) - center_of_mass(m, q_gait())) / (h * h * 0.5) * 0.5;
-    (void)qd;
-    CHECK_MATRIX_NEAR(m.total_mass() * c_acc, s.force - Vec2(0.0, m.total_mass() * m.gravity), 1e-3);
+    const Q q = q_gait();
+    const StanceAcceleration s = stance_dynamics(m, q, Q::Zero(), U(5.0, -3.0, 2.0, 1.0));
+    Eigen::Matrix<double, 2, 7> Jc;
+    for (int i = 0; i < 7; ++i) {
+      Q dq = Q::Zero();
+      dq(i) = fd;
+      Jc.col(i) = (center_of_mass(m, q + dq) - center_of_mass(m, q - dq)) / (2 * fd);
+    }
+    const Vec2 lhs = m.total_mass() * Jc * s.qddot;
+    const Vec2 rhs = s.force - Vec2(0.0, m.total_mass() * m.gravity);
+    CHECK_MATRIX_NEAR(lhs, rhs, 1e-6);
   }
   CHECK_THROWS(flight_acceleration(m, Q::Constant(std::nan("")), Q::Zero(), U::Zero()));
   return minnorm_test::report();
