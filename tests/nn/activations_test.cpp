@@ -20,7 +20,7 @@ int main() {
   Eigen::MatrixXf Zf = Z.cast<float>(), Hf = Zf;
   minnorm::nn::activation_forward(Activation::tanh, Hf);
   CHECK_MATRIX_NEAR(Hf.cast<double>(), Z.array().tanh().matrix(), 1e-6);
-  Z(0, 0) = 0.3, Z(1, 0) = -0.7;
+  Z(0, 0) = 0.3, Z(1, 0) = -0.7, Z(2, 0) = 0.5;  // away from the relu kink
 
   for (Activation a : {Activation::tanh, Activation::relu, Activation::identity}) {
     MatrixXd R(4, 3);
