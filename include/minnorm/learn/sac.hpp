@@ -148,6 +148,13 @@ class Sac {
   const policy::SquashedGaussianPolicy<Scalar>& actor() const { return actor_; }
   nn::Mlp<Scalar>& q1() { return q1_; }
   nn::Mlp<Scalar>& q2() { return q2_; }
+  const nn::Mlp<Scalar>& q1_target() const { return q1_target_; }
+  const nn::Mlp<Scalar>& q2_target() const { return q2_target_; }
+  Scalar log_alpha() const { return log_alpha_(0); }
+  // Gradients of the last update, before Adam (for tests and diagnostics).
+  const VecS& last_actor_grad() const { return actor_grad_; }
+  const VecS& last_q1_grad() const { return q1_grad_; }
+  const VecS& last_q2_grad() const { return q2_grad_; }
 
   // FLOPs of one update (GEMMs only, 2 per multiply-add), for benchmarks. Per sample, in MACs:
   // actor forward on s and s' (2a), its backward (weights a, inputs a - first layer); target

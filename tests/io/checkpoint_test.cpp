@@ -1,0 +1,163 @@
+// Checkpoints: records round-trip bit for bit; truncated, corrupt, foreign and mismatched files fail
+// with a message naming the problem; SAC training resumed from a checkpoint (learner, replay, and
+// generator) continues exactly as the uninterrupted run.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+#include "check.hpp"
+#include "minnorm/learn/sac_train.hpp"
+#include "minnorm/systems/pendulum_swingup.hpp"
+
+using namespace minnorm;
+namespace fs = std::filesystem;
+
+static std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::CheckpointError& e) {
+    return e.what();
+  }
+  return "";
+}
+static std::string slurp(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+static void dump(const std::string& p, const std::string& s) {
+  std::ofstream f(p, std::ios::binary);
+  f << s;
+}
+static bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+static learn::SacConfig config() {
+  learn::SacConfig c;
+  c.obs_dim = 3, c.act_dim = 1, c.hidden = {16, 16}, c.batch_size = 32, c.warmup_steps = 100;
+  c.replay_capacity = 2000, c.seed = 5;
+  return c;
+}
+
+int main() {
+  const fs::path dir = fs::temp_directory_path() / ("minnorm_ckpt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "a.ckpt").string();
+
+  // Round trip of every record kind.
+  Eigen::MatrixXf m = Eigen::MatrixXf::Random(3, 4);
+  Eigen::VectorXd v = Eigen::VectorXd::Random(5);
+  {
+    io::CheckpointWriter w;
+    w.matrix("m", m);
+    w.matrix("v", v);
+    w.integer("n", -42);
+    w.text("t", "hello");
+    w.save(path);
+  }
+  {
+    io::CheckpointReader r(path);
+    Eigen::MatrixXf m2(3, 4);
+    Eigen::VectorXd v2(5);
+    r.matrix("m", m2);
+    r.matrix("v", v2);
+    CHECK(m2 == m && v2 == v);
+    CHECK(r.integer("n") == -42 && r.text("t") == "hello" && r.at_end());
+  }
+  const std::string good = slurp(path);
+  // Truncated, corrupt, foreign, missing.
+  dump(path, good.substr(0, good.size() - 9));
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "checksum"));
+  dump(path, good.substr(0, 10));
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "too short"));
+  std::string bad = good;
+  bad[40] ^= 0x10;
+  dump(path, bad);
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "corrupt"));
+  dump(path, "PK\x03\x04 this is a zip file, not a checkpoint at all");
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "bad magic"));
+  CHECK(contains(error_of([&] { io::CheckpointReader r((dir / "missing").string()); }), "cannot open"));
+  // Wrong shape, wrong name, wrong scalar type: each says what it expected.
+  dump(path, good);
+  {
+    io::CheckpointReader r(path);
+    Eigen::MatrixXf m3(4, 3);
+    const std::string e = error_of([&] { r.matrix("m", m3); });
+    CHECK_MSG(contains(e, "3x4") && contains(e, "expected 4x3"), e);
+  }
+  {
+    io::CheckpointReader r(path);
+    Eigen::MatrixXf m3(3, 4);
+    CHECK(contains(error_of([&] { r.matrix("weights", m3); }), "expected record 'weights', found 'm'"));
+  }
+  {
+    io::CheckpointReader r(path);
+    Eigen::MatrixXd m3(3, 4);
+    CHECK(contains(error_of([&] { r.matrix("m", m3); }), "float vs double"));
+  }
+
+  // SAC resume: 1000 steps straight vs 600 (3 episodes), save, load into a fresh learner, 400 more.
+  systems::PendulumSwingup env;
+  learn::Sac<float> straight(config());
+  Rng rng_a(11);
+  learn::train(straight, env, 1000, rng_a);
+
+  learn::Sac<float> first(config());
+  Rng rng_b(11);
+  learn::train(first, env, 600, rng_b);
+  const std::string ck = (dir / "sac.ckpt").string();
+  learn::save_sac_checkpoint(ck, first, &rng_b, true);
+  learn::Sac<float> resumed(config());
+  Rng rng_c(999);
+  learn::load_sac_checkpoint(ck, resumed, &rng_c);
+  CHECK(resumed.actor().net().params() == first.actor().net().params());
+  CHECK(resumed.env_steps() == 600 && resumed.replay().size() == 600 && resumed.updates() == first.updates());
+  learn::train(resumed, env, 400, rng_c);
+  CHECK(resumed.actor().net().params() == straight.actor().net().params());
+  CHECK(resumed.q1().params() == straight.q1().params() && resumed.q2().params() == straight.q2().params());
+  CHECK(resumed.q1_target().params() == straight.q1_target().params());
+  CHECK(resumed.log_alpha() == straight.log_alpha() && resumed.updates() == straight.updates());
+  CHECK(rng_c() == rng_a());
+
+  // Mid-episode too: the cursor is saved, and Pendulum's state is restored by the caller here.
+  {
+    learn::Sac<float> s1(config()), s2(config());
+    systems::PendulumSwingup e1, e2;
+    Rng r1(3), r2(3);
+    learn::train(s1, e1, 750, r1);
+    learn::train(s2, e2, 650, r2);
+    learn::save_sac_checkpoint(ck, s2, &r2, true);
+    learn::Sac<float> s3(config());
+    Rng r3;
+    learn::load_sac_checkpoint(ck, s3, &r3);
+    systems::PendulumSwingup e3 = e2;  // the environment's own state
+    learn::train(s3, e3, 100, r3);
+    CHECK(s3.actor().net().params() == s1.actor().net().params());
+  }
+
+  // Without replay contents: the buffer comes back empty; everything else is the same.
+  learn::save_sac_checkpoint(ck, first, &rng_b, false);
+  {
+    learn::Sac<float> s(config());
+    learn::load_sac_checkpoint(ck, s, nullptr);
+    CHECK(s.replay().size() == 0 && s.actor().net().params() == first.actor().net().params());
+  }
+  // A learner of another shape refuses the file, naming the record.
+  {
+    learn::SacConfig other = config();
+    other.hidden = {16, 8};
+    learn::Sac<float> s(other);
+    const std::string e = error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); });
+    CHECK_MSG(contains(e, "record 'actor'") && contains(e, "different configuration"), e);
+    learn::Sac<double> sd(config());
+    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, sd, nullptr); }), "float vs double"));
+  }
+  // A truncated SAC checkpoint fails cleanly.
+  const std::string sac_bytes = slurp(ck);
+  dump(ck, sac_bytes.substr(0, sac_bytes.size() / 2));
+  {
+    learn::Sac<float> s(config());
+    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); }), "checksum"));
+  }
+  fs::remove_all(dir);
+  return minnorm_test::report();
+}
