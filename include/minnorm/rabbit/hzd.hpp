@@ -21,7 +21,8 @@ struct Outputs {
   double tau = 0.0, tau_dot = 0.0;
   Eta eta() const {
     Eta e;
-    e << y, ydot;
+    e.head<4>() = y;
+    e.tail<4>() = ydot;
     return e;
   }
 };
