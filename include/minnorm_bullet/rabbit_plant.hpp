@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "minnorm/rabbit/gait.hpp"
 #include "minnorm/rabbit/model.hpp"
 
 namespace minnorm::bullet {
@@ -19,8 +20,13 @@ using rabbit::U;
 
 struct RabbitPlantConfig {
   // Sequential-impulse iterations of btMultiBodyConstraintSolver. The gear rows need 30 to 50 to
-  // match the reflected inertia (FACTS 3: flight error 3e-7 at 20, 1e-11 at 50).
-  int solver_iterations = 50;
+  // match the reflected inertia (FACTS 3: flight error 3e-7 at 20, 1e-11 at 50); we measured 30.
+  int solver_iterations = 30;
+  // Bullet steps per 1 ms control period (torques held). Bullet integrates with semi-implicit Euler,
+  // first order: at one 1 ms step the O(dt) error biases the walking orbit of law (a) until it falls
+  // after about 20 steps, and the Eigen reference simulator does the same with that integrator at 1 ms;
+  // at 0.5 ms (2 substeps) both walk.
+  int substeps = 2;
   double friction = 1.0;      // ground-toe Coulomb coefficient (FACTS 2: 0.6 to 1 used)
   double restitution = 0.0;   // plastic impacts, as the model's impact map
   double toe_radius = 0.015;  // the sphere centre is the model's toe point; the ground sits at z = -r
@@ -28,10 +34,12 @@ struct RabbitPlantConfig {
   double contact_erp = 0.2;
   double contact_cfm = 0.0;
   bool with_rotors = true;  // false only to show what the rotor links are for (tests)
-  // Phase variable tau = (theta - theta_plus) / (theta_minus - theta_plus), theta = theta_T + q1 + q2/2
-  // of the stance leg (FACTS 2); set from the gait file when one is loaded.
-  double theta_plus = 2.903323878938605, theta_minus = 3.384545423940834;
+  // The gait gives the phase variable tau (rabbit/gait.hpp) that step detection uses.
+  rabbit::Gait gait = rabbit::published_gait();
   double step_tau_min = 0.9;  // a swing-toe touch counts as a step only past this phase
+  // ... and only with the swing toe this far ahead of the stance toe (m). As in rabbit/hybrid_sim.hpp:
+  // a falling robot scissors its legs and would otherwise "step" every few ms (the gait's step: 0.36 m).
+  double min_step_length = 0.1;
   // Fall: hip below this height, or the torso / a knee outside these ranges (rad).
   double fall_hip_height = 0.4;
   double torso_min = -0.8, torso_max = 1.0;
@@ -64,7 +72,8 @@ class RabbitPlant {
   // Clears contact caches (warm starts), the step count and the time.
   void set_state(const Q& q, const Q& qdot);
 
-  // One 1 ms step with torques u on [q1R, q2R, q1L, q2L] (model labels, held over the step).
+  // One 1 ms control period with torques u on [q1R, q2R, q1L, q2L] (model labels at the start of the
+  // period, held on the same physical joints for the whole period, as a zero-order hold).
   StepEvent step(const U& u);
 
   const Q& q() const;
@@ -83,7 +92,8 @@ class RabbitPlant {
   ContactForce swing_force() const;
 
   // Joint accelerations in model coordinates over the last step, (qdot_after - qdot_before) / dt.
-  // In flight this is Bullet's forward dynamics (semi-implicit Euler: v += dt a(q, v)).
+  // With substeps = 1 and no contact this is Bullet's forward dynamics a(q, v) exactly
+  // (semi-implicit Euler: v += dt a(q, v)); with more substeps, an average over the period.
   const Q& last_acceleration() const;
   double max_gear_violation() const;  // max |qdot_rotor - N qdot_joint| after the last step (rad/s)
 

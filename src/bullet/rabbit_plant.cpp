@@ -81,9 +81,11 @@ struct RabbitPlant::Impl {
   void build() {
     MINNORM_REQUIRE(cfg.solver_iterations >= 1, "RabbitPlant: solver_iterations is ", cfg.solver_iterations,
                     ", expected >= 1");
+    MINNORM_REQUIRE(cfg.substeps >= 1 && cfg.substeps <= 100, "RabbitPlant: substeps is ", cfg.substeps,
+                    ", expected 1 to 100");
     MINNORM_REQUIRE(cfg.toe_radius > 0 && cfg.friction >= 0, "RabbitPlant: toe_radius ", cfg.toe_radius,
                     ", friction ", cfg.friction, ": expected r > 0, mu >= 0");
-    MINNORM_REQUIRE(cfg.theta_minus != cfg.theta_plus, "RabbitPlant: theta_plus == theta_minus");
+    MINNORM_REQUIRE(cfg.gait.theta_plus != cfg.gait.theta_minus, "RabbitPlant: the gait's theta range is empty");
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
@@ -96,7 +98,7 @@ struct RabbitPlant::Impl {
     info.m_numIterations = cfg.solver_iterations;
     info.m_erp2 = cfg.contact_erp;
     info.m_globalCfm = cfg.contact_cfm;
-    info.m_timeStep = dt;
+    info.m_timeStep = dt / cfg.substeps;
 
     const int n_links = kNumChainLinks + num_rotors();
     body = std::make_unique<btMultiBody>(n_links, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true, /*canSleep=*/false);
@@ -216,13 +218,10 @@ struct RabbitPlant::Impl {
                            qm(1) + model.femur.length * std::cos(a1) + model.tibia.length * std::cos(a2));
   }
 
-  double phase(const Q& qm) const {
-    const double theta = qm(2) + qm(3) + 0.5 * qm(4);
-    return (theta - cfg.theta_plus) / (cfg.theta_minus - cfg.theta_plus);
-  }
+  double phase(const Q& qm) const { return rabbit::phase_tau(cfg.gait, qm); }
 
-  // Forces from the solver's impulses on the toe manifolds (the impulses of the last step).
-  void read_contacts() {
+  // Forces from the solver's impulses on the toe manifolds over the last Bullet step of length h.
+  void read_contacts(double h) {
     force[0] = force[1] = ContactForce{};
     const int n = dispatcher->getNumManifolds();
     for (int i = 0; i < n; ++i) {
@@ -239,7 +238,7 @@ struct RabbitPlant::Impl {
                                 pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
                                 pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
           if (pt.m_appliedImpulse > 0) force[side].touching = true;
-          force[side].force += sign * Eigen::Vector2d(imp.x(), imp.z()) / dt;
+          force[side].force += sign * Eigen::Vector2d(imp.x(), imp.z()) / h;
         }
       }
     }
@@ -279,36 +278,50 @@ StepEvent RabbitPlant::step(const U& u) {
   MINNORM_CHECK_FINITE(u, "RabbitPlant::step: u");
   Impl& m = *impl_;
   const Q qdot_before = m.qdot;
-  // Torques are cleared after every stepSimulation: apply them each step, with the current labels.
-  m.body->addJointTorque(m.stance_hip(), u(0));
-  m.body->addJointTorque(m.stance_hip() + 1, u(1));
-  m.body->addJointTorque(m.swing_hip(), u(2));
-  m.body->addJointTorque(m.swing_hip() + 1, u(3));
-  // maxSubSteps = 0: exactly one step of dt, no interpolation.
-  m.world->stepSimulation(dt, 0, dt);
-  m.t += dt;
-  m.read_state(m.q, m.qdot);
-  m.qddot = (m.qdot - qdot_before) / dt;
-  m.read_contacts();
-  m.gear_violation = 0;
-  for (int r = 0; r < m.num_rotors(); ++r)
-    m.gear_violation = std::max(m.gear_violation, std::abs(m.body->getJointVel(kLrotor0 + r) -
-                                                           m.model.gear_ratio * m.body->getJointVel(kLfemR + r)));
-
+  // The labels at the start of the period decide which physical joint gets which torque; a touchdown
+  // inside the period does not move the held torques to the other leg.
+  const int hip_a = m.stance_hip(), hip_b = m.swing_hip();
+  const double h = dt / m.cfg.substeps;
   StepEvent ev;
-  const int swing_side = m.stance_right ? 1 : 0;
-  const bool swing_touch = m.force[swing_side].touching || m.toe(m.q, false)(1) < 0.0;
-  if (swing_touch && m.phase(m.q) > m.cfg.step_tau_min) {
-    // Touchdown: the swing leg becomes the stance leg; x is re-referenced to its toe, as the
-    // model's impact map does. Bullet's contact solver has already applied the impact impulse.
-    const Eigen::Vector2d new_toe = m.toe(m.q, false);
-    m.origin_x += new_toe(0);
-    m.stance_right = !m.stance_right;
+  ContactForce sum[2];
+  double gear = 0;
+  for (int s = 0; s < m.cfg.substeps; ++s) {
+    // Torques are cleared after every stepSimulation: apply them for each substep.
+    m.body->addJointTorque(hip_a, u(0));
+    m.body->addJointTorque(hip_a + 1, u(1));
+    m.body->addJointTorque(hip_b, u(2));
+    m.body->addJointTorque(hip_b + 1, u(3));
+    // maxSubSteps = 0: exactly one step of h, no interpolation.
+    m.world->stepSimulation(h, 0, h);
     m.read_state(m.q, m.qdot);
-    m.qddot.setZero();  // the labels changed: a difference across them means nothing
-    ++m.steps;
-    ev.stepped = true;
+    m.read_contacts(h);
+    for (int side = 0; side < 2; ++side) {
+      sum[side].touching = sum[side].touching || m.force[side].touching;
+      sum[side].force += m.force[side].force / m.cfg.substeps;
+    }
+    for (int r = 0; r < m.num_rotors(); ++r)
+      gear = std::max(gear, std::abs(m.body->getJointVel(kLrotor0 + r) - m.model.gear_ratio * m.body->getJointVel(kLfemR + r)));
+    const int swing_side = m.stance_right ? 1 : 0;
+    const bool swing_touch = m.force[swing_side].touching || m.toe(m.q, false)(1) < 0.0;
+    const double step_length = m.toe(m.q, false)(0) - m.toe(m.q, true)(0);
+    if (!ev.stepped && swing_touch && m.phase(m.q) > m.cfg.step_tau_min && step_length > m.cfg.min_step_length) {
+      // Touchdown: the swing leg becomes the stance leg; x is re-referenced to its toe, as the
+      // model's impact map does. Bullet's contact solver applies the impact impulse itself.
+      const Eigen::Vector2d new_toe = m.toe(m.q, false);
+      m.origin_x += new_toe(0);
+      m.stance_right = !m.stance_right;
+      m.read_state(m.q, m.qdot);
+      ++m.steps;
+      ev.stepped = true;
+    }
   }
+  m.t += dt;
+  m.force[0] = sum[0];
+  m.force[1] = sum[1];
+  m.gear_violation = gear;
+  // Across a relabelling a difference of coordinates means nothing.
+  if (ev.stepped) m.qddot.setZero();
+  else m.qddot = (m.qdot - qdot_before) / dt;
   ev.fell = fallen();
   return ev;
 }

@@ -45,9 +45,12 @@ void random_state(std::mt19937_64& rng, Q& q, Q& v, U& u) {
 
 double max_relative_error(const Q& a, const Q& ref) { return (a - ref).norm() / std::max(ref.norm(), 1e-12); }
 
-void flight_dynamics_match(double scale) {
+void flight_dynamics_match(double scale, int iterations) {
   const auto model = minnorm::rabbit::default_model(scale);
-  RabbitPlant plant(model);
+  RabbitPlantConfig cfg;
+  cfg.substeps = 1;  // one Bullet step: (v1 - v0) / dt is then exactly Bullet's a(q0, v0)
+  cfg.solver_iterations = iterations;
+  RabbitPlant plant(model, cfg);
   std::mt19937_64 rng(42);
   double worst = 0;
   for (int trial = 0; trial < 50; ++trial) {
@@ -61,8 +64,9 @@ void flight_dynamics_match(double scale) {
     CHECK(!plant.stance_force().touching && !plant.swing_force().touching);
     CHECK_MSG(plant.max_gear_violation() < 1e-6, "gear violation " << plant.max_gear_violation());
   }
-  CHECK_MSG(worst < 1e-6, "scale " << scale << ": worst relative error of Bullet's flight acceleration " << worst);
-  std::printf("flight dynamics, mass scale %g: worst relative error %.3g over 50 random states\n", scale, worst);
+  CHECK_MSG(worst < 1e-6, "scale " << scale << ", " << iterations << " iterations: worst relative error of Bullet's flight acceleration " << worst);
+  std::printf("flight dynamics, mass scale %g, %d iterations: worst relative error %.3g over 50 random states\n", scale,
+              iterations, worst);
 }
 
 // Without the rotor links Bullet is far from the model with M + diag(I_r N^2) (FACTS 3: 450 %):
@@ -71,6 +75,7 @@ void rotors_matter() {
   const auto model = minnorm::rabbit::default_model(1.0);
   RabbitPlantConfig cfg;
   cfg.with_rotors = false;
+  cfg.substeps = 1;
   RabbitPlant plant(model, cfg);
   std::mt19937_64 rng(7);
   Q q, v;
@@ -153,8 +158,9 @@ void preconditions() {
 }  // namespace
 
 int main() {
-  flight_dynamics_match(1.0);
-  flight_dynamics_match(2.0);
+  flight_dynamics_match(1.0, RabbitPlantConfig{}.solver_iterations);
+  flight_dynamics_match(2.0, RabbitPlantConfig{}.solver_iterations);
+  flight_dynamics_match(1.0, 50);
   rotors_matter();
   state_round_trip();
   energy_in_flight();

@@ -1,0 +1,91 @@
+// simulate_rabbit: walk the Bullet RABBIT plant (any mass scale) with a model-based RES-CLF controller
+// built on the nominal (x1) or the true (x plant scale) model, one of the three laws of FACTS 2; write
+// summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip).
+#include <cstdio>
+
+#include "minnorm/io/cli.hpp"
+#include "minnorm/io/progress.hpp"
+#include "minnorm/rabbit/controllers.hpp"
+#include "minnorm_bullet/walk_report.hpp"
+
+int main(int argc, char** argv) {
+  using namespace minnorm;
+  using rabbit::Q;
+  return io::run_app("simulate_rabbit", [&] {
+    std::string controller = "nominal", law = "min-norm", out = "out/rabbit";
+    double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07;
+    int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
+        substeps = bullet::RabbitPlantConfig{}.substeps;
+    long seed = -1;
+    bool quiet = false;
+    io::Cli cli("simulate_rabbit",
+                "Walk RABBIT in Bullet (1 ms control period) with a RES-CLF controller of the nominal (x1) or\n"
+                "the true (x mass-scale) model; the paper's plant is --mass-scale 2.");
+    cli.add("controller", controller, "model the controller is built on (learned comes later)", {"nominal", "true"})
+        .add("law", law, "control law (FACTS 2: a, b, c)", {"min-norm", "min-norm-yddot", "pd"})
+        .add("mass-scale", mass_scale, "plant mass scale (masses, inertias, rotor)", 0.1, 10.0)
+        .add("steps", steps, "walking steps to simulate", 1, 100000)
+        .add("torque-limit", torque_limit, "per-joint torque bound in N m, 0 = none (public code: 150)", 0.0, 1e4)
+        .add("eps", eps, "RES-CLF eps", 1e-3, 1.0)
+        .add("seed", seed, "perturb the start (0.025 rad, 0.1 rad/s normal) with this seed; -1 = none", -1L,
+             std::numeric_limits<long>::max())
+        .add("iterations", iterations, "Bullet solver iterations", 1, 1000)
+        .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)
+        .add("out", out, "output directory")
+        .add_switch("quiet", quiet, "no progress output");
+    if (!cli.parse(argc, argv)) return 0;
+    const auto dir = io::prepare_out_dir(out);
+
+    // The published gait (as in models/rabbit_gait.txt).
+    const rabbit::Gait gait = rabbit::published_gait();
+    const rabbit::Model plant_model = rabbit::default_model(mass_scale);
+    const rabbit::Model ctrl_model = rabbit::default_model(controller == "true" ? mass_scale : 1.0);
+    rabbit::ControllerConfig cc;
+    cc.law = rabbit::parse_law(law);
+    cc.clf.eps = eps;
+    if (torque_limit > 0) cc.torque_limit = torque_limit;
+    const rabbit::RabbitController ctrl(ctrl_model, gait, cc);
+
+    bullet::RabbitPlantConfig pc;
+    pc.gait = gait;
+    pc.solver_iterations = iterations;
+    pc.substeps = substeps;
+    bullet::RabbitPlant plant(plant_model, pc);
+    Q q0 = gait.q0, dq0 = gait.dq0;
+    if (seed >= 0) bullet::perturbed_start(plant_model, gait, static_cast<std::uint64_t>(seed), 0.025, 0.1, q0, dq0);
+    plant.set_state(q0, dq0);
+
+    bullet::WalkConfig wc;
+    wc.max_steps = steps;
+    wc.torque_limit = torque_limit;
+    io::ProgressBar bar(steps, "walk", !quiet);
+    const auto r = bullet::walk(
+        plant, [&](const Q& q, const Q& v) { return ctrl.act(q, v); }, gait, ctrl.clf(), wc,
+        [&](const bullet::WalkSample& s) {
+          if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
+        });
+    bar.update(r.steps_walked);
+    bar.finish();
+
+    io::Json j = bullet::walk_summary(r, plant_model.total_mass());
+    j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
+                                                                                      ctrl_model.mass_scale);
+    j.set("torque_limit", torque_limit).set("eps", eps).set("seed", seed).set("steps_requested", steps);
+    j.set("solver_iterations", iterations).set("substeps", substeps);
+    j.write((dir / "summary.json").string());
+    const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms
+    bullet::write_walk_log((dir / "log.csv").string(), r, every);
+    const std::string title = controller + " controller (" + law + "), plant mass x" + io::detail::fmt(mass_scale);
+    bullet::write_walk_plots((dir / "tracking.svg").string(), r, title, every);
+    bullet::write_stick_strip((dir / "walk.svg").string(), plant_model, r, 0.1);
+
+    std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
+                law.c_str(), mass_scale, r.steps_walked,
+                r.fell ? (" then fell at " + io::detail::fmt(r.fall_time) + " s (" + r.fall_reason + ")").c_str() : "",
+                r.sim_seconds, r.wall_seconds);
+    std::printf("speed %.3f m/s, torque rms %.2f / peak %.1f N m, ||y|| rms %.4f rad, post-impact change %.2g\n",
+                r.mean_speed, r.torque_rms, r.torque_peak, r.tracking_error_rms, r.final_post_impact_change());
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+  });
+}
