@@ -34,3 +34,24 @@ set_tests_properties(packaging/find_package packaging/add_subdirectory PROPERTIE
 if(MINNORM_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# Bad input to the apps: a one-line error and exit code 2.
+if(MINNORM_BUILD_APPS)
+  set(minnorm_bad_inputs
+    "train_pendulum|--bogus"
+    "train_pendulum|--epochs|abc"
+    "train_pendulum|--lambda|-1"
+    "train_pendulum|--learner|sgd"
+    "train_pendulum|--rollouts|51"
+    "train_pendulum|--out|/proc/minnorm_no_such_dir")
+  set(i 0)
+  foreach(case ${minnorm_bad_inputs})
+    string(REPLACE "|" ";" args "${case}")
+    list(POP_FRONT args app)
+    if(TARGET ${app})
+      math(EXPR i "${i} + 1")
+      add_test(NAME apps/${app}_bad_input_${i}
+        COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${app}>;${args}" -DEXPECTED=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit.cmake)
+    endif()
+  endforeach()
+endif()

@@ -84,23 +84,24 @@ class SvgCanvas {
   std::ostringstream os_;
 };
 
+// Members all have default initializers so that partial brace-initialization is warning-free.
 struct Series {
-  std::string label;
-  std::vector<double> x, y;
-  std::string color;  // empty: palette by index
+  std::string label{};
+  std::vector<double> x{}, y{};
+  std::string color{};  // empty: palette by index
   bool dashed = false;
   bool markers = false;
 };
 
 struct Panel {
-  std::string title, xlabel, ylabel;
-  std::vector<Series> series;
+  std::string title{}, xlabel{}, ylabel{};
+  std::vector<Series> series{};
   bool log_y = false;
   double y_min = std::numeric_limits<double>::quiet_NaN(), y_max = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Figure {
-  std::string title;
+  std::string title{};
   double width = 820, panel_height = 280;
   std::vector<Panel> panels;
 };

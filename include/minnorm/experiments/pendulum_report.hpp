@@ -1,0 +1,98 @@
+// Writes a pendulum experiment's results: summary.json, controller_eval.csv, learning_curve.csv/.svg
+// and trajectories.csv/.svg (q1, q2 over time for learned, true min-norm and model-only controllers).
+#pragma once
+
+#include <filesystem>
+
+#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/io/csv.hpp"
+#include "minnorm/io/json.hpp"
+#include "minnorm/io/svg.hpp"
+
+namespace minnorm {
+
+inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const PendulumResult& r) {
+  io::Json j;
+  j.set("learner", cfg.learner).set("basis", cfg.basis).set("seed", static_cast<unsigned long long>(cfg.seed));
+  j.set("rbf", cfg.rbf).set("num_params", r.num_params).set("lambda", cfg.lambda).set("dt", cfg.dt);
+  j.set("noise", cfg.noise).set("epochs", cfg.epochs).set("rollouts", cfg.rollouts);
+  j.set("R", r.learned.R).set("R_total", r.learned.R_total);
+  j.set("violation_fraction", r.learned.violation_fraction).set("stabilized_fraction", r.learned.stabilized_fraction);
+  j.set("loss", r.loss).set("oracle_loss", r.oracle_loss).set("loss_gap", r.loss_gap);
+  j.set("model_only_loss", r.model_only_loss);
+  j.set("R_model_only", r.model_only.R).set("R_total_model_only", r.model_only.R_total);
+  j.set("violation_fraction_model_only", r.model_only.violation_fraction);
+  j.set("stabilized_fraction_model_only", r.model_only.stabilized_fraction);
+  j.set("R_oracle", r.oracle.R).set("R_total_oracle", r.oracle.R_total);
+  j.set("violation_fraction_oracle", r.oracle.violation_fraction);
+  j.set("stabilized_fraction_oracle", r.oracle.stabilized_fraction);
+  j.set("stabilized_fraction_true_min_norm", r.true_min_norm.stabilized_fraction);
+  j.set("violation_fraction_true_min_norm", r.true_min_norm.violation_fraction);
+  j.set("oracle_kkt_violation", r.oracle_kkt_violation).set("oracle_iterations", r.oracle_iterations);
+  j.set("data_seconds", r.data_seconds).set("env_steps", static_cast<long long>(r.env_steps));
+  j.set("wall_seconds", r.wall_seconds).set("eval_seconds", r.eval_seconds);
+  j.set("paper_R", 0.044);
+  return j;
+}
+
+inline void write_pendulum_report(const std::filesystem::path& out, const PendulumExperimentConfig& cfg,
+                                  const PendulumResult& r) {
+  pendulum_summary(cfg, r).write((out / "summary.json").string());
+  {
+    io::CsvWriter csv((out / "controller_eval.csv").string(),
+                      {"x1", "x2", "x3", "x4", "u_hat1", "u_hat2", "u_star1", "u_star2", "u_model1", "u_model2"});
+    for (size_t i = 0; i < r.eval_states.size(); ++i) {
+      const auto& x = r.eval_states[i];
+      csv.row({x(0), x(1), x(2), x(3), r.u_hat[i](0), r.u_hat[i](1), r.u_star[i](0), r.u_star[i](1), r.u_model[i](0),
+               r.u_model[i](1)});
+    }
+  }
+  {
+    io::CsvWriter csv((out / "learning_curve.csv").string(), {"epoch", "data_seconds", "loss", "R", "R_total"});
+    io::Series loss{"learned", {}, {}}, oracle{"oracle", {}, {}}, rt{"learned", {}, {}}, rto{"oracle", {}, {}},
+        rtm{"model only", {}, {}};
+    oracle.dashed = rto.dashed = rtm.dashed = true;
+    for (const auto& p : r.curve) {
+      csv.row({static_cast<double>(p.epoch), p.data_seconds, p.loss, p.R, p.R_total});
+      loss.x.push_back(p.data_seconds), loss.y.push_back(p.loss);
+      rt.x.push_back(p.data_seconds), rt.y.push_back(p.R_total);
+    }
+    if (!r.curve.empty()) {
+      const double x0 = 0, x1 = r.curve.back().data_seconds;
+      oracle.x = {x0, x1}, oracle.y = {r.oracle_loss, r.oracle_loss};
+      rto.x = {x0, x1}, rto.y = {r.oracle.R_total, r.oracle.R_total};
+      rtm.x = {x0, x1}, rtm.y = {r.model_only.R_total, r.model_only.R_total};
+    }
+    io::Figure fig;
+    fig.title = "train_pendulum: " + cfg.learner + ", " + cfg.basis + " basis";
+    fig.panels.push_back({"data loss on the oracle's batch", "seconds of data", "loss", {loss, oracle}});
+    fig.panels.push_back({"R_total against u*", "seconds of data", "R_total", {rt, rto, rtm}});
+    io::write_svg((out / "learning_curve.svg").string(), fig);
+  }
+  {
+    io::CsvWriter csv((out / "trajectories.csv").string(), {"start", "controller", "t", "q1", "q2", "q1dot", "q2dot"});
+    io::Figure fig;
+    fig.title = "double pendulum on the true plant (controller updated every 0.1 ms)";
+    fig.panel_height = 220;
+    const char* names[] = {"learned", "true_min_norm", "model_only"};
+    for (int s = 0; s < 4; ++s) {
+      io::Panel p{"start " + std::to_string(s), "t (s)", "q (rad)", {}};
+      for (const auto& tr : r.trajectories) {
+        if (tr.start != s) continue;
+        const int c = tr.controller == names[0] ? 0 : tr.controller == names[1] ? 1 : 2;
+        io::Series q1{tr.controller + " q1", {}, {}, io::palette(c)}, q2{tr.controller + " q2", {}, {}, io::palette(c)};
+        q2.dashed = true;
+        for (const auto& [t, x] : tr.xs) {
+          csv.row({static_cast<double>(s), static_cast<double>(c), t, x(0), x(1), x(2), x(3)});
+          q1.x.push_back(t), q1.y.push_back(x(0)), q2.x.push_back(t), q2.y.push_back(x(1));
+        }
+        p.series.push_back(q1), p.series.push_back(q2);
+      }
+      p.y_min = -1.5, p.y_max = 1.5;
+      fig.panels.push_back(p);
+    }
+    io::write_svg((out / "trajectories.svg").string(), fig);
+  }
+}
+
+}  // namespace minnorm

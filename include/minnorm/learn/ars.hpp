@@ -1,0 +1,100 @@
+// Augmented random search (Mania et al. 2018, ARS V1-t) on one-step rollouts: for each of N random
+// directions delta_i, evaluate theta +- nu delta_i on the same fresh states, keep the b best
+// directions, and step theta += alpha / (b sigma_R) sum (r+ - r-) delta, with r = -H(x, u) the
+// negative pointwise penalty loss and sigma_R the std of the kept rewards. Uses rewards only.
+#pragma once
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "minnorm/core/ellipsoid_sampling.hpp"
+#include "minnorm/loss/penalty_loss.hpp"
+
+namespace minnorm {
+
+struct ArsConfig {
+  int rollouts = 50;        // per epoch: 2 * directions * states_per_direction
+  int states_per_direction = 1;
+  double top_fraction = 0.5;  // b = top_fraction * directions
+  double nu = 0.02;           // exploration std in parameter space
+  double step = 0.02;         // alpha
+  double lambda = 10;
+};
+
+template <class Policy, TransitionPlant Plant, class C>
+class Ars {
+ public:
+  using State = typename Plant::State;
+  using Input = typename Plant::Input;
+  static constexpr int N = State::RowsAtCompileTime;
+
+  Ars(const Policy& policy, const Plant& plant, const C& clf, const EllipsoidSampler<N>& region, ArsConfig cfg)
+      : policy_(policy), plant_(plant), clf_(clf), region_(region), cfg_(cfg), theta_(policy.theta()) {
+    MINNORM_REQUIRE(cfg.states_per_direction >= 1, "Ars: states_per_direction is ", cfg.states_per_direction);
+    MINNORM_REQUIRE(cfg.rollouts >= 2 * cfg.states_per_direction && cfg.rollouts % (2 * cfg.states_per_direction) == 0,
+                    "Ars: rollouts (", cfg.rollouts, ") must be a multiple of 2 * states_per_direction (",
+                    2 * cfg.states_per_direction, ")");
+    MINNORM_REQUIRE(cfg.top_fraction > 0 && cfg.top_fraction <= 1, "Ars: top_fraction is ", cfg.top_fraction);
+    MINNORM_REQUIRE(cfg.nu > 0 && cfg.step > 0 && cfg.lambda > 0, "Ars: nu, step and lambda must be > 0");
+  }
+
+  void epoch(Rng& rng) {
+    const int dirs = cfg_.rollouts / (2 * cfg_.states_per_direction), P = policy_.num_params();
+    std::vector<VectorX> delta(dirs);
+    std::vector<double> rp(dirs), rm(dirs);
+    double loss_sum = 0;
+    for (int i = 0; i < dirs; ++i) {
+      delta[i].resize(P);
+      fill_normal(delta[i], rng);
+      rp[i] = rm[i] = 0;
+      for (int s = 0; s < cfg_.states_per_direction; ++s) {
+        const State x = region_.sample(rng);
+        const double lp = loss(x, VectorX(theta_ + cfg_.nu * delta[i]));
+        const double lm = loss(x, VectorX(theta_ - cfg_.nu * delta[i]));
+        rp[i] -= lp, rm[i] -= lm, loss_sum += lp + lm;
+      }
+    }
+    std::vector<int> order(dirs);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return std::max(rp[a], rm[a]) > std::max(rp[b], rm[b]) || (std::max(rp[a], rm[a]) == std::max(rp[b], rm[b]) && a < b);
+    });
+    const int b = std::max(1, static_cast<int>(cfg_.top_fraction * dirs));
+    double mean = 0, var = 0;
+    for (int k = 0; k < b; ++k) mean += rp[order[k]] + rm[order[k]];
+    mean /= 2 * b;
+    for (int k = 0; k < b; ++k) var += std::pow(rp[order[k]] - mean, 2) + std::pow(rm[order[k]] - mean, 2);
+    const double sigma_r = std::sqrt(var / (2 * b));
+    VectorX step = VectorX::Zero(P);
+    for (int k = 0; k < b; ++k) step += (rp[order[k]] - rm[order[k]]) * delta[order[k]];
+    if (sigma_r > 0) theta_ += cfg_.step / (b * sigma_r) * step;
+    MINNORM_CHECK_FINITE(theta_, "Ars: theta after epoch ", epochs_);
+    loss_estimate_ = loss_sum / cfg_.rollouts;
+    env_steps_ += cfg_.rollouts;
+    ++epochs_;
+  }
+
+  VectorX theta() const { return theta_; }
+  long env_steps() const { return env_steps_; }
+  int epochs() const { return epochs_; }
+  double loss_estimate() const { return loss_estimate_; }
+
+ private:
+  double loss(const State& x, const VectorX& theta) const {
+    const Input u = policy_.act(x, theta);
+    return penalty_loss(u, delta_tilde<N>(clf_, x, plant_.transition(x, u), plant_.dt()), cfg_.lambda);
+  }
+
+  const Policy& policy_;
+  const Plant& plant_;
+  const C& clf_;
+  const EllipsoidSampler<N>& region_;
+  ArsConfig cfg_;
+  VectorX theta_;
+  int epochs_ = 0;
+  long env_steps_ = 0;
+  double loss_estimate_ = 0;
+};
+
+}  // namespace minnorm

@@ -1,0 +1,118 @@
+// One-step policy gradient for a policy linear in theta (the paper's learner, with variance cuts):
+// rollouts from x ~ U(W^c) apply u(x, theta) +- w (antithetic pair, w ~ N(0, s^2 I)); the pair's
+// difference is the action-conditioned baseline, so the penalty's gradient at u is estimated by
+// g_u = (h(u + w) - h(u - w)) w / (2 s^2), h = lambda max(0, Delta~). The ||u||^2 part is known, so its
+// gradient is exact (quadratic_part.hpp) and its Hessian 2 A, A = E[Phi' Phi], preconditions the step
+// (a natural gradient in the function space of u): theta <- theta - eta_t (A + r)^-1 (grad Q + g) / 2,
+// eta_t = 1 / (1 + t / t0)^kappa (robust stochastic approximation), answer = average of the iterates
+// over the last half. With eta_t = 1 / t this is dual averaging with Q as the regularizer.
+#pragma once
+
+#include <vector>
+
+#include "minnorm/core/ellipsoid_sampling.hpp"
+#include "minnorm/learn/quadratic_part.hpp"
+#include "minnorm/loss/penalty_loss.hpp"
+
+namespace minnorm {
+
+struct PolicyGradientConfig {
+  int rollouts = 50;           // per epoch, in antithetic pairs (must be even)
+  double noise = 0.3;          // s, std of the probing noise w
+  double lambda = 10;          // penalty weight
+  double step = 0.01;          // eta at t = 0 (larger steps amplify the penalty-gradient noise)
+  double step_t0 = 20;         // epochs before the step starts to decay
+  double step_power = 0.75;    // kappa in (0.5, 1]
+  double average_from = 0.5;   // average the iterates after this share of the epochs
+  int quad_states = 20000;     // states (no plant queries) for the known ||u||^2 part
+  double ridge = 0.1;          // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
+};
+
+template <class Policy, TransitionPlant Plant, class C>
+class PolicyGradient {
+ public:
+  using State = typename Plant::State;
+  using Input = typename Plant::Input;
+  static constexpr int N = State::RowsAtCompileTime;
+
+  PolicyGradient(const Policy& policy, const Plant& plant, const C& clf, const EllipsoidSampler<N>& region,
+                 PolicyGradientConfig cfg, Rng& rng)
+      : policy_(policy), plant_(plant), clf_(clf), region_(region), cfg_(cfg) {
+    MINNORM_REQUIRE(cfg.rollouts >= 2 && cfg.rollouts % 2 == 0, "PolicyGradient: rollouts is ", cfg.rollouts,
+                    ", expected an even number >= 2");
+    MINNORM_REQUIRE(cfg.noise > 0, "PolicyGradient: noise is ", cfg.noise, ", expected > 0");
+    MINNORM_REQUIRE(cfg.lambda > 0, "PolicyGradient: lambda is ", cfg.lambda, ", expected > 0");
+    MINNORM_REQUIRE(cfg.step > 0 && cfg.step <= 1, "PolicyGradient: step is ", cfg.step, ", expected in (0, 1]");
+    MINNORM_REQUIRE(cfg.step_power > 0.5 && cfg.step_power <= 1, "PolicyGradient: step_power is ", cfg.step_power);
+    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), cfg.ridge);
+    theta_ = policy.theta();
+  }
+
+  // Estimate of grad_theta E_x E_w [ ||u + w||^2 + lambda max(0, Delta~(x, u + w)) ] at the current
+  // theta from cfg.rollouts fresh one-step rollouts (counted in env_steps).
+  VectorX gradient_estimate(Rng& rng) {
+    const int pairs = cfg_.rollouts / 2, P = policy_.num_params();
+    VectorX g_pen = VectorX::Zero(P);
+    double loss_sum = 0;
+    const double s2 = cfg_.noise * cfg_.noise;
+    for (int p = 0; p < pairs; ++p) {
+      const State x = region_.sample(rng);
+      const Input u = policy_.act(x, theta_);
+      const Input w = normal_vector<Input::RowsAtCompileTime>(rng, static_cast<int>(u.size()), cfg_.noise);
+      const double hp = penalty(x, Input(u + w)), hm = penalty(x, Input(u - w));
+      const Input g_u = ((hp - hm) / (2 * s2)) * w;
+      g_pen.noalias() += policy_.features(x).transpose() * g_u;
+      loss_sum += (u + w).squaredNorm() + hp + (u - w).squaredNorm() + hm;
+    }
+    loss_estimate_ = loss_sum / cfg_.rollouts;
+    env_steps_ += cfg_.rollouts;
+    return q_.gradient(theta_) + g_pen / pairs;
+  }
+
+  // One epoch: cfg.rollouts one-step rollouts, one preconditioned step.
+  void epoch(Rng& rng) {
+    const VectorX g = gradient_estimate(rng);
+    const double eta = std::min(1.0, cfg_.step / std::pow(1.0 + epochs_ / cfg_.step_t0, cfg_.step_power));
+    theta_ -= eta * q_.A_llt.solve(0.5 * g);
+    MINNORM_CHECK_FINITE(theta_, "PolicyGradient: theta after epoch ", epochs_);
+    ++epochs_;
+    history_.push_back(theta_);
+  }
+
+  // The answer: Polyak-Ruppert average of the iterates after average_from of the epochs.
+  VectorX theta() const {
+    if (history_.empty()) return theta_;
+    const size_t start = static_cast<size_t>(cfg_.average_from * static_cast<double>(history_.size()));
+    VectorX avg = VectorX::Zero(theta_.size());
+    for (size_t i = start; i < history_.size(); ++i) avg += history_[i];
+    return avg / static_cast<double>(history_.size() - start);
+  }
+  const VectorX& last_iterate() const { return theta_; }
+  void set_theta(const VectorX& theta) {
+    MINNORM_REQUIRE(theta.size() == theta_.size(), "PolicyGradient: theta has ", theta.size(), " entries, expected ",
+                    theta_.size());
+    theta_ = theta;
+  }
+  long env_steps() const { return env_steps_; }
+  int epochs() const { return epochs_; }
+  double loss_estimate() const { return loss_estimate_; }
+
+ private:
+  double penalty(const State& x, const Input& u) const {
+    return cfg_.lambda * std::max(0.0, delta_tilde<N>(clf_, x, plant_.transition(x, u), plant_.dt()));
+  }
+
+  const Policy& policy_;
+  const Plant& plant_;
+  const C& clf_;
+  const EllipsoidSampler<N>& region_;
+  PolicyGradientConfig cfg_;
+  QuadraticPart q_;
+  VectorX theta_;
+  std::vector<VectorX> history_;
+  int epochs_ = 0;
+  long env_steps_ = 0;
+  double loss_estimate_ = 0;
+};
+
+}  // namespace minnorm

@@ -1,0 +1,48 @@
+// The paper's penalty loss, pointwise and over a batch:
+//   H(x, u) = ||u||^2 + lambda * max(0, Delta~),  Delta~ = (V(x_{k+1}) - V(x_k)) / dt + sigma(x_k),
+// where x_{k+1} is the measured state one control period after applying u at x_k (Westenbroek et al. eq. 7-9).
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "minnorm/core/concepts.hpp"
+#include "minnorm/core/require.hpp"
+
+namespace minnorm {
+
+// Finite-difference estimate of dV/dt + sigma over one control period.
+template <int N, class C>
+  requires Clf<C, N>
+double delta_tilde(const C& clf, const Vector<N>& x, const Vector<N>& x_next, double dt) {
+  return (clf.value(x_next) - clf.value(x)) / dt + clf.sigma(x);
+}
+
+template <class U>
+double penalty_loss(const U& u, double delta, double lambda) {
+  return u.squaredNorm() + lambda * std::max(0.0, delta);
+}
+
+// One measured transition and its loss terms.
+template <int N, int NU>
+struct Transition {
+  Vector<N> x, x_next;
+  Vector<NU> u;
+};
+
+// Mean data loss of policy parameters theta over fixed states, by querying the plant once per state.
+template <class Policy, TransitionPlant Plant, class C>
+double data_loss(const Policy& policy, const VectorX& theta, const Plant& plant, const C& clf,
+                 const std::vector<typename Plant::State>& states, double lambda) {
+  MINNORM_REQUIRE(!states.empty(), "data_loss: no states");
+  constexpr int N = Plant::State::RowsAtCompileTime;
+  double sum = 0;
+  for (const auto& x : states) {
+    const auto u = policy.act(x, theta);
+    sum += penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
+  }
+  MINNORM_CHECK_FINITE(sum, "data_loss: the loss over ", states.size(), " states");
+  return sum / static_cast<double>(states.size());
+}
+
+}  // namespace minnorm

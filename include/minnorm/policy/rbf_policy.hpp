@@ -1,0 +1,71 @@
+// A policy linear in its parameters: delta_u_j(x, theta) = sum_i m_i(x) sum_k phi_k(x) theta_{j,i,k},
+// with Gaussian RBFs phi_k and multipliers m_i. Plain RBFs: m = 1. The structured basis multiplies
+// the RBFs by the components of the model's u_m(x) and b_m(x)' / ||b_m(x)||^2 (structured_basis.hpp).
+// Linear in theta, so the paper's penalty loss stays convex (its lemma).
+#pragma once
+
+#include "minnorm/policy/rbf_basis.hpp"
+
+namespace minnorm {
+
+// Multipliers for plain RBFs: one constant 1.
+template <int N>
+struct UnitMultiplier {
+  static constexpr int size = 1;
+  Vector<1> operator()(const Vector<N>&) const { return Vector<1>::Ones(); }
+};
+
+template <int N, int NU, class Multipliers = UnitMultiplier<N>>
+class RbfPolicy {
+ public:
+  static constexpr int M = Multipliers::size;
+  using State = Vector<N>;
+  using Input = Vector<NU>;
+
+  RbfPolicy(RbfBasis<N> basis, Multipliers m = {}) : basis_(std::move(basis)), m_(std::move(m)) {
+    theta_ = VectorX::Zero(num_params());
+  }
+
+  int num_params() const { return NU * M * basis_.size(); }
+  int num_centres() const { return basis_.size(); }
+  const RbfBasis<N>& basis() const { return basis_; }
+  const VectorX& theta() const { return theta_; }
+  void set_theta(const VectorX& theta) {
+    MINNORM_REQUIRE(theta.size() == num_params(), "RbfPolicy: theta has ", theta.size(), " entries, expected ",
+                    num_params());
+    MINNORM_CHECK_FINITE(theta, "RbfPolicy::set_theta");
+    theta_ = theta;
+  }
+
+  // Phi(x), NU x num_params, with theta laid out as [j][i][k] (output, multiplier, centre).
+  MatrixX features(const State& x) const {
+    const VectorX phi = basis_.evaluate(x);
+    const Vector<M> m = m_(x);
+    const int K = basis_.size();
+    MatrixX F = MatrixX::Zero(NU, num_params());
+    for (int j = 0; j < NU; ++j)
+      for (int i = 0; i < M; ++i) F.row(j).segment((j * M + i) * K, K) = m(i) * phi.transpose();
+    return F;
+  }
+  Input offset(const State&) const { return Input::Zero(); }
+
+  Input act(const State& x, const VectorX& theta) const {
+    const int K = basis_.size();
+    const VectorX phi = basis_.evaluate(x);
+    const Vector<M> m = m_(x);
+    // theta as a K x (NU M) matrix: column (j, i) holds theta_{j,i,.}.
+    const Eigen::Map<const MatrixX> Theta(theta.data(), K, NU * M);
+    const VectorX s = Theta.transpose() * phi;
+    Input u;
+    for (int j = 0; j < NU; ++j) u(j) = s.segment(j * M, M).dot(m);
+    return u;
+  }
+  Input act(const State& x) const { return act(x, theta_); }
+
+ private:
+  RbfBasis<N> basis_;
+  Multipliers m_;
+  VectorX theta_;
+};
+
+}  // namespace minnorm

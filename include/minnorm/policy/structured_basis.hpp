@@ -1,0 +1,32 @@
+// Multipliers that carry the CLF's structure into a linear basis: the components of the model's
+// min-norm input u_m(x) and of b_m(x)' / ||b_m(x)||^2 (b_m = grad V g_model), since the true
+// u* = -a b' / ||b||^2 shares their direction and their ridges where b is small (FACTS 1).
+#pragma once
+
+#include "minnorm/core/types.hpp"
+
+namespace minnorm {
+
+template <class ModelController>
+struct MinNormStructure {
+  static constexpr int nu = ModelController::Input::RowsAtCompileTime;
+  static constexpr int size = 2 * nu;
+  using State = typename ModelController::State;
+
+  ModelController model;
+  // Keeps b' / (||b||^2 + floor) bounded near the surface where b = 0 (there a = 0 too, so
+  // u* is bounded although this factor is not). Chosen small against ||b||^2 on most of W^c.
+  double floor = 1e-3;
+
+  Vector<size> operator()(const State& x) const {
+    double a;
+    Matrix<1, nu> b;
+    model.constraint(x, a, b);
+    Vector<size> m;
+    m.template head<nu>() = model.solve(x).u;
+    m.template tail<nu>() = b.transpose() / (b.squaredNorm() + floor);
+    return m;
+  }
+};
+
+}  // namespace minnorm

@@ -1,0 +1,10 @@
+# Runs CMD (a ;-list) and fails unless its exit code is EXPECTED and its stderr has one line.
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL EXPECTED)
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECTED}; stderr: ${err}")
+endif()
+string(STRIP "${err}" err)
+string(FIND "${err}" "\n" nl)
+if(NOT nl EQUAL -1 OR err STREQUAL "")
+  message(FATAL_ERROR "expected a one-line error, got: '${err}'")
+endif()
