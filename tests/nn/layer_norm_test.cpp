@@ -34,7 +34,8 @@ int main() {
   RowVectorXd inv;
   forward(Z, gamma, beta, &xhat, &inv);
   VectorXd gg(w), gb(w);
-  minnorm::nn::layer_norm_backward(xhat, inv, gamma, R, dZ, &gg, &gb);
+  RowVectorXd m1(B), m2(B);
+  minnorm::nn::layer_norm_backward(xhat, inv, gamma, R, dZ, m1, m2, &gg, &gb);
   auto loss = [&](const MatrixXd& z, const VectorXd& g, const VectorXd& b) {
     return (R.array() * forward(z, g, b).array()).sum();
   };
@@ -47,7 +48,7 @@ int main() {
   CHECK_MATRIX_NEAR(gb, fb, minnorm_test::fd_tolerance(fb));
   // In place (dZ aliasing dY) gives the same result.
   MatrixXd d2 = R;
-  minnorm::nn::layer_norm_backward(xhat, inv, gamma, d2, d2, static_cast<VectorXd*>(nullptr),
+  minnorm::nn::layer_norm_backward(xhat, inv, gamma, d2, d2, m1, m2, static_cast<VectorXd*>(nullptr),
                                    static_cast<VectorXd*>(nullptr));
   CHECK_MATRIX_NEAR(d2, dZ, 1e-14);
   return minnorm_test::report();

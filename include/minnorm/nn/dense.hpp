@@ -14,8 +14,8 @@ template <class DW, class DB, class DX, class DY>
 void dense_forward(const Eigen::MatrixBase<DW>& W, const Eigen::MatrixBase<DB>& b, const Eigen::MatrixBase<DX>& X,
                    const Eigen::MatrixBase<DY>& Y_) {
   auto& Y = const_cast<Eigen::MatrixBase<DY>&>(Y_).derived();  // Eigen's idiom for writable views
-  Y.noalias() = W * X;
-  Y.colwise() += b;
+  Y.colwise() = b;  // the bias first, then accumulate: saves the GEMM's zero fill and a pass
+  Y.noalias() += W * X;
 }
 
 // Parameter gradients of sum(dY . Y) (overwritten, not accumulated).

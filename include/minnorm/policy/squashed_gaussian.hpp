@@ -78,9 +78,23 @@ class SquashedGaussianPolicy {
   template <class DO>
   void sample(const Eigen::MatrixBase<DO>& obs, Rng& rng, SquashedGaussianBatch<Scalar>& s) const {
     make_batch(s, obs.cols());
-    for (Eigen::Index j = 0; j < s.eps.cols(); ++j)
-      for (Eigen::Index i = 0; i < s.eps.rows(); ++i) s.eps(i, j) = static_cast<Scalar>(standard_normal(rng));
+    fill_noise(s.eps, rng);
     sample_with_noise(obs, s);
+  }
+
+  // Standard normal noise by Box-Muller, both outputs of each pair (half the log/sqrt/cos of
+  // core/random.hpp's one-per-call standard_normal); column-major order, reproducible from rng.
+  static void fill_noise(MatS& eps, Rng& rng) {
+    Scalar* e = eps.data();
+    const Eigen::Index n = eps.size();
+    for (Eigen::Index k = 0; k + 1 < n; k += 2) {
+      double u1 = uniform01(rng);
+      while (u1 <= 0.0) u1 = uniform01(rng);
+      const double r = std::sqrt(-2.0 * std::log(u1)), phi = 2.0 * std::numbers::pi * uniform01(rng);
+      e[k] = static_cast<Scalar>(r * std::cos(phi));
+      e[k + 1] = static_cast<Scalar>(r * std::sin(phi));
+    }
+    if (n % 2 == 1) e[n - 1] = static_cast<Scalar>(standard_normal(rng));
   }
 
   // With s.eps already set: s.u, s.a = tanh(u), s.log_prob.
@@ -100,8 +114,10 @@ class SquashedGaussianPolicy {
     // log N(u; mu, std) = -eps^2/2 - log std - log(2 pi)/2; tanh correction from u (softplus stable form).
     const Scalar half_log_2pi = static_cast<Scalar>(0.5 * std::log(2 * std::numbers::pi));
     const Scalar log2 = static_cast<Scalar>(std::numbers::ln2);
+    // softplus(x) = max(x, 0) + log(1 + exp(-|x|)); log rather than log1p because Eigen vectorizes
+    // it (log1p is scalar); the absolute error is below one ulp of 1, harmless in a sum of logs.
     const auto x = Scalar(-2) * s.u.array();
-    const auto softplus = x.max(Scalar(0)) + (-x.abs()).exp().log1p();
+    const auto softplus = x.max(Scalar(0)) + (Scalar(1) + (-x.abs()).exp()).log();
     s.log_prob = (Scalar(-0.5) * s.eps.array().square() - s.std_dev.array().log() - half_log_2pi -
                   Scalar(2) * (log2 - s.u.array() - softplus))
                      .colwise()
