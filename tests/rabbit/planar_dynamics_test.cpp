@@ -97,7 +97,8 @@ int main() {
     };
     const auto drift = [&](int n) {
       State s;
-      s << q0, v0;
+      s.head<7>() = q0;
+      s.tail<7>() = v0;
       const double E0 = total_energy(m, q0, v0);
       for (int i = 0; i < n; ++i) s = rk4_step(f, s, 0.5 / n);
       return std::abs(total_energy(m, s.head<7>(), s.tail<7>()) - E0) / std::abs(E0);

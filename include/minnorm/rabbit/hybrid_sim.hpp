@@ -121,7 +121,8 @@ inline HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, con
       return d;
     };
     State14 s0;
-    s0 << q, qdot;
+    s0.head<7>() = q;  // (not a comma initializer: GCC 12 -Warray-bounds false positive with AVX-512)
+    s0.tail<7>() = qdot;
     const auto advance = [&](double h) {
       const State14 s = rk4_step(f, s0, h);
       Q qn = s.head<7>(), vn = s.tail<7>();
