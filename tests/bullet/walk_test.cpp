@@ -1,0 +1,108 @@
+// Contact sanity and a short closed-loop walk on the Bullet plant: standing in double support carries
+// the weight with no slip; the nominal min-norm law (FACTS 2 law a) walks at mass scale 1 with a
+// positive stance force, relabelling the legs at each touchdown, at the reference's speed and torque.
+#include "minnorm_bullet/walk.hpp"
+
+#include <cstdio>
+
+#include "check.hpp"
+#include "minnorm/rabbit/controllers.hpp"
+#include "minnorm/rabbit/planar_dynamics.hpp"
+
+using namespace minnorm;
+using rabbit::Q;
+using rabbit::U;
+
+namespace {
+// Both toes on the ground (the published pre-impact pose, hip lowered onto the lower toe), joints held
+// by a stiff PD: the structure is then rigid and must stand still, carrying m g on the two toes.
+void standing() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  Q q = gait.q_minus;
+  q.head<2>() -= rabbit::toe_position(model, q, rabbit::Leg::right);
+  const double z_swing = rabbit::toe_position(model, q, rabbit::Leg::left)(1);
+  CHECK_MSG(std::abs(z_swing) < 2e-3, "the second toe is " << z_swing << " m off the ground");
+  bullet::RabbitPlantConfig cfg;
+  cfg.step_tau_min = 10;  // never relabel: we stand
+  bullet::RabbitPlant plant(model, cfg);
+  plant.set_state(q, Q::Zero());
+  const Q q_ref = plant.q();
+  for (int k = 0; k < 2000; ++k) {
+    const U u = -2000.0 * (plant.q().tail<4>() - q_ref.tail<4>()) - 50.0 * plant.qdot().tail<4>();
+    plant.step(u);
+  }
+  const auto fs = plant.stance_force(), fw = plant.swing_force();
+  const double weight = model.total_mass() * model.gravity;
+  CHECK(fs.touching);
+  CHECK_MSG(std::abs(fs.force(1) + fw.force(1) - weight) < 0.01 * weight,
+            "vertical forces " << fs.force(1) << " + " << fw.force(1) << " N, weight " << weight << " N");
+  CHECK_MSG(std::abs(fs.force(0) + fw.force(0)) < 0.01 * weight, "net horizontal force " << fs.force(0) + fw.force(0));
+  // The landing from the 1 mm drop rocks the structure; it settles to a jitter of about 1e-4 rad.
+  CHECK_MSG(plant.qdot().norm() < 1e-2, "still moving after 2 s: |qdot| = " << plant.qdot().norm());
+  // The toe spheres (r = 1.5 cm) roll while it settles: a few mm of x, no sinking.
+  const auto toe = rabbit::toe_position(model, plant.q(), rabbit::Leg::right);
+  CHECK_MSG(std::abs(toe(0)) < 1e-2 && std::abs(toe(1)) < 1e-4, "stance toe moved to " << toe.transpose());
+  std::printf("standing: toe forces %.1f + %.1f N for a weight of %.1f N; stance toe at (%.2g, %.2g) m\n", fs.force(1),
+              fw.force(1), weight, toe(0), toe(1));
+}
+
+void short_walk() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = 150;
+  const rabbit::RabbitController ctrl(model, gait, cc);
+  bullet::RabbitPlant plant(model);
+  plant.set_state(gait.q0, gait.dq0);
+  bullet::WalkConfig wc;
+  wc.max_steps = 12;
+  bool physical_right = plant.stance_is_physical_right();
+  int flips = 0, checked = 0;
+  const auto r = bullet::walk(
+      plant, [&](const Q& q, const Q& v) { return ctrl.act(q, v); }, gait, ctrl.clf(), wc,
+      [&](const bullet::WalkSample&) {
+        if (plant.stance_is_physical_right() != physical_right) {
+          physical_right = !physical_right;
+          ++flips;
+          // Just after a touchdown: the new stance toe is the origin and behind the hip by half a step.
+          const double x = plant.q()(0);
+          CHECK_MSG(x > -0.25 && x < -0.08, "hip x from the new stance toe " << x);
+          ++checked;
+        }
+      });
+  CHECK_MSG(!r.fell, "fell at " << r.fall_time << " s: " << r.fall_reason);
+  CHECK(r.steps_walked == 12);
+  CHECK(flips == 12 && checked == 12);
+  CHECK_MSG(r.min_stance_fz > 50, "stance force down to " << r.min_stance_fz << " N between impacts");
+  CHECK_MSG(r.max_friction_ratio < 0.6, "|Fx/Fz| up to " << r.max_friction_ratio);
+  CHECK_MSG(r.mean_speed > 0.7 && r.mean_speed < 0.9, "speed " << r.mean_speed);
+  // FACTS 2 reference (pinned toe, RK4): 21.5 N m rms over 50 steps; 20% either side.
+  CHECK_MSG(std::abs(r.torque_rms - 21.5) < 0.2 * 21.5, "torque rms " << r.torque_rms);
+  CHECK_MSG(r.tracking_error_rms < 0.1, "||y|| rms " << r.tracking_error_rms);
+  CHECK(static_cast<int>(r.samples.size()) == static_cast<int>(std::lround(r.sim_seconds / bullet::RabbitPlant::dt)));
+  std::printf("12 steps: %.3f m/s, torque rms %.2f N m, ||y|| rms %.4f, min stance Fz %.0f N, |Fx/Fz| <= %.2f\n",
+              r.mean_speed, r.torque_rms, r.tracking_error_rms, r.min_stance_fz, r.max_friction_ratio);
+}
+
+// A plant that is never stepped by a controller falls and is reported as fallen.
+void falls_without_control() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  bullet::RabbitPlant plant(model);
+  plant.set_state(gait.q0, gait.dq0);
+  bullet::WalkConfig wc;
+  wc.max_steps = 5;
+  const auto r = bullet::walk(plant, [](const Q&, const Q&) { return U::Zero(); }, gait, ResClf<4>{}, wc);
+  CHECK(r.fell);
+  CHECK(r.steps_walked < 2);
+  CHECK(!r.fall_reason.empty());
+}
+}  // namespace
+
+int main() {
+  standing();
+  short_walk();
+  falls_without_control();
+  return minnorm_test::report();
+}
