@@ -25,6 +25,8 @@ int main() {
   CHECK_NEAR(oa.a + oa.lg_v.dot(oa.u.transpose()), 0.0, 1e-9 * std::abs(oa.a));
   CHECK_NEAR(std::abs(oa.u.normalized().dot(oa.lg_v.normalized().transpose())), 1.0, 1e-12);
   CHECK(oa.feasible);
+  CHECK_NEAR(a.clf_value(q, v), oa.V, 1e-12 * oa.V);
+  CHECK_NEAR(a.clf_rate(q, v), oa.rate, 1e-12 * oa.rate);
   // On the constraint surface (y = ydot = 0 gives V = 0 and a = 0): u = 0.
   Q q_on = g.q0;
   for (int i = 0; i < 300; ++i) q_on.tail<4>() = bezier(g.alpha, phase_tau(g, q_on)).y;

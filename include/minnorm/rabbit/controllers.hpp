@@ -63,6 +63,10 @@ class RabbitController {
 
   U act(const Q& q, const Q& qdot) const { return evaluate(q, qdot).u; }
 
+  // V(eta(q, qdot)) and the required decrease (c3/eps) V, without the dynamics (for Delta~ from data).
+  double clf_value(const Q& q, const Q& qdot) const { return clf_.value(outputs(gait_, q, qdot).eta()); }
+  double clf_rate(const Q& q, const Q& qdot) const { return clf_.rate(outputs(gait_, q, qdot).eta()); }
+
   ControlOutput evaluate(const Q& q, const Q& qdot) const {
     const HzdTerms t = hzd_terms(model_, gait_, q, qdot);
     ControlOutput out;

@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"><inertial><mass value="1"/></inertial></link></robot>
