@@ -26,21 +26,25 @@ static double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Median GFLOP/s of C = A B with A 64x64, B 64x256 (the hidden layer's GEMM) in this build.
+// Median GFLOP/s of C = A B with A 64x64, B 64x256 (the hidden layer's GEMM) in this build,
+// by wall clock and by this thread's CPU time.
 template <class S>
-double gemm_gflops(int repeats) {
+std::pair<double, double> gemm_gflops(int repeats) {
   using M = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   M A = M::Random(64, 64), B = M::Random(64, 256), C(64, 256);
-  std::vector<double> rates;
+  std::vector<double> wall, cpu;
+  const double flop = 2.0 * 64 * 64 * 256 * 2000;
   for (int r = 0; r < repeats; ++r) {
     const auto t = Clock::now();
+    const double c0 = thread_cpu_seconds();
     for (int i = 0; i < 2000; ++i) {
       C.noalias() = A * B;
       A(0, 0) += C(0, 0) * S(1e-30);  // keep the loop from being folded
     }
-    rates.push_back(2.0 * 64 * 64 * 256 * 2000 / seconds_since(t) / 1e9);
+    wall.push_back(flop / seconds_since(t) / 1e9);
+    cpu.push_back(flop / (thread_cpu_seconds() - c0) / 1e9);
   }
-  return median(rates);
+  return {median(wall), median(cpu)};
 }
 
 template <class S>
@@ -68,19 +72,24 @@ void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
   const double ups = median(rates), best = *std::max_element(rates.begin(), rates.end());
   const double cpu_ups = median(cpu_rates);
   const double flops = sac.flops_per_update(), gflops = ups * flops / 1e9;
-  const double gemm = gemm_gflops<S>(9);
+  const auto [gemm, gemm_cpu] = gemm_gflops<S>(9);
   const double facts_gemm = std::is_same_v<S, float> ? 80.0 : 40.0;  // FACTS 5 (Eigen 3.4, one core)
-  const double floor_ms = flops / (gemm * 1e9) * 1e3;
-  std::printf("%-6s updates_per_s %6.0f (median; best %.0f)  ms_per_update %.3f  flops_per_update %.1f M  "
+  const double floor_ms = flops / (gemm * 1e9) * 1e3, floor_cpu_ms = flops / (gemm_cpu * 1e9) * 1e3;
+  const double facts_floor_ms = flops / (facts_gemm * 1e9) * 1e3;
+  std::printf("%-6s updates_per_s %6.0f (median wall clock; best %.0f)  ms_per_update %.3f  flops_per_update %.1f M  "
               "achieved %.1f GFLOP/s\n", name, ups, best, 1e3 / ups, flops / 1e6, gflops);
-  std::printf("%-6s updates_per_cpu_s %6.0f (median, per second of this thread's CPU time)\n", name, cpu_ups);
-  std::printf("%-6s gemm_64x256x64 %.1f GFLOP/s here (FACTS 5: %.0f)  gemm_floor_ms %.3f  ratio_to_floor %.2f\n", name,
-              gemm, facts_gemm, floor_ms, (1e3 / ups) / floor_ms);
+  std::printf("%-6s updates_per_cpu_s %6.0f (median, per second of this thread's CPU time)  achieved %.1f GFLOP/s\n",
+              name, cpu_ups, cpu_ups * flops / 1e9);
+  std::printf("%-6s gemm_64x256x64 %.1f GFLOP/s wall, %.1f per CPU s (FACTS 5: %.0f)  floor_ms %.3f (FACTS %.3f)  "
+              "ratio_to_floor %.2f wall, %.2f CPU, %.2f vs FACTS floor (CPU)\n",
+              name, gemm, gemm_cpu, facts_gemm, floor_cpu_ms, facts_floor_ms, (1e3 / ups) / floor_ms,
+              (1e3 / cpu_ups) / floor_cpu_ms, (1e3 / cpu_ups) / facts_floor_ms);
   io::Json j;
   j.set("updates_per_s", ups).set("updates_per_s_best", best).set("updates_per_cpu_s", cpu_ups).set("ms_per_update", 1e3 / ups).set("flops_per_update", flops);
-  j.set("gflops", gflops).set("gemm_gflops", gemm).set("gemm_floor_ms", floor_ms);
-  j.set("ratio_to_gemm_floor", (1e3 / ups) / floor_ms);
-  j.set("facts_floor_ms", flops / (facts_gemm * 1e9) * 1e3);
+  j.set("gflops", gflops).set("gemm_gflops", gemm).set("gemm_gflops_cpu", gemm_cpu);
+  j.set("gemm_floor_ms", floor_ms).set("ratio_to_gemm_floor", (1e3 / ups) / floor_ms);
+  j.set("ratio_to_gemm_floor_cpu", (1e3 / cpu_ups) / floor_cpu_ms);
+  j.set("facts_floor_ms", facts_floor_ms).set("ratio_to_facts_floor_cpu", (1e3 / cpu_ups) / facts_floor_ms);
   out.set(name, j);
 }
 
