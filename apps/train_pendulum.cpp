@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     row("model only", r.model_only);
     row("oracle", r.oracle);
     row("true min-norm", r.true_min_norm);
-    std::printf("loss %.4f, oracle loss %.4f, loss_gap %.4f (paper's R: 0.044)\nwrote %s\n", r.loss, r.oracle_loss,
-                r.loss_gap, out.c_str());
+    std::printf("loss %.4f, oracle loss %.4f, loss_gap %.4f (held out: %.4f); paper's R: 0.044\nwrote %s\n", r.loss,
+                r.oracle_loss, r.loss_gap, r.loss_gap_heldout, out.c_str());
     return 0;
   });
 }

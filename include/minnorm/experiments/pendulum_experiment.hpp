@@ -38,13 +38,14 @@ struct PendulumExperimentConfig {
   int substeps = 10;              // RK4 substeps per control period in the simulated plant
   int eval_states = 1000;         // for R, R_total, violation_fraction (fixed evaluation seed)
   int stabilize_states = 100;     // for stabilized_fraction
-  int oracle_states = 3000;       // the oracle's fixed batch (loss is measured on it)
+  int oracle_states = 5000;       // the oracle's fixed batch (loss is measured on it)
   int curve_points = 20;          // learning-curve evaluations
   double eval_control_dt = 1e-4;  // closed-loop evaluation: controller updated every 0.1 ms
   double stabilize_T = 4.0;
-  double pg_step = 0.01;
+  double pg_step = 0.03;
   double ars_step = 0.02, ars_nu = 0.02;
   bool progress = true;
+  bool evaluate = true;           // false: train only (for benchmarks)
 };
 
 struct ControllerReport {
@@ -59,6 +60,9 @@ struct CurvePoint {
 struct PendulumResult {
   ControllerReport learned, model_only, oracle, true_min_norm;
   double loss = 0, oracle_loss = 0, loss_gap = 0, model_only_loss = 0;
+  // The same losses on a held-out batch of the same size: the oracle fits its own batch (overfits a
+  // little with 1000 parameters), so this gap is the fairer one.
+  double loss_heldout = 0, oracle_loss_heldout = 0, loss_gap_heldout = 0;
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double data_seconds = 0, wall_seconds = 0, eval_seconds = 0;
@@ -91,6 +95,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.eval_states = region.sample(eval_rng, cfg.eval_states);
   const std::vector<State> stab_states = region.sample(eval_rng, cfg.stabilize_states);
   const std::vector<State> oracle_states = region.sample(eval_rng, cfg.oracle_states);
+  const std::vector<State> heldout_states = region.sample(eval_rng, cfg.oracle_states);
   const auto u_star = [&](const State& x) { return u_star_ctrl.act(x); };
   const auto delta_true = [&](const State& x, const Vector<2>& u) { return u_star_ctrl.delta(x, u); };
 
@@ -123,7 +128,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
   for (int e = 1; e <= cfg.epochs; ++e) {
     epoch();
-    if (e % every == 0 || e == cfg.epochs) {
+    if (cfg.evaluate && (e % every == 0 || e == cfg.epochs)) {
       const auto te = std::chrono::steady_clock::now();
       const VectorX th = theta();
       const double loss = data_loss(policy, th, plant, clf, oracle_states, cfg.lambda);
@@ -141,6 +146,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.theta = theta();
   res.env_steps = steps();
   res.data_seconds = res.env_steps * cfg.dt;
+  if (!cfg.evaluate) return res;
 
   const auto te = std::chrono::steady_clock::now();
   const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda);
@@ -150,6 +156,9 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.loss = data_loss(policy, res.theta, plant, clf, oracle_states, cfg.lambda);
   res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, oracle_states, cfg.lambda);
   res.loss_gap = res.loss / res.oracle_loss - 1;
+  res.loss_heldout = data_loss(policy, res.theta, plant, clf, heldout_states, cfg.lambda);
+  res.oracle_loss_heldout = data_loss(policy, orc.theta, plant, clf, heldout_states, cfg.lambda);
+  res.loss_gap_heldout = res.loss_heldout / res.oracle_loss_heldout - 1;
 
   const auto learned = [&](const State& x) { return policy.act(x, res.theta); };
   const auto oracle = [&](const State& x) { return policy.act(x, orc.theta); };

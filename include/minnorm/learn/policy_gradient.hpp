@@ -1,7 +1,9 @@
 // One-step policy gradient for a policy linear in theta (the paper's learner, with variance cuts):
 // rollouts from x ~ U(W^c) apply u(x, theta) +- w (antithetic pair, w ~ N(0, s^2 I)); the pair's
 // difference is the action-conditioned baseline, so the penalty's gradient at u is estimated by
-// g_u = (h(u + w) - h(u - w)) w / (2 s^2), h = lambda max(0, Delta~). The ||u||^2 part is known, so its
+// g_u = (h(u + w) - h(u - w)) w / (2 s^2), h = lambda max(0, Delta~). With orthogonal probing (default)
+// each state gets nu antithetic pairs along a random orthonormal frame scaled by s, so in the region
+// where h is locally affine g_u = grad h exactly, and only the choice of states adds noise. The ||u||^2 part is known, so its
 // gradient is exact (quadratic_part.hpp) and its Hessian 2 A, A = E[Phi' Phi], preconditions the step
 // (a natural gradient in the function space of u): theta <- theta - eta_t (A + r)^-1 (grad Q + g) / 2,
 // eta_t = 1 / (1 + t / t0)^kappa (robust stochastic approximation), answer = average of the iterates
@@ -18,14 +20,15 @@ namespace minnorm {
 
 struct PolicyGradientConfig {
   int rollouts = 50;           // per epoch, in antithetic pairs (must be even)
-  double noise = 0.3;          // s, std of the probing noise w
+  double noise = 0.3;          // s, std of the probing noise w (orthogonal: its length)
+  bool orthogonal = true;      // nu antithetic pairs per state along a random orthonormal frame
   double lambda = 10;          // penalty weight
-  double step = 0.01;          // eta at t = 0 (larger steps amplify the penalty-gradient noise)
+  double step = 0.03;          // eta at t = 0 (larger steps amplify the penalty-gradient noise)
   double step_t0 = 20;         // epochs before the step starts to decay
   double step_power = 0.75;    // kappa in (0.5, 1]
   double average_from = 0.5;   // average the iterates after this share of the epochs
   int quad_states = 20000;     // states (no plant queries) for the known ||u||^2 part
-  double ridge = 0.1;          // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
+  double ridge = 0.3;          // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
 };
 
 template <class Policy, TransitionPlant Plant, class C>
@@ -55,18 +58,41 @@ class PolicyGradient {
     VectorX g_pen = VectorX::Zero(P);
     double loss_sum = 0;
     const double s2 = cfg_.noise * cfg_.noise;
-    for (int p = 0; p < pairs; ++p) {
+    constexpr int NU = Input::RowsAtCompileTime;
+    const int per_state = cfg_.orthogonal ? NU : 1;
+    int states = 0;
+    for (int p = 0; p < pairs; p += per_state) {
+      // The last state of an epoch may get fewer than nu directions: a random subset of an
+      // orthonormal frame, scaled by nu / k, is still unbiased.
+      const int k_dirs = std::min(per_state, pairs - p);
       const State x = region_.sample(rng);
       const Input u = policy_.act(x, theta_);
-      const Input w = normal_vector<Input::RowsAtCompileTime>(rng, static_cast<int>(u.size()), cfg_.noise);
-      const double hp = penalty(x, Input(u + w)), hm = penalty(x, Input(u - w));
-      const Input g_u = ((hp - hm) / (2 * s2)) * w;
-      g_pen.noalias() += policy_.features(x).transpose() * g_u;
-      loss_sum += (u + w).squaredNorm() + hp + (u - w).squaredNorm() + hm;
+      Matrix<NU, NU> frame;
+      if (cfg_.orthogonal) {
+        // A random orthonormal frame: QR of a Gaussian matrix, signs fixed so it is Haar distributed.
+        Matrix<NU, NU> G;
+        fill_normal(G, rng);
+        Eigen::HouseholderQR<Matrix<NU, NU>> qr(G);
+        frame = qr.householderQ();
+        for (int j = 0; j < NU; ++j)
+          if (qr.matrixQR()(j, j) < 0) frame.col(j) = -frame.col(j);
+        frame *= cfg_.noise;
+      } else {
+        frame.col(0) = normal_vector<NU>(rng, NU, cfg_.noise);
+      }
+      Input g_u = Input::Zero();
+      for (int k = 0; k < k_dirs; ++k) {
+        const Input w = frame.col(k);
+        const double hp = penalty(x, Input(u + w)), hm = penalty(x, Input(u - w));
+        g_u += ((hp - hm) / (2 * s2)) * w;
+        loss_sum += (u + w).squaredNorm() + hp + (u - w).squaredNorm() + hm;
+      }
+      g_pen.noalias() += (static_cast<double>(per_state) / k_dirs) * (policy_.features(x).transpose() * g_u);
+      ++states;
     }
     loss_estimate_ = loss_sum / cfg_.rollouts;
     env_steps_ += cfg_.rollouts;
-    return q_.gradient(theta_) + g_pen / pairs;
+    return q_.gradient(theta_) + g_pen / states;
   }
 
   // One epoch: cfg.rollouts one-step rollouts, one preconditioned step.

@@ -1,0 +1,45 @@
+// bench_core: speed of the core pieces on the double pendulum (medians of repeats): min-norm
+// controller evaluation, RBF policy evaluation, plant transitions, and a default training run.
+#include <cstdio>
+
+#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/io/bench.hpp"
+#include "minnorm/io/cli.hpp"
+
+int main(int argc, char** argv) {
+  using namespace minnorm;
+  return io::run_app("bench_core", [&] {
+    int repeats = 7;
+    io::Cli cli("bench_core", "Times the core pieces; prints medians of repeats.");
+    cli.add("repeats", repeats, "repeats per measurement", 1, 1000);
+    if (!cli.parse(argc, argv)) return 0;
+    const QuadraticClf<4> clf = double_pendulum_clf();
+    const EllipsoidSampler<4> region(clf.P(), clf.level());
+    const MinNormController u_m(DoublePendulum::half_model(), clf);
+    const ResidualPolicy policy(u_m, RbfPolicy<4, 2>(RbfBasis<4>(region, 500, 1.5, 1)));
+    const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), 0.05, 10);
+    Rng rng(1);
+    const auto xs = region.sample(rng, 1024);
+    VectorX theta(policy.num_params());
+    fill_normal(theta, rng, 0.1);
+    size_t i = 0;
+    const double t_mn = io::median_seconds_per_call([&] { io::do_not_optimize(u_m.act(xs[i++ & 1023])); }, 100000, repeats);
+    const Vector<2> lo = Vector<2>::Constant(-5), hi = Vector<2>::Constant(5);
+    const MinNormController u_b(DoublePendulum::half_model(), clf, lo, hi);
+    const double t_mnb = io::median_seconds_per_call([&] { io::do_not_optimize(u_b.act(xs[i++ & 1023])); }, 100000, repeats);
+    const double t_rbf = io::median_seconds_per_call([&] { io::do_not_optimize(policy.act(xs[i++ & 1023], theta)); }, 20000, repeats);
+    const Vector<2> u(0.5, -0.3);
+    const double t_plant = io::median_seconds_per_call([&] { io::do_not_optimize(plant.transition(xs[i++ & 1023], u)); }, 20000, repeats);
+    PendulumExperimentConfig cfg;
+    cfg.progress = false, cfg.evaluate = false;
+    const double t_train = io::median_seconds_per_call([&] { io::do_not_optimize(run_pendulum_experiment(cfg).env_steps); }, 1,
+                                                       std::min(repeats, 3));
+    std::printf("min-norm controller (closed form):      %8.3f us per call\n", 1e6 * t_mn);
+    std::printf("min-norm controller (torque-bounded):   %8.3f us per call\n", 1e6 * t_mnb);
+    std::printf("RBF residual policy (500 centres):      %8.3f us per call\n", 1e6 * t_rbf);
+    std::printf("plant transition (dt 0.05, 10 RK4):     %8.3f us = %.0f transitions/s\n", 1e6 * t_plant, 1 / t_plant);
+    std::printf("default training run (pg, 200 epochs):  %8.3f s wall, training only (median of %d)\n", t_train,
+                std::min(repeats, 3));
+    return 0;
+  });
+}
