@@ -41,9 +41,10 @@ target_compile_options(minnorm_project_flags INTERFACE -Wall -Wextra -Wpedantic)
 if(MINNORM_NATIVE)
   target_compile_options(minnorm_project_flags INTERFACE -march=native)
   # GCC 12's AVX-512 intrinsics headers warn about their own _mm512_undefined_* values once inlined
-  # into Eigen code (GCC bug 105593, fixed in GCC 13): silence only that false positive there.
+  # into Eigen code (GCC bug 105593, fixed in GCC 13), and -Warray-bounds misfires on Eigen's
+  # AVX-512 loads of small dynamic matrices: silence only these false positives, only there.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(minnorm_project_flags INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized)
+    target_compile_options(minnorm_project_flags INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
   endif()
 endif()
 if(MINNORM_SANITIZE)

@@ -13,23 +13,31 @@ int main() {
     const toy::LinearV V;
     const toy::Policy policy;
     const EllipsoidSampler<1> region(Matrix<1, 1>::Ones(), 1.0);
-    PolicyGradientConfig cfg;
-    cfg.lambda = 3, cfg.noise = 0.2, cfg.rollouts = 50, cfg.quad_states = 200000;
-    Rng rng(11);
-    PolicyGradient pg(policy, plant, V, region, cfg, rng);
-    const VectorX theta = (VectorX(2) << -0.8, 0.1).finished();
-    pg.set_theta(theta);
-    const int reps = 4000;
-    VectorX mean = VectorX::Zero(2), sq = VectorX::Zero(2);
-    for (int r = 0; r < reps; ++r) {
-      const VectorX g = pg.gradient_estimate(rng);
-      mean += g, sq += g.cwiseProduct(g);
+    // Gaussian probing estimates the Gaussian-smoothed gradient; orthogonal probing (in 1-D: w = +-s)
+    // the two-point-smoothed one. Both against closed forms.
+    for (const bool orthogonal : {false, true}) {
+      PolicyGradientConfig cfg;
+      cfg.lambda = 3, cfg.noise = 0.2, cfg.rollouts = 50, cfg.quad_states = 200000, cfg.orthogonal = orthogonal;
+      Rng rng(11);
+      PolicyGradient pg(policy, plant, V, region, cfg, rng);
+      const VectorX theta = (VectorX(2) << -0.8, 0.1).finished();
+      pg.set_theta(theta);
+      const int reps = 4000;
+      VectorX mean = VectorX::Zero(2), sq = VectorX::Zero(2);
+      for (int r = 0; r < reps; ++r) {
+        const VectorX g = pg.gradient_estimate(rng);
+        mean += g, sq += g.cwiseProduct(g);
+      }
+      mean /= reps;
+      const VectorX se = ((sq / reps - mean.cwiseProduct(mean)) / reps).cwiseSqrt();
+      const VectorX exact = orthogonal ? toy::two_point_gradient(theta, cfg.lambda, cfg.noise)
+                                       : toy::smoothed_gradient(theta, cfg.lambda, cfg.noise);
+      for (int i = 0; i < 2; ++i)
+        CHECK_MSG(std::abs(mean(i) - exact(i)) < 4 * se(i) + 2e-3 * std::abs(exact(i)),
+                  (orthogonal ? "orthogonal" : "gaussian") << " component " << i << ": estimate " << mean(i) << " +- "
+                                                           << se(i) << ", exact " << exact(i));
+      CHECK(pg.env_steps() == static_cast<long>(reps) * cfg.rollouts);
     }
-    mean /= reps;
-    const VectorX se = ((sq / reps - mean.cwiseProduct(mean)) / reps).cwiseSqrt();
-    const VectorX exact = toy::smoothed_gradient(theta, cfg.lambda, cfg.noise);
-    for (int i = 0; i < 2; ++i) CHECK_MSG(std::abs(mean(i) - exact(i)) < 4 * se(i) + 1e-3, "component " << i << ": estimate " << mean(i) << " +- " << se(i) << ", exact " << exact(i));
-    CHECK(pg.env_steps() == static_cast<long>(reps) * cfg.rollouts);
   }
   {
     // Short seeded pendulum run: the loss and violations fall from the model-only controller's.

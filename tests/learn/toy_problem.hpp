@@ -3,6 +3,7 @@
 // policy u = theta_0 x + theta_1 with W = [-1, 1] (P = 1, c = 1).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -55,6 +56,19 @@ inline VectorX smoothed_gradient(const VectorX& th, double lambda, double s) {
     const double m = a * x + b * u + k * x * x, sd = std::abs(b) * s;
     const double Phi = 0.5 * std::erfc(-m / (sd * std::sqrt(2.0)));
     const double du = 2 * u + lambda * b * Phi;  // d/du of the smoothed pointwise loss
+    g(0) += du * x, g(1) += du;
+  }
+  return g / n;
+}
+
+// The same with two-point smoothing, w = +-s: d/du = 2u + lambda (max(0, m + b s) - max(0, m - b s)) / (2 s).
+inline VectorX two_point_gradient(const VectorX& th, double lambda, double s) {
+  VectorX g = VectorX::Zero(2);
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double x = -1 + 2 * (i + 0.5) / n, u = th(0) * x + th(1);
+    const double m = a * x + b * u + k * x * x;
+    const double du = 2 * u + lambda * (std::max(0.0, m + b * s) - std::max(0.0, m - b * s)) / (2 * s);
     g(0) += du * x, g(1) += du;
   }
   return g / n;
