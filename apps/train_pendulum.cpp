@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     minnorm::io::Cli cli("train_pendulum",
                          "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the\n"
                          "half-size model's min-norm controller); compare with the true min-norm controller u*.");
-    cli.add("learner", cfg.learner, "learner", {"pg", "ars"})
+    cli.add("learner", cfg.learner, "learner", {"pg", "ars", "sac"})
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
         .add("dt", cfg.dt, "control period of the data (s)", 1e-4, 1.0)
         .add("epochs", cfg.epochs, "training epochs", 1, 1000000)
@@ -23,8 +23,10 @@ int main(int argc, char** argv) {
         .add("lambda", cfg.lambda, "penalty weight lambda", 1e-9, 1e9)
         .add("noise", cfg.noise, "probing noise std s (N m)", 1e-9, 1e3)
         .add("step", cfg.pg_step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
+        .add("sac-scale", cfg.sac_scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")
         .add("oracle-states", cfg.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
+        .add("stabilize-states", cfg.stabilize_states, "closed-loop starts for stabilized_fraction", 1, 100000)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;

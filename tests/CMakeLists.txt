@@ -55,3 +55,19 @@ if(MINNORM_BUILD_APPS)
     endif()
   endforeach()
 endif()
+
+# Smoke runs of the apps with small budgets (examples that cannot rot).
+if(MINNORM_BUILD_APPS AND TARGET train_pendulum)
+  add_test(NAME apps/train_pendulum_smoke
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;6;--oracle-states;300;--stabilize-states;3;--rbf;60;--quiet"
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_pendulum
+            "-DFILES=summary.json;controller_eval.csv;learning_curve.csv;learning_curve.svg;trajectories.csv;trajectories.svg"
+            "-DKEYS=R;R_total;violation_fraction;stabilized_fraction;loss;oracle_loss;loss_gap;R_model_only;R_total_model_only;violation_fraction_model_only;stabilized_fraction_model_only;R_oracle;R_total_oracle;data_seconds;env_steps;wall_seconds;learner;basis;seed;rbf;lambda;dt"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
+endif()
+if(MINNORM_BUILD_APPS AND TARGET train_swingup)
+  add_test(NAME apps/train_swingup_smoke
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_swingup>;--env-steps;1500" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_swingup
+            "-DFILES=summary.json;learning_curve.csv;learning_curve.svg" "-DKEYS=eval_return_mean;eval_return_std;env_steps;wall_seconds"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
+endif()

@@ -15,17 +15,20 @@
 #include "minnorm/learn/ars.hpp"
 #include "minnorm/learn/oracle.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
+#include "minnorm/learn/sac.hpp"
+#include "minnorm/learn/sac_train.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/policy/structured_basis.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm/systems/pendulum_residual_env.hpp"
 #include "minnorm/systems/simulated_plant.hpp"
 
 namespace minnorm {
 
 struct PendulumExperimentConfig {
-  std::string learner = "pg";     // pg | ars
+  std::string learner = "pg";     // pg | ars | sac
   std::string basis = "rbf";      // rbf | structured
   double dt = 0.05;               // control period of the data (s)
   int epochs = 200;
@@ -44,6 +47,7 @@ struct PendulumExperimentConfig {
   double stabilize_T = 4.0;
   double pg_step = 0.03;
   double ars_step = 0.02, ars_nu = 0.02;
+  double sac_scale = 10;          // SAC residual range (N m): u = u_m + scale * a, a in [-1, 1]^2
   bool progress = true;
   bool evaluate = true;           // false: train only (for benchmarks)
 };
@@ -104,6 +108,8 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   std::function<void()> epoch;
   std::function<VectorX()> theta;
   std::function<long()> steps;
+  // The learned controller; for pg and ars it is the policy at theta().
+  std::function<Vector<2>(const State&)> learned_now;
   std::unique_ptr<PolicyGradient<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> pg;
   std::unique_ptr<Ars<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> ars;
   if (cfg.learner == "pg") {
@@ -120,9 +126,35 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
     epoch = [&] { ars->epoch(rng); };
     theta = [&] { return ars->theta(); };
     steps = [&] { return ars->env_steps(); };
-  } else {
-    MINNORM_REQUIRE(false, "unknown learner '", cfg.learner, "' (expected pg or ars)");
+  } else if (cfg.learner != "sac") {
+    MINNORM_REQUIRE(false, "unknown learner '", cfg.learner, "' (expected pg, ars or sac)");
   }
+  // SAC on one-step episodes with the same data budget: epochs * rollouts env steps.
+  learn::SacConfig sc;
+  sc.obs_dim = 4, sc.act_dim = 2, sc.seed = derive_seed(cfg.seed, 2), sc.actor_output_scale = 1e-3;
+  sc.warmup_steps = std::min<long>(1000, cfg.epochs * cfg.rollouts / 5);
+  std::unique_ptr<learn::Sac<float>> sac;
+  PendulumResidualEnv env(policy.base(), plant, clf, region, cfg.lambda, cfg.sac_scale);
+  long sac_steps = 0;
+  if (cfg.learner == "sac") {
+    sac = std::make_unique<learn::Sac<float>>(sc);
+    epoch = [&] {
+      learn::train(*sac, env, cfg.rollouts, rng);
+      sac_steps += cfg.rollouts;
+    };
+    theta = [&] { return VectorX::Zero(policy.num_params()); };
+    steps = [&] { return sac_steps; };
+    learned_now = [&](const State& x) {
+      return env.input(x, sac->act_deterministic(x).template cast<double>());
+    };
+  } else {
+    learned_now = [&](const State& x) -> Vector<2> { return policy.act(x, theta()); };
+  }
+  // A controller that does not change while it is evaluated (pg/ars: theta fixed once).
+  const auto frozen = [&](const VectorX& th) -> std::function<Vector<2>(const State&)> {
+    if (cfg.learner == "sac") return learned_now;
+    return [&policy, th](const State& x) -> Vector<2> { return policy.act(x, th); };
+  };
   double eval_time = 0;
   io::ProgressBar bar(cfg.epochs, "train_pendulum " + cfg.learner, cfg.progress);
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
@@ -130,10 +162,9 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
     epoch();
     if (cfg.evaluate && (e % every == 0 || e == cfg.epochs)) {
       const auto te = std::chrono::steady_clock::now();
-      const VectorX th = theta();
-      const double loss = data_loss(policy, th, plant, clf, oracle_states, cfg.lambda);
-      const auto err = controller_errors(
-          [&](const State& x) { return policy.act(x, th); }, u_star, res.eval_states);
+      const auto ctrl = frozen(theta());
+      const double loss = controller_data_loss(ctrl, plant, clf, oracle_states, cfg.lambda);
+      const auto err = controller_errors(ctrl, u_star, res.eval_states);
       res.curve.push_back({e, steps() * cfg.dt, loss, err.R, err.R_total});
       eval_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
       char info[96];
@@ -153,14 +184,14 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.oracle_loss = orc.loss;
   res.oracle_kkt_violation = orc.kkt_violation;
   res.oracle_iterations = orc.outer_iterations;
-  res.loss = data_loss(policy, res.theta, plant, clf, oracle_states, cfg.lambda);
+  const auto learned = frozen(res.theta);
+  res.loss = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda);
   res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, oracle_states, cfg.lambda);
   res.loss_gap = res.loss / res.oracle_loss - 1;
-  res.loss_heldout = data_loss(policy, res.theta, plant, clf, heldout_states, cfg.lambda);
+  res.loss_heldout = controller_data_loss(learned, plant, clf, heldout_states, cfg.lambda);
   res.oracle_loss_heldout = data_loss(policy, orc.theta, plant, clf, heldout_states, cfg.lambda);
   res.loss_gap_heldout = res.loss_heldout / res.oracle_loss_heldout - 1;
 
-  const auto learned = [&](const State& x) { return policy.act(x, res.theta); };
   const auto oracle = [&](const State& x) { return policy.act(x, orc.theta); };
   const auto model = [&](const State& x) { return policy.base().act(x); };
   auto report = [&](const auto& ctrl) {

@@ -45,4 +45,19 @@ double data_loss(const Policy& policy, const VectorX& theta, const Plant& plant,
   return sum / static_cast<double>(states.size());
 }
 
+// The same for any controller u = ctrl(x) (for learners whose policy is not linear in parameters).
+template <class Ctrl, TransitionPlant Plant, class C>
+double controller_data_loss(const Ctrl& ctrl, const Plant& plant, const C& clf,
+                            const std::vector<typename Plant::State>& states, double lambda) {
+  MINNORM_REQUIRE(!states.empty(), "controller_data_loss: no states");
+  constexpr int N = Plant::State::RowsAtCompileTime;
+  double sum = 0;
+  for (const auto& x : states) {
+    const typename Plant::Input u = ctrl(x);
+    sum += penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
+  }
+  MINNORM_CHECK_FINITE(sum, "controller_data_loss: the loss over ", states.size(), " states");
+  return sum / static_cast<double>(states.size());
+}
+
 }  // namespace minnorm
