@@ -34,7 +34,7 @@ case "$mode" in
     ;;
   sanitize)
     # Sanitized code is slow: the slow learning tests are left to the Release run above.
-    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMINNORM_SANITIZE=ON -DMINNORM_NATIVE=OFF >/dev/null
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMINNORM_SANITIZE=ON -DMINNORM_NATIVE=OFF -DMINNORM_BUILD_APPS=OFF >/dev/null
     cmake --build build-sanitize -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE slow
