@@ -15,6 +15,8 @@
 #include <variant>
 #include <vector>
 
+#include "minnorm/io/parse_error.hpp"  // read_text_file
+
 namespace minnorm::io {
 
 class Json {
@@ -100,14 +102,6 @@ inline std::optional<double> json_number(const std::string& text, const std::str
   const double v = std::strtod(start, &end);
   if (end == start) return std::nullopt;
   return v;
-}
-
-inline std::string read_text_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace minnorm::io
