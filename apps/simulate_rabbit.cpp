@@ -6,13 +6,15 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
   using rabbit::Q;
   return io::run_app("simulate_rabbit", [&] {
-    std::string controller = "nominal", law = "min-norm", out = "out/rabbit";
+    std::string controller = "nominal", law = "min-norm", out = "out/rabbit", policy_file;
+    double residual_limit = 40;
     double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07;
     int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
         substeps = bullet::RabbitPlantConfig{}.substeps;
@@ -21,7 +23,12 @@ int main(int argc, char** argv) {
     io::Cli cli("simulate_rabbit",
                 "Walk RABBIT in Bullet (1 ms control period) with a RES-CLF controller of the nominal (x1) or\n"
                 "the true (x mass-scale) model; the paper's plant is --mass-scale 2.");
-    cli.add("controller", controller, "model the controller is built on (learned comes later)", {"nominal", "true"})
+    cli.add("controller", controller,
+            "model the controller is built on; learned: nominal law (a) plus the residual of --policy",
+            {"nominal", "true", "learned"})
+        .add("policy", policy_file, "policy.ckpt of train_rabbit (with --controller learned)")
+        .add("residual-limit", residual_limit, "residual bound S the policy was trained with (train_rabbit's)", 1e-3,
+             150.0)
         .add("law", law, "control law (FACTS 2: a, b, c)", {"min-norm", "min-norm-yddot", "pd"})
         .add("mass-scale", mass_scale, "plant mass scale (masses, inertias, rotor)", 0.1, 10.0)
         .add("steps", steps, "walking steps to simulate", 1, 100000)
@@ -45,6 +52,22 @@ int main(int argc, char** argv) {
     cc.clf.eps = eps;
     if (torque_limit > 0) cc.torque_limit = torque_limit;
     const rabbit::RabbitController ctrl(ctrl_model, gait, cc);
+    // The learned residual (train_rabbit): u = u_m + S tanh(mu(obs)) on the x1 model's law (a).
+    std::shared_ptr<bullet::LearnedRabbitController<float>> learned;
+    if (controller == "learned") {
+      if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
+      if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
+      learn::Sac<float> sac(bullet::rabbit_sac_config(0));
+      try {
+        learn::load_sac_checkpoint(policy_file, sac, nullptr);
+      } catch (const io::CheckpointError& e) {
+        throw io::UsageError(std::string("--policy: ") + e.what());
+      }
+      learned = std::make_shared<bullet::LearnedRabbitController<float>>(sac.actor(), gait, residual_limit,
+                                                                         torque_limit > 0 ? torque_limit : 1e9);
+    } else if (!policy_file.empty()) {
+      throw io::UsageError("--policy needs --controller learned");
+    }
 
     bullet::RabbitPlantConfig pc;
     pc.gait = gait;
@@ -60,7 +83,8 @@ int main(int argc, char** argv) {
     wc.torque_limit = torque_limit;
     io::ProgressBar bar(steps, "walk", !quiet);
     const auto r = bullet::walk(
-        plant, [&](const Q& q, const Q& v) { return ctrl.act(q, v); }, gait, ctrl.clf(), wc,
+        plant, [&](const Q& q, const Q& v) { return learned ? learned->act(q, v) : ctrl.act(q, v); }, gait, ctrl.clf(),
+        wc,
         [&](const bullet::WalkSample& s) {
           if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
         });
@@ -70,6 +94,7 @@ int main(int argc, char** argv) {
     io::Json j = bullet::walk_summary(r, plant_model.total_mass());
     j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
                                                                                       ctrl_model.mass_scale);
+    if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
     j.set("torque_limit", torque_limit).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
     j.write((dir / "summary.json").string());
