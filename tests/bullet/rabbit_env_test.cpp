@@ -1,0 +1,112 @@
+// The RABBIT learning environment (minnorm_bullet/rabbit_env.hpp): its reward matches a hand computation
+// on a recorded transition; a seeded tiny SAC run on it is deterministic; a saved policy reloads and gives
+// the same deterministic actions; wrong-shape and corrupt checkpoints are refused.
+#include "minnorm_bullet/rabbit_env.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "check.hpp"
+#include "minnorm/learn/sac_train.hpp"
+#include "minnorm_bullet/rabbit_training.hpp"
+
+using namespace minnorm;
+using rabbit::Q;
+using rabbit::U;
+
+namespace {
+// pre_steps periods with residual a, then one recorded transition checked by hand.
+void reward_by_hand(const bullet::RabbitEnv::Action& a, int pre_steps, bool expect_floor) {
+  bullet::RabbitEnvConfig ec;
+  bullet::RabbitEnv env(ec);
+  const rabbit::Gait gait = rabbit::published_gait();
+  const auto obs0 = env.reset_to(gait.q0, gait.dq0);
+  CHECK(obs0.size() == bullet::rabbit_obs_dim);
+  for (int k = 0; k < pre_steps; ++k) env.step(a);
+  const Q q0 = env.plant().q(), v0 = env.plant().qdot();
+  const auto r = env.step(a);
+  const Q q1 = env.plant().q(), v1 = env.plant().qdot();
+  CHECK(!r.terminated && !r.truncated);
+
+  // By hand, from the recorded states, with the x1 controller (u_m) and its CLF (V, rate).
+  const rabbit::ControllerConfig cc = bullet::RabbitEnv::nominal_config(ec);
+  const rabbit::RabbitController nominal(rabbit::default_model(1.0), gait, cc);
+  const U u_m = nominal.act(q0, v0);
+  const U u = (u_m + ec.residual_limit * a).cwiseMax(-150.0).cwiseMin(150.0);
+  const double V0 = nominal.clf_value(q0, v0), V1 = nominal.clf_value(q1, v1), rate0 = nominal.clf_rate(q0, v0);
+  const double delta = (V1 - V0) / 0.001 + rate0;
+  const double reward = std::max(ec.reward_floor, -ec.reward_scale * (u.squaredNorm() + ec.lambda * std::max(0.0, delta)));
+  const auto& s = env.last_step();
+  CHECK(expect_floor == (reward <= ec.reward_floor));
+  CHECK_MATRIX_NEAR(s.u_m, u_m, 1e-9);
+  CHECK_MATRIX_NEAR(s.u, u, 1e-9);
+  CHECK_NEAR(s.delta, delta, 1e-6 * (1 + std::abs(delta)));
+  CHECK_NEAR(r.reward, reward, 1e-9 * (1 + std::abs(reward)));
+  std::printf("reward: u = %s, V %.4f -> %.4f, Delta~ %.3f, reward %.6f (hand %.6f)\n",
+              io::detail::fmt(u.norm()).c_str(), V0, V1, delta, r.reward, reward);
+  // The observation carries q, qdot, u_m / S and tau, and no mass.
+  const auto o = env.observation();
+  CHECK_MATRIX_NEAR(o.head<7>(), q1, 0.0);
+  CHECK_MATRIX_NEAR(o.segment<7>(7), v1, 0.0);
+  CHECK_MATRIX_NEAR(o.segment<4>(14), nominal.act(q1, v1) / ec.residual_limit, 1e-12);
+}
+
+learn::SacConfig tiny_config() {
+  learn::SacConfig c = bullet::rabbit_sac_config(3);
+  c.warmup_steps = 100, c.batch_size = 32, c.hidden = {16, 16};
+  return c;
+}
+
+void tiny_run(learn::Sac<float>& sac, std::uint64_t seed) {
+  bullet::RabbitEnv env;
+  Rng rng(seed);
+  learn::train(sac, env, 400, rng);
+}
+
+void deterministic_and_checkpoint() {
+  learn::Sac<float> a(tiny_config()), b(tiny_config());
+  tiny_run(a, 11);
+  tiny_run(b, 11);
+  CHECK(a.updates() == b.updates() && a.updates() > 0);
+  CHECK_MATRIX_NEAR(a.actor().net().params(), b.actor().net().params(), 0.0);
+  CHECK_MATRIX_NEAR(a.q1().params(), b.q1().params(), 0.0);
+
+  const std::string path = (std::filesystem::temp_directory_path() / "minnorm_rabbit_env_test.ckpt").string();
+  learn::save_sac_checkpoint(path, a, nullptr, false);
+  learn::Sac<float> c(tiny_config());
+  learn::load_sac_checkpoint(path, c, nullptr);
+  const rabbit::Gait gait = rabbit::published_gait();
+  bullet::RabbitEnv env;
+  Eigen::VectorXd o = env.reset_to(gait.q0, gait.dq0);
+  bullet::LearnedRabbitController<float> la(a.actor(), gait, 40), lc(c.actor(), gait, 40);
+  for (int k = 0; k < 5; ++k) {
+    CHECK_MATRIX_NEAR(a.act_deterministic(o), c.act_deterministic(o), 0.0);
+    CHECK_MATRIX_NEAR(la.act(env.plant().q(), env.plant().qdot()), lc.act(env.plant().q(), env.plant().qdot()), 0.0);
+    o = env.step(a.act_deterministic(o).cast<double>()).observation;
+  }
+  // Other shapes and corrupt files are refused with an error.
+  learn::SacConfig other = tiny_config();
+  other.hidden = {16, 8};
+  learn::Sac<float> d(other);
+  CHECK_THROWS(learn::load_sac_checkpoint(path, d, nullptr));
+  {
+    const auto n = std::filesystem::file_size(path);
+    std::filesystem::resize_file(path, n / 2);
+  }
+  learn::Sac<float> e(tiny_config());
+  CHECK_THROWS(learn::load_sac_checkpoint(path, e, nullptr));
+  CHECK_THROWS(learn::load_sac_checkpoint(path + ".missing", e, nullptr));
+  std::filesystem::remove(path);
+}
+}  // namespace
+
+int main() {
+  bullet::RabbitEnv::Action small, large;
+  small << 0.05, -0.02, 0.03, 0.01;
+  large << 0.3, -0.5, 0.9, -1.0;
+  reward_by_hand(small, 20, false);  // near the gait: ||u||^2 and the CLF term, unfloored
+  reward_by_hand(large, 50, true);   // pushed off the gait for 50 ms: Delta~ ~ 120, the per-step floor
+  deterministic_and_checkpoint();
+  return minnorm_test::report();
+}
