@@ -46,7 +46,12 @@ if(MINNORM_BUILD_APPS)
     "train_pendulum|--lambda|-1"
     "train_pendulum|--learner|sgd"
     "train_pendulum|--rollouts|51"
-    "train_pendulum|--out|/proc/minnorm_no_such_dir")
+    "train_pendulum|--out|/proc/minnorm_no_such_dir"
+    "train_rabbit|--bogus"
+    "train_rabbit|--lambda|-1"
+    "simulate_rabbit|--controller|learned|--policy|/nonexistent/policy.ckpt"
+    "simulate_rabbit|--controller|learned"
+    "simulate_rabbit|--mass-scale|abc")
   set(i 0)
   foreach(case ${minnorm_bad_inputs})
     string(REPLACE "|" ";" args "${case}")
