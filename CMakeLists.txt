@@ -1,5 +1,6 @@
 # minnorm: learning min-norm stabilizing controllers for systems with unknown dynamics.
 # Core: header-only INTERFACE target minnorm::minnorm (Eigen only).
+# Compiled (Eigen only): minnorm::rabbit (src/rabbit), minnorm::experiments (src/experiments).
 # Optional: minnorm::bullet, the compiled Bullet plant for RABBIT (src/bullet).
 cmake_minimum_required(VERSION 3.20)
 project(minnorm VERSION 0.1.0 LANGUAGES CXX)
@@ -13,7 +14,8 @@ endif()
 option(MINNORM_NATIVE "Compile our own targets with -march=native" ON)
 option(MINNORM_BUILD_TESTS "Build the tests" ${MINNORM_TOP_LEVEL})
 option(MINNORM_BUILD_APPS "Build the apps" ${MINNORM_TOP_LEVEL})
-option(MINNORM_WITH_BULLET "Build the Bullet plant (needs libbullet-dev, double precision)" ON)
+option(MINNORM_BUILD_LIBS "Build the compiled parts minnorm::rabbit and minnorm::experiments" ON)
+option(MINNORM_WITH_BULLET "Build the Bullet plant (needs libbullet-dev, double precision; needs MINNORM_BUILD_LIBS)" ON)
 option(MINNORM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MINNORM_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
@@ -52,13 +54,43 @@ if(MINNORM_SANITIZE)
   target_link_options(minnorm_project_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-if(MINNORM_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet/CMakeLists.txt)
+# Compiled parts: the non-template code (RABBIT's model and controllers, the experiment drivers) is
+# compiled once into static libraries instead of in every app and test that includes it.
+# -march=native is PUBLIC there: fixed-size Eigen types change layout and alignment with the ISA,
+# so everything linking such a library must be compiled for the same one.
+function(minnorm_compiled_library name)
+  add_library(minnorm_${name} STATIC ${ARGN})
+  add_library(minnorm::${name} ALIAS minnorm_${name})
+  target_link_libraries(minnorm_${name} PUBLIC minnorm::minnorm PRIVATE $<BUILD_INTERFACE:minnorm_project_flags>)
+  if(MINNORM_NATIVE)
+    target_compile_options(minnorm_${name} PUBLIC -march=native)
+  endif()
+  set_target_properties(minnorm_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+endfunction()
+foreach(part rabbit experiments)
+  if(MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
+    add_subdirectory(src/${part})
+  endif()
+endforeach()
+if(MINNORM_WITH_BULLET AND MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet/CMakeLists.txt)
   add_subdirectory(src/bullet)
 endif()
 
 # Helper: link an app or test against the Bullet target when its source includes a minnorm_bullet header.
+# Likewise minnorm::rabbit / minnorm::experiments for minnorm/rabbit/ and minnorm/experiments/ headers.
 function(minnorm_link_for_source target source)
   target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)
+  file(STRINGS ${source} uses_parts REGEX "#include [<\"]minnorm/(rabbit|experiments)/")
+  foreach(part rabbit experiments)
+    if(uses_parts MATCHES "minnorm/${part}/")
+      if(TARGET minnorm_${part})
+        target_link_libraries(${target} PRIVATE minnorm::${part})
+      else()
+        set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+        set(${target}_SKIPPED ON PARENT_SCOPE)
+      endif()
+    endif()
+  endforeach()
   file(STRINGS ${source} uses_bullet REGEX "#include [<\"]minnorm_bullet/")
   if(uses_bullet)
     if(TARGET minnorm_bullet)
@@ -88,7 +120,13 @@ endif()
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/minnorm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/minnorm/models)
-install(TARGETS minnorm EXPORT minnormTargets)
+set(minnorm_installed minnorm)
+foreach(part rabbit experiments)
+  if(TARGET minnorm_${part})
+    list(APPEND minnorm_installed minnorm_${part})
+  endif()
+endforeach()
+install(TARGETS ${minnorm_installed} EXPORT minnormTargets)
 install(EXPORT minnormTargets NAMESPACE minnorm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
 configure_package_config_file(cmake/minnormConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/minnormConfig.cmake

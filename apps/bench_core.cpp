@@ -2,7 +2,13 @@
 // controller evaluation, RBF policy evaluation, plant transitions, and a default training run.
 #include <cstdio>
 
+#include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
+#include "minnorm/policy/residual_policy.hpp"
+#include "minnorm/systems/double_pendulum.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm/systems/simulated_plant.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 

@@ -56,7 +56,7 @@ if(MINNORM_BUILD_APPS)
   foreach(case ${minnorm_bad_inputs})
     string(REPLACE "|" ";" args "${case}")
     list(POP_FRONT args app)
-    if(TARGET ${app})
+    if(TARGET ${app} AND NOT ${app}_SKIPPED)
       math(EXPR i "${i} + 1")
       add_test(NAME apps/${app}_bad_input_${i}
         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${app}>;${args}" -DEXPECTED=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit.cmake)
@@ -65,7 +65,7 @@ if(MINNORM_BUILD_APPS)
 endif()
 
 # Smoke runs of the apps with small budgets (examples that cannot rot).
-if(MINNORM_BUILD_APPS AND TARGET train_pendulum)
+if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/train_pendulum_smoke
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;6;--oracle-states;300;--stabilize-states;3;--rbf;60;--quiet"
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_pendulum

@@ -1,9 +1,10 @@
 # Run by ctest: build a consumer project against minnorm, then run it (it exits non-zero on failure).
+# Header-only core (no compiled parts, no Bullet) at -O1: this checks packaging, so keep it quick.
 file(REMOVE_RECURSE ${BINARY_DIR})
 if(MODE STREQUAL "find_package")
   set(prefix ${BINARY_DIR}/prefix)
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}/minnorm -DCMAKE_CXX_COMPILER=${CXX}
-                  -DMINNORM_BUILD_TESTS=OFF -DMINNORM_BUILD_APPS=OFF -DMINNORM_WITH_BULLET=OFF
+                  -DMINNORM_BUILD_TESTS=OFF -DMINNORM_BUILD_APPS=OFF -DMINNORM_WITH_BULLET=OFF -DMINNORM_BUILD_LIBS=OFF
                   -DCMAKE_INSTALL_PREFIX=${prefix} RESULT_VARIABLE rc)
   if(rc)
     message(FATAL_ERROR "configuring minnorm for install failed")
@@ -17,7 +18,7 @@ else()
   set(extra -DMINNORM_SOURCE_DIR=${SOURCE_DIR})
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${BINARY_DIR}/consumer
-                -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release ${extra} RESULT_VARIABLE rc)
+                -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" ${extra} RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer (${MODE}) failed")
 endif()

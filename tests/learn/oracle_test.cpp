@@ -1,7 +1,14 @@
 // The oracle's solution satisfies its optimality conditions: the last QP's KKT conditions hold,
 // and no random perturbation of theta lowers the exact data loss.
 #include "check.hpp"
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/control/min_norm_controller.hpp"
+#include "minnorm/eval/controller_metrics.hpp"
+#include "minnorm/learn/oracle.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
+#include "minnorm/policy/residual_policy.hpp"
+#include "minnorm/systems/double_pendulum.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm/systems/simulated_plant.hpp"
 
 using namespace minnorm;
 

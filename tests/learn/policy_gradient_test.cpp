@@ -3,7 +3,14 @@
 #include "check.hpp"
 #include "learn/toy_problem.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/control/min_norm_controller.hpp"
+#include "minnorm/eval/controller_metrics.hpp"
+#include "minnorm/learn/oracle.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
+#include "minnorm/policy/residual_policy.hpp"
+#include "minnorm/systems/double_pendulum.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm/systems/simulated_plant.hpp"
 
 using namespace minnorm;
 

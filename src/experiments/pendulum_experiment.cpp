@@ -1,0 +1,187 @@
+// The pendulum experiment's driver (include/minnorm/experiments/pendulum_experiment.hpp): the learners,
+// both bases and the evaluation are instantiated here once, not in every app and test that runs it.
+#include "minnorm/experiments/pendulum_experiment.hpp"
+
+#include <chrono>
+#include <functional>
+#include <memory>
+
+#include "minnorm/control/min_norm_controller.hpp"
+#include "minnorm/eval/controller_metrics.hpp"
+#include "minnorm/io/progress.hpp"
+#include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/oracle.hpp"
+#include "minnorm/learn/policy_gradient.hpp"
+#include "minnorm/learn/sac.hpp"
+#include "minnorm/learn/sac_train.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
+#include "minnorm/policy/residual_policy.hpp"
+#include "minnorm/policy/structured_basis.hpp"
+#include "minnorm/systems/double_pendulum.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm/systems/pendulum_residual_env.hpp"
+#include "minnorm/systems/simulated_plant.hpp"
+
+namespace minnorm {
+
+namespace detail {
+using PendulumModelCtrl = MinNormController<DoublePendulum, QuadraticClf<4>>;
+template <class Policy>
+PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& policy, const PendulumModelCtrl& u_star_ctrl,
+                            const EllipsoidSampler<4>& region, const QuadraticClf<4>& clf) {
+  using State = Vector<4>;
+  const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), cfg.dt, cfg.substeps);
+  const DoublePendulum truth = DoublePendulum::truth();
+  PendulumResult res;
+  res.num_params = policy.num_params();
+  // Fixed evaluation sets, independent of the training seed.
+  Rng eval_rng(20200421);
+  res.eval_states = region.sample(eval_rng, cfg.eval_states);
+  const std::vector<State> stab_states = region.sample(eval_rng, cfg.stabilize_states);
+  const std::vector<State> oracle_states = region.sample(eval_rng, cfg.oracle_states);
+  const std::vector<State> heldout_states = region.sample(eval_rng, cfg.oracle_states);
+  const auto u_star = [&](const State& x) { return u_star_ctrl.act(x); };
+  const auto delta_true = [&](const State& x, const Vector<2>& u) { return u_star_ctrl.delta(x, u); };
+
+  Rng rng(cfg.seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::function<void()> epoch;
+  std::function<VectorX()> theta;
+  std::function<long()> steps;
+  // The learned controller; for pg and ars it is the policy at theta().
+  std::function<Vector<2>(const State&)> learned_now;
+  std::unique_ptr<PolicyGradient<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> pg;
+  std::unique_ptr<Ars<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> ars;
+  if (cfg.learner == "pg") {
+    PolicyGradientConfig pc;
+    pc.rollouts = cfg.rollouts, pc.noise = cfg.noise, pc.lambda = cfg.lambda, pc.step = cfg.pg_step;
+    pg = std::make_unique<PolicyGradient<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, pc, rng);
+    epoch = [&] { pg->epoch(rng); };
+    theta = [&] { return pg->theta(); };
+    steps = [&] { return pg->env_steps(); };
+  } else if (cfg.learner == "ars") {
+    ArsConfig ac;
+    ac.rollouts = cfg.rollouts, ac.lambda = cfg.lambda, ac.step = cfg.ars_step, ac.nu = cfg.ars_nu;
+    ars = std::make_unique<Ars<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, ac);
+    epoch = [&] { ars->epoch(rng); };
+    theta = [&] { return ars->theta(); };
+    steps = [&] { return ars->env_steps(); };
+  } else if (cfg.learner != "sac") {
+    MINNORM_REQUIRE(false, "unknown learner '", cfg.learner, "' (expected pg, ars or sac)");
+  }
+  // SAC on one-step episodes with the same data budget: epochs * rollouts env steps.
+  learn::SacConfig sc;
+  sc.obs_dim = 4, sc.act_dim = 2, sc.seed = derive_seed(cfg.seed, 2), sc.actor_output_scale = 1e-3;
+  sc.warmup_steps = std::min<long>(1000, cfg.epochs * cfg.rollouts / 5);
+  std::unique_ptr<learn::Sac<float>> sac;
+  PendulumResidualEnv env(policy.base(), plant, clf, region, cfg.lambda, cfg.sac_scale);
+  long sac_steps = 0;
+  if (cfg.learner == "sac") {
+    sac = std::make_unique<learn::Sac<float>>(sc);
+    epoch = [&] {
+      learn::train(*sac, env, cfg.rollouts, rng);
+      sac_steps += cfg.rollouts;
+    };
+    theta = [&] { return VectorX::Zero(policy.num_params()); };
+    steps = [&] { return sac_steps; };
+    learned_now = [&](const State& x) {
+      return env.input(x, sac->act_deterministic(x).template cast<double>());
+    };
+  } else {
+    learned_now = [&](const State& x) -> Vector<2> { return policy.act(x, theta()); };
+  }
+  // A controller that does not change while it is evaluated (pg/ars: theta fixed once).
+  const auto frozen = [&](const VectorX& th) -> std::function<Vector<2>(const State&)> {
+    if (cfg.learner == "sac") return learned_now;
+    return [&policy, th](const State& x) -> Vector<2> { return policy.act(x, th); };
+  };
+  double eval_time = 0;
+  io::ProgressBar bar(cfg.epochs, "train_pendulum " + cfg.learner, cfg.progress);
+  const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
+  for (int e = 1; e <= cfg.epochs; ++e) {
+    epoch();
+    if (cfg.evaluate && (e % every == 0 || e == cfg.epochs)) {
+      const auto te = std::chrono::steady_clock::now();
+      const auto ctrl = frozen(theta());
+      const double loss = controller_data_loss(ctrl, plant, clf, oracle_states, cfg.lambda);
+      const auto err = controller_errors(ctrl, u_star, res.eval_states);
+      res.curve.push_back({e, steps() * cfg.dt, loss, err.R, err.R_total});
+      eval_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+      char info[96];
+      std::snprintf(info, sizeof info, "loss %.3f  R_total %.3f", loss, err.R_total);
+      bar.update(e, info);
+    }
+  }
+  bar.finish();
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - eval_time;
+  res.theta = theta();
+  res.env_steps = steps();
+  res.data_seconds = res.env_steps * cfg.dt;
+  if (!cfg.evaluate) return res;
+
+  const auto te = std::chrono::steady_clock::now();
+  const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda);
+  res.oracle_loss = orc.loss;
+  res.oracle_kkt_violation = orc.kkt_violation;
+  res.oracle_iterations = orc.outer_iterations;
+  const auto learned = frozen(res.theta);
+  res.loss = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda);
+  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, oracle_states, cfg.lambda);
+  res.loss_gap = res.loss / res.oracle_loss - 1;
+  res.loss_heldout = controller_data_loss(learned, plant, clf, heldout_states, cfg.lambda);
+  res.oracle_loss_heldout = data_loss(policy, orc.theta, plant, clf, heldout_states, cfg.lambda);
+  res.loss_gap_heldout = res.loss_heldout / res.oracle_loss_heldout - 1;
+
+  const auto oracle = [&](const State& x) { return policy.act(x, orc.theta); };
+  const auto model = [&](const State& x) { return policy.base().act(x); };
+  auto report = [&](const auto& ctrl) {
+    ControllerReport r;
+    const auto e = controller_errors(ctrl, u_star, res.eval_states);
+    r.R = e.R, r.R_total = e.R_total;
+    r.violation_fraction = violation_fraction(ctrl, delta_true, res.eval_states);
+    r.stabilized_fraction = stabilized_fraction(truth, ctrl, clf, stab_states, cfg.stabilize_T, cfg.eval_control_dt);
+    return r;
+  };
+  res.learned = report(learned);
+  res.model_only = report(model);
+  res.oracle = report(oracle);
+  res.true_min_norm = report(u_star);
+  for (const auto& x : res.eval_states) {
+    res.u_hat.push_back(learned(x));
+    res.u_star.push_back(u_star(x));
+    res.u_model.push_back(model(x));
+  }
+  // Trajectories from four initial states on the boundary region of W^c (like the paper's figure).
+  const State starts[4] = {State(0.6, -0.4, 0.0, 0.0), State(-0.5, 0.8, 0.0, 0.0), State(0.3, 0.3, -0.6, 0.2),
+                           State(-0.7, 0.2, 0.5, -0.5)};
+  const int rec = std::max(1, static_cast<int>(std::round(0.01 / cfg.eval_control_dt)));
+  for (int s = 0; s < 4; ++s) {
+    res.trajectories.push_back({"learned", s, simulate_closed_loop(truth, learned, starts[s], 5.0, cfg.eval_control_dt, rec)});
+    res.trajectories.push_back({"true_min_norm", s, simulate_closed_loop(truth, u_star, starts[s], 5.0, cfg.eval_control_dt, rec)});
+    res.trajectories.push_back({"model_only", s, simulate_closed_loop(truth, model, starts[s], 5.0, cfg.eval_control_dt, rec)});
+  }
+  res.eval_seconds = eval_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+  return res;
+}
+}  // namespace detail
+
+PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg) {
+  MINNORM_REQUIRE(cfg.basis == "rbf" || cfg.basis == "structured", "unknown basis '", cfg.basis, "'");
+  const QuadraticClf<4> clf = double_pendulum_clf();
+  const EllipsoidSampler<4> region(clf.P(), clf.level());
+  const detail::PendulumModelCtrl u_m(DoublePendulum::half_model(), clf);
+  const detail::PendulumModelCtrl u_star(DoublePendulum::truth(), clf);
+  // The basis's centres come from the seed too, but from their own stream.
+  if (cfg.basis == "rbf") {
+    RbfBasis<4> basis(region, cfg.rbf, cfg.width, derive_seed(cfg.seed, 1));
+    const ResidualPolicy policy(u_m, RbfPolicy<4, 2>(std::move(basis)));
+    return detail::run_pendulum(cfg, policy, u_star, region, clf);
+  }
+  MINNORM_REQUIRE(cfg.rbf >= 4, "structured basis needs rbf >= 4, got ", cfg.rbf);
+  RbfBasis<4> basis(region, cfg.rbf / 4, cfg.width, derive_seed(cfg.seed, 1));
+  const ResidualPolicy policy(u_m, RbfPolicy<4, 2, MinNormStructure<detail::PendulumModelCtrl>>(
+                                       std::move(basis), MinNormStructure<detail::PendulumModelCtrl>{u_m}));
+  return detail::run_pendulum(cfg, policy, u_star, region, clf);
+}
+
+}  // namespace minnorm
