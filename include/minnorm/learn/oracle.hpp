@@ -6,7 +6,8 @@
 // majorizes the loss. Each majorizer is a convex hinge QP, solved exactly by coordinate ascent on its
 // dual (alpha in [0, 1]^n). A fraction of that curvature (curvature_margin < 1) gives longer steps;
 // a backtracking line search on the exact loss keeps every step a descent step, to a stationary point
-// (for this convex problem, its minimum).
+// (for this convex problem, its minimum). The solver takes any transitions (minimize_penalty_loss), so
+// learn/local_model_fit.hpp runs it on transitions fitted from data.
 #pragma once
 
 #include <algorithm>
@@ -38,42 +39,59 @@ struct OracleResult {
   std::vector<double> margin; // d_i + e_i' theta at the solution (the linearized lambda * Delta~_i)
 };
 
-template <class Policy, TransitionPlant Plant, class C>
-OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& clf,
-                             const std::vector<typename Plant::State>& states, double lambda,
-                             const OracleConfig& cfg = {}) {
-  constexpr int N = Plant::State::RowsAtCompileTime;
-  using Input = typename Plant::Input;
+// The solver behind the oracle, for any one-step transitions: minimizes
+//   Q(theta) + (1/n) sum_i lambda max(0, Delta~_i(u_i)),  Delta~_i from next(i, u_i), the next state of states[i],
+// with the ||u||^2 part Q given separately (quadratic_part.hpp: on the same states for the oracle; on many more
+// states, exactly, for a learner that fits the transitions). theta_init: where to start (empty: 0).
+template <class Policy, class C, class Next>
+OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q, const std::vector<typename Policy::State>& states,
+                                   Next&& next, const C& clf, double dt, double lambda, const OracleConfig& cfg = {},
+                                   const VectorX& theta_init = {}) {
+  using State = typename Policy::State;
+  constexpr int N = State::RowsAtCompileTime;
+  using Input = typename Policy::Input;
   constexpr int NU = Input::RowsAtCompileTime;
-  MINNORM_REQUIRE(lambda > 0, "oracle_minimize: lambda is ", lambda, ", expected > 0");
+  MINNORM_REQUIRE(lambda > 0, "minimize_penalty_loss: lambda is ", lambda, ", expected > 0");
+  MINNORM_REQUIRE(!states.empty(), "minimize_penalty_loss: no states");
   const int n = static_cast<int>(states.size()), P = policy.num_params();
-  const QuadraticPart q = quadratic_part(policy, states, 0.0, false);
+  MINNORM_REQUIRE(q.A.rows() == P, "minimize_penalty_loss: quadratic part has ", q.A.rows(), " parameters, policy ", P);
+  MINNORM_REQUIRE(theta_init.size() == 0 || theta_init.size() == P, "minimize_penalty_loss: theta_init has ",
+                  theta_init.size(), " entries, expected ", P);
   std::vector<MatrixX> feats(n);
   for (int i = 0; i < n; ++i) feats[i] = policy.features(states[i]);
+  const auto loss = [&](const VectorX& theta) {
+    double hinge = 0;
+    for (int i = 0; i < n; ++i) {
+      const Input u = policy.act(states[i], theta);
+      hinge += std::max(0.0, delta_tilde<N>(clf, states[i], next(i, u), dt));
+    }
+    const double L = q.value(theta) + lambda * hinge / n;
+    MINNORM_CHECK_FINITE(L, "minimize_penalty_loss: the loss over ", n, " states");
+    return L;
+  };
   const Matrix<N, N> P2 = 2.0 * clf.P();  // Hessian of V (quadratic CLF)
-  // Curvature bounds from the one-step Jacobian at theta = 0 (it barely depends on u for short dt).
+  // Curvature bounds from the one-step Jacobian at the start (it barely depends on u for short dt).
+  const VectorX theta0 = theta_init.size() ? theta_init : VectorX::Zero(P);
   MatrixX Hmaj = MatrixX::Zero(P, P);
-  const VectorX theta0 = VectorX::Zero(P);
   for (int i = 0; i < n; ++i) {
-    const auto& x = states[i];
-    const Input u = policy.act(x, theta0);
+    const Input u = policy.act(states[i], theta0);
     Matrix<N, NU> B;
     for (int j = 0; j < NU; ++j) {
       Input up = u, um = u;
       const double h = cfg.fd_step * (1.0 + std::abs(u(j)));
       up(j) += h, um(j) -= h;
-      B.col(j) = (plant.transition(x, up) - plant.transition(x, um)) / (2 * h);
+      B.col(j) = (next(i, up) - next(i, um)) / (2 * h);
     }
-    const Matrix<NU, NU> D2 = B.transpose() * P2 * B / plant.dt();
+    const Matrix<NU, NU> D2 = B.transpose() * P2 * B / dt;
     const double L = cfg.curvature_margin * Eigen::SelfAdjointEigenSolver<Matrix<NU, NU>>(D2).eigenvalues().maxCoeff();
     Hmaj.selfadjointView<Eigen::Lower>().rankUpdate(feats[i].transpose(), lambda * L);
   }
   Hmaj = Hmaj.selfadjointView<Eigen::Lower>();
-  // Sum form: sum_i ||o_i + Phi_i theta||^2 + sum_i max(0, d_i + e_i' theta) + 1/2 (theta - theta_k)' Hmaj (theta - theta_k).
+  // Sum form: n Q(theta) + sum_i max(0, d_i + e_i' theta) + 1/2 (theta - theta_k)' Hmaj (theta - theta_k).
   MatrixX H = 2.0 * n * q.A + Hmaj;
   H.diagonal().array() += cfg.ridge * n * q.A.diagonal().mean();
   const Eigen::LLT<MatrixX> llt(H);
-  MINNORM_REQUIRE(llt.info() == Eigen::Success, "oracle_minimize: Hessian not positive definite");
+  MINNORM_REQUIRE(llt.info() == Eigen::Success, "minimize_penalty_loss: Hessian not positive definite");
 
   OracleResult res;
   res.theta = theta0;
@@ -81,21 +99,20 @@ OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& 
   res.margin.assign(n, 0.0);
   MatrixX E(P, n);  // columns e_i
   VectorX d(n);
-  double loss_k = data_loss(policy, res.theta, plant, clf, states, lambda);
+  double loss_k = loss(res.theta);
   for (int outer = 0; outer < cfg.max_outer; ++outer) {
     const VectorX theta_k = res.theta;
     // Linearize lambda * Delta~_i around theta_k.
     for (int i = 0; i < n; ++i) {
       const auto& x = states[i];
       const Input u = policy.act(x, theta_k);
-      const double delta = delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt());
+      const double delta = delta_tilde<N>(clf, x, next(i, u), dt);
       Matrix<1, NU> grad;
       for (int j = 0; j < NU; ++j) {
         Input up = u, um = u;
         const double h = cfg.fd_step * (1.0 + std::abs(u(j)));
         up(j) += h, um(j) -= h;
-        grad(j) = (delta_tilde<N>(clf, x, plant.transition(x, up), plant.dt()) -
-                   delta_tilde<N>(clf, x, plant.transition(x, um), plant.dt())) / (2 * h);
+        grad(j) = (delta_tilde<N>(clf, x, next(i, up), dt) - delta_tilde<N>(clf, x, next(i, um), dt)) / (2 * h);
       }
       E.col(i) = lambda * (feats[i].transpose() * grad.transpose());
       d(i) = lambda * delta - E.col(i).dot(theta_k);
@@ -125,16 +142,16 @@ OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& 
       }
       if (viol <= tol) break;
     }
-    MINNORM_CHECK_FINITE(theta, "oracle_minimize: theta at outer iteration ", outer);
+    MINNORM_CHECK_FINITE(theta, "minimize_penalty_loss: theta at outer iteration ", outer);
     for (int i = 0; i < n; ++i) res.alpha[i] = alpha(i), res.margin[i] = d(i) + E.col(i).dot(theta);
     res.kkt_violation = viol / lambda;
-    // Backtracking on the exact loss.
+    // Backtracking on the loss itself.
     const VectorX dir = theta - theta_k;
-    double t = 1.0, best = data_loss(policy, theta, plant, clf, states, lambda);
+    double t = 1.0, best = loss(theta);
     while (best > loss_k && t > 1e-3) {
       t *= 0.5;
       theta = theta_k + t * dir;
-      best = data_loss(policy, theta, plant, clf, states, lambda);
+      best = loss(theta);
     }
     if (best > loss_k) theta = theta_k, best = loss_k;
     loss_k = best;
@@ -144,6 +161,19 @@ OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& 
     if (res.last_step <= cfg.step_tol * (1.0 + theta.norm())) break;
   }
   res.loss = loss_k;
+  return res;
+}
+
+// The oracle: the exact data loss on a fixed batch of states, transitions from the true plant.
+template <class Policy, TransitionPlant Plant, class C>
+OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& clf,
+                             const std::vector<typename Plant::State>& states, double lambda,
+                             const OracleConfig& cfg = {}) {
+  MINNORM_REQUIRE(lambda > 0, "oracle_minimize: lambda is ", lambda, ", expected > 0");
+  const QuadraticPart q = quadratic_part(policy, states, 0.0, false);
+  const auto next = [&](int i, const typename Plant::Input& u) { return plant.transition(states[i], u); };
+  OracleResult res = minimize_penalty_loss(policy, q, states, next, clf, plant.dt(), lambda, cfg);
+  res.loss = data_loss(policy, res.theta, plant, clf, states, lambda);  // exactly the data loss
   return res;
 }
 
