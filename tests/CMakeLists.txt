@@ -45,7 +45,7 @@ if(MINNORM_BUILD_APPS)
     "train_pendulum|--epochs|abc"
     "train_pendulum|--lambda|-1"
     "train_pendulum|--learner|sgd"
-    "train_pendulum|--rollouts|51"
+    "train_pendulum|--learner|pg|--rollouts|51"
     "train_pendulum|--out|/proc/minnorm_no_such_dir"
     "train_rabbit|--bogus"
     "train_rabbit|--lambda|-1"
@@ -67,7 +67,7 @@ endif()
 # Smoke runs of the apps with small budgets (examples that cannot rot).
 if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/train_pendulum_smoke
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;6;--oracle-states;300;--stabilize-states;3;--rbf;60;--quiet"
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;6;--oracle-states;300;--test-states;2000;--stabilize-states;3;--rbf;60;--quiet"
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_pendulum
             "-DFILES=summary.json;controller_eval.csv;learning_curve.csv;learning_curve.svg;trajectories.csv;trajectories.svg"
             "-DKEYS=R;R_total;violation_fraction;stabilized_fraction;loss;oracle_loss;loss_gap;R_model_only;R_total_model_only;violation_fraction_model_only;stabilized_fraction_model_only;R_oracle;R_total_oracle;data_seconds;env_steps;wall_seconds;learner;basis;seed;rbf;lambda;dt"

@@ -10,6 +10,7 @@
 #include "minnorm/eval/controller_metrics.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/oracle.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
 #include "minnorm/learn/sac.hpp"
@@ -39,7 +40,9 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.eval_states = region.sample(eval_rng, cfg.eval_states);
   const std::vector<State> stab_states = region.sample(eval_rng, cfg.stabilize_states);
   const std::vector<State> oracle_states = region.sample(eval_rng, cfg.oracle_states);
-  const std::vector<State> heldout_states = region.sample(eval_rng, cfg.oracle_states);
+  // The expected loss E_x[...] is estimated on a large independent batch: the oracle's own batch
+  // favours it (it fits that batch's sample), so gaps are measured here.
+  const std::vector<State> test_states = region.sample(eval_rng, cfg.test_states);
   const auto u_star = [&](const State& x) { return u_star_ctrl.act(x); };
   const auto delta_true = [&](const State& x, const Vector<2>& u) { return u_star_ctrl.delta(x, u); };
 
@@ -52,6 +55,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   std::function<Vector<2>(const State&)> learned_now;
   std::unique_ptr<PolicyGradient<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> pg;
   std::unique_ptr<Ars<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> ars;
+  std::unique_ptr<LocalModelFit<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>> fit;
   if (cfg.learner == "pg") {
     PolicyGradientConfig pc;
     pc.rollouts = cfg.rollouts, pc.noise = cfg.noise, pc.lambda = cfg.lambda, pc.step = cfg.pg_step;
@@ -66,8 +70,15 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
     epoch = [&] { ars->epoch(rng); };
     theta = [&] { return ars->theta(); };
     steps = [&] { return ars->env_steps(); };
+  } else if (cfg.learner == "fit") {
+    LocalModelFitConfig fc;
+    fc.rollouts = cfg.rollouts, fc.probe = cfg.fit_probe, fc.lambda = cfg.lambda;
+    fit = std::make_unique<LocalModelFit<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, fc, rng);
+    epoch = [&] { fit->epoch(rng); };
+    theta = [&] { return fit->theta(); };
+    steps = [&] { return fit->env_steps(); };
   } else if (cfg.learner != "sac") {
-    MINNORM_REQUIRE(false, "unknown learner '", cfg.learner, "' (expected pg, ars or sac)");
+    MINNORM_REQUIRE(false, "unknown learner '", cfg.learner, "' (expected fit, pg, ars or sac)");
   }
   // SAC on one-step episodes with the same data budget: epochs * rollouts env steps.
   learn::SacConfig sc;
@@ -98,12 +109,22 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   double eval_time = 0;
   io::ProgressBar bar(cfg.epochs, "train_pendulum " + cfg.learner, cfg.progress);
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
+  // The fit learner solves its problem at each curve point, so it gets fewer points, spaced by
+  // doubling the data back from the end (cost ~ twice the final solve).
+  const auto on_curve = [&](int e) {
+    if (e == cfg.epochs) return true;
+    if (cfg.learner != "fit") return e % every == 0;
+    for (int k = 1, n = std::max(1, cfg.curve_points / 3); k <= n; ++k)
+      if (e == cfg.epochs >> k) return true;
+    return false;
+  };
   for (int e = 1; e <= cfg.epochs; ++e) {
     epoch();
-    if (cfg.evaluate && (e % every == 0 || e == cfg.epochs)) {
+    if (cfg.evaluate && on_curve(e)) {
+      const VectorX th = theta();  // training work (the fit learner solves here), not evaluation
       const auto te = std::chrono::steady_clock::now();
-      const auto ctrl = frozen(theta());
-      const double loss = controller_data_loss(ctrl, plant, clf, oracle_states, cfg.lambda);
+      const auto ctrl = frozen(th);
+      const double loss = controller_data_loss(ctrl, plant, clf, test_states, cfg.lambda);
       const auto err = controller_errors(ctrl, u_star, res.eval_states);
       res.curve.push_back({e, steps() * cfg.dt, loss, err.R, err.R_total});
       eval_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
@@ -121,16 +142,16 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
 
   const auto te = std::chrono::steady_clock::now();
   const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda);
-  res.oracle_loss = orc.loss;
   res.oracle_kkt_violation = orc.kkt_violation;
   res.oracle_iterations = orc.outer_iterations;
   const auto learned = frozen(res.theta);
-  res.loss = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda);
-  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, oracle_states, cfg.lambda);
+  res.loss = controller_data_loss(learned, plant, clf, test_states, cfg.lambda);
+  res.oracle_loss = data_loss(policy, orc.theta, plant, clf, test_states, cfg.lambda);
+  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, test_states, cfg.lambda);
   res.loss_gap = res.loss / res.oracle_loss - 1;
-  res.loss_heldout = controller_data_loss(learned, plant, clf, heldout_states, cfg.lambda);
-  res.oracle_loss_heldout = data_loss(policy, orc.theta, plant, clf, heldout_states, cfg.lambda);
-  res.loss_gap_heldout = res.loss_heldout / res.oracle_loss_heldout - 1;
+  res.loss_oracle_batch = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda);
+  res.oracle_loss_oracle_batch = orc.loss;
+  res.loss_gap_oracle_batch = res.loss_oracle_batch / res.oracle_loss_oracle_batch - 1;
 
   const auto oracle = [&](const State& x) { return policy.act(x, orc.theta); };
   const auto model = [&](const State& x) { return policy.base().act(x); };

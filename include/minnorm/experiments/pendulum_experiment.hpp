@@ -13,7 +13,7 @@
 namespace minnorm {
 
 struct PendulumExperimentConfig {
-  std::string learner = "pg";     // pg | ars | sac
+  std::string learner = "fit";    // fit | pg (the paper's) | ars | sac
   std::string basis = "rbf";      // rbf | structured
   double dt = 0.05;               // control period of the data (s)
   int epochs = 200;
@@ -26,12 +26,14 @@ struct PendulumExperimentConfig {
   int substeps = 10;              // RK4 substeps per control period in the simulated plant
   int eval_states = 1000;         // for R, R_total, violation_fraction (fixed evaluation seed)
   int stabilize_states = 100;     // for stabilized_fraction
-  int oracle_states = 5000;       // the oracle's fixed batch (loss is measured on it)
+  int oracle_states = 10000;      // the oracle's fixed batch
+  int test_states = 50000;        // independent batch on which losses and loss_gap are measured
   int curve_points = 20;          // learning-curve evaluations
   double eval_control_dt = 1e-4;  // closed-loop evaluation: controller updated every 0.1 ms
   double stabilize_T = 4.0;
   double pg_step = 0.03;
   double ars_step = 0.02, ars_nu = 0.02;
+  double fit_probe = 0.5;         // fit: length of the probing steps (N m)
   double sac_scale = 10;          // SAC residual range (N m): u = u_m + scale * a, a in [-1, 1]^2
   bool progress = true;
   bool evaluate = true;           // false: train only (for benchmarks)
@@ -48,10 +50,10 @@ struct CurvePoint {
 
 struct PendulumResult {
   ControllerReport learned, model_only, oracle, true_min_norm;
+  // Data losses on the test batch (estimates of the expected loss the learners minimize).
   double loss = 0, oracle_loss = 0, loss_gap = 0, model_only_loss = 0;
-  // The same losses on a held-out batch of the same size: the oracle fits its own batch (overfits a
-  // little with 1000 parameters), so this gap is the fairer one.
-  double loss_heldout = 0, oracle_loss_heldout = 0, loss_gap_heldout = 0;
+  // The same on the oracle's own batch, which it fits (so there the gap is biased against the learner).
+  double loss_oracle_batch = 0, oracle_loss_oracle_batch = 0, loss_gap_oracle_batch = 0;
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double data_seconds = 0, wall_seconds = 0, eval_seconds = 0;

@@ -20,8 +20,9 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("violation_fraction", r.learned.violation_fraction).set("stabilized_fraction", r.learned.stabilized_fraction);
   j.set("loss", r.loss).set("oracle_loss", r.oracle_loss).set("loss_gap", r.loss_gap);
   j.set("model_only_loss", r.model_only_loss);
-  j.set("loss_heldout", r.loss_heldout).set("oracle_loss_heldout", r.oracle_loss_heldout);
-  j.set("loss_gap_heldout", r.loss_gap_heldout);
+  j.set("loss_oracle_batch", r.loss_oracle_batch).set("oracle_loss_oracle_batch", r.oracle_loss_oracle_batch);
+  j.set("loss_gap_oracle_batch", r.loss_gap_oracle_batch).set("test_states", cfg.test_states);
+  j.set("oracle_states", cfg.oracle_states);
   j.set("R_model_only", r.model_only.R).set("R_total_model_only", r.model_only.R_total);
   j.set("violation_fraction_model_only", r.model_only.violation_fraction);
   j.set("stabilized_fraction_model_only", r.model_only.stabilized_fraction);
