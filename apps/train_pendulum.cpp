@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         .add("noise", cfg.noise, "probing noise std s (N m)", 1e-9, 1e3)
         .add("step", cfg.pg_step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
         .add("probe", cfg.fit_probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
+        .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
         .add("sac-scale", cfg.sac_scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")
         .add("oracle-states", cfg.oracle_states, "states in the oracle's fixed batch", 10, 1000000)

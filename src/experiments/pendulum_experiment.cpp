@@ -3,6 +3,7 @@
 #include "minnorm/experiments/pendulum_experiment.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -31,7 +32,11 @@ template <class Policy>
 PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& policy, const PendulumModelCtrl& u_star_ctrl,
                             const EllipsoidSampler<4>& region, const QuadraticClf<4>& clf) {
   using State = Vector<4>;
-  const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), cfg.dt, cfg.substeps);
+  // Actuator limits belong to the plant: learners see saturated transitions, and every controller we
+  // report is clipped to the limit, so no learned action exceeds it.
+  const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), cfg.dt, cfg.substeps, cfg.torque_limit);
+  const double L = cfg.torque_limit;
+  const auto clip = [L](const Vector<2>& u) -> Vector<2> { return u.cwiseMax(-L).cwiseMin(L); };
   const DoublePendulum truth = DoublePendulum::truth();
   PendulumResult res;
   res.num_params = policy.num_params();
@@ -96,15 +101,15 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
     theta = [&] { return VectorX::Zero(policy.num_params()); };
     steps = [&] { return sac_steps; };
     learned_now = [&](const State& x) {
-      return env.input(x, sac->act_deterministic(x).template cast<double>());
+      return clip(env.input(x, sac->act_deterministic(x).template cast<double>()));
     };
   } else {
-    learned_now = [&](const State& x) -> Vector<2> { return policy.act(x, theta()); };
+    learned_now = [&](const State& x) -> Vector<2> { return clip(policy.act(x, theta())); };
   }
   // A controller that does not change while it is evaluated (pg/ars: theta fixed once).
   const auto frozen = [&](const VectorX& th) -> std::function<Vector<2>(const State&)> {
     if (cfg.learner == "sac") return learned_now;
-    return [&policy, th](const State& x) -> Vector<2> { return policy.act(x, th); };
+    return [&policy, th, clip](const State& x) -> Vector<2> { return clip(policy.act(x, th)); };
   };
   double eval_time = 0;
   io::ProgressBar bar(cfg.epochs, "train_pendulum " + cfg.learner, cfg.progress);
@@ -153,7 +158,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.oracle_loss_oracle_batch = orc.loss;
   res.loss_gap_oracle_batch = res.loss_oracle_batch / res.oracle_loss_oracle_batch - 1;
 
-  const auto oracle = [&](const State& x) { return policy.act(x, orc.theta); };
+  const auto oracle = [&](const State& x) { return clip(policy.act(x, orc.theta)); };
   const auto model = [&](const State& x) { return policy.base().act(x); };
   auto report = [&](const auto& ctrl) {
     ControllerReport r;
@@ -167,8 +172,10 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.model_only = report(model);
   res.oracle = report(oracle);
   res.true_min_norm = report(u_star);
+  for (const auto& x : test_states) res.max_abs_learned_input = std::max(res.max_abs_learned_input, learned(x).cwiseAbs().maxCoeff());
   for (const auto& x : res.eval_states) {
     res.u_hat.push_back(learned(x));
+    res.max_abs_learned_input = std::max(res.max_abs_learned_input, res.u_hat.back().cwiseAbs().maxCoeff());
     res.u_star.push_back(u_star(x));
     res.u_model.push_back(model(x));
   }
@@ -190,8 +197,15 @@ PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg) {
   MINNORM_REQUIRE(cfg.basis == "rbf" || cfg.basis == "structured", "unknown basis '", cfg.basis, "'");
   const QuadraticClf<4> clf = double_pendulum_clf();
   const EllipsoidSampler<4> region(clf.P(), clf.level());
-  const detail::PendulumModelCtrl u_m(DoublePendulum::half_model(), clf);
-  const detail::PendulumModelCtrl u_star(DoublePendulum::truth(), clf);
+  MINNORM_REQUIRE(cfg.torque_limit > 0, "torque_limit is ", cfg.torque_limit, ", expected > 0");
+  // Under a torque limit, u_m and the reference u* are the bounded min-norm controllers (exact box solver).
+  const auto min_norm = [&](const DoublePendulum& sys) {
+    if (!std::isfinite(cfg.torque_limit)) return detail::PendulumModelCtrl(sys, clf);
+    const Vector<2> hi = Vector<2>::Constant(cfg.torque_limit);
+    return detail::PendulumModelCtrl(sys, clf, -hi, hi);
+  };
+  const detail::PendulumModelCtrl u_m = min_norm(DoublePendulum::half_model());
+  const detail::PendulumModelCtrl u_star = min_norm(DoublePendulum::truth());
   // The basis's centres come from the seed too, but from their own stream.
   if (cfg.basis == "rbf") {
     RbfBasis<4> basis(region, cfg.rbf, cfg.width, derive_seed(cfg.seed, 1));

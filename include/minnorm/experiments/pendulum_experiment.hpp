@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,7 @@ struct PendulumExperimentConfig {
   double pg_step = 0.03;
   double ars_step = 0.02, ars_nu = 0.02;
   double fit_probe = 0.5;         // fit: length of the probing steps (N m)
+  double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit (N m): plant saturates, controllers clipped
   double sac_scale = 10;          // SAC residual range (N m): u = u_m + scale * a, a in [-1, 1]^2
   bool progress = true;
   bool evaluate = true;           // false: train only (for benchmarks)
@@ -54,6 +56,7 @@ struct PendulumResult {
   double loss = 0, oracle_loss = 0, loss_gap = 0, model_only_loss = 0;
   // The same on the oracle's own batch, which it fits (so there the gap is biased against the learner).
   double loss_oracle_batch = 0, oracle_loss_oracle_batch = 0, loss_gap_oracle_batch = 0;
+  double max_abs_learned_input = 0;  // over the evaluation and test states (<= torque_limit by construction)
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double data_seconds = 0, wall_seconds = 0, eval_seconds = 0;

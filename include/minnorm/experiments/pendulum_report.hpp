@@ -2,6 +2,7 @@
 // and trajectories.csv/.svg (q1, q2 over time for learned, true min-norm and model-only controllers).
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 
 #include "minnorm/experiments/pendulum_experiment.hpp"
@@ -23,6 +24,8 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("loss_oracle_batch", r.loss_oracle_batch).set("oracle_loss_oracle_batch", r.oracle_loss_oracle_batch);
   j.set("loss_gap_oracle_batch", r.loss_gap_oracle_batch).set("test_states", cfg.test_states);
   j.set("oracle_states", cfg.oracle_states);
+  j.set("max_abs_learned_input", r.max_abs_learned_input);
+  if (std::isfinite(cfg.torque_limit)) j.set("torque_limit", cfg.torque_limit);
   j.set("R_model_only", r.model_only.R).set("R_total_model_only", r.model_only.R_total);
   j.set("violation_fraction_model_only", r.model_only.violation_fraction);
   j.set("stabilized_fraction_model_only", r.model_only.stabilized_fraction);

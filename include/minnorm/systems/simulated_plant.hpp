@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <limits>
 
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/core/require.hpp"
@@ -16,14 +17,19 @@ class SimulatedPlant {
   using State = typename S::State;
   using Input = typename S::Input;
 
-  SimulatedPlant(S system, double dt, int substeps) : system_(std::move(system)), dt_(dt), substeps_(substeps) {
+  // input_limit: the actuators saturate at |u_j| <= input_limit (infinity: no limit).
+  SimulatedPlant(S system, double dt, int substeps, double input_limit = std::numeric_limits<double>::infinity())
+      : system_(std::move(system)), dt_(dt), substeps_(substeps), limit_(input_limit) {
     MINNORM_REQUIRE(dt > 0, "SimulatedPlant: dt is ", dt, ", expected > 0");
     MINNORM_REQUIRE(substeps >= 1, "SimulatedPlant: substeps is ", substeps, ", expected >= 1");
+    MINNORM_REQUIRE(input_limit > 0, "SimulatedPlant: input_limit is ", input_limit, ", expected > 0");
   }
 
   double dt() const { return dt_; }
-  State transition(const State& x, const Input& u) const {
-    MINNORM_CHECK_FINITE(u, "SimulatedPlant::transition: input u");
+  double input_limit() const { return limit_; }
+  State transition(const State& x, const Input& u_cmd) const {
+    MINNORM_CHECK_FINITE(u_cmd, "SimulatedPlant::transition: input u");
+    const Input u = u_cmd.cwiseMax(-limit_).cwiseMin(limit_);
     const auto xdot = [&](const State& s) -> State { return system_.dynamics(s, u); };
     return rk4_integrate(xdot, x, dt_, substeps_);
   }
@@ -34,6 +40,7 @@ class SimulatedPlant {
   S system_;
   double dt_;
   int substeps_;
+  double limit_;
 };
 
 }  // namespace minnorm

@@ -1,0 +1,40 @@
+// The pendulum experiment under a torque limit: no learned action exceeds it (fit, pg and SAC, over the
+// evaluation and test states), while without the limit the same runs do exceed it (so the limit binds);
+// u* and u_m are the bounded min-norm controllers; the same seed gives the same numbers.
+#include <cmath>
+
+#include "check.hpp"
+#include "minnorm/experiments/pendulum_experiment.hpp"
+
+using namespace minnorm;
+
+static PendulumExperimentConfig small(const std::string& learner, double limit) {
+  PendulumExperimentConfig c;
+  c.learner = learner;
+  c.rbf = 30, c.epochs = 12, c.rollouts = 50;
+  c.eval_states = 200, c.stabilize_states = 2, c.oracle_states = 200, c.test_states = 500;
+  c.stabilize_T = 0.5, c.eval_control_dt = 1e-3;
+  c.torque_limit = limit;
+  c.progress = false;
+  return c;
+}
+
+int main() {
+  const double limit = 1.5;
+  for (const std::string learner : {"fit", "pg", "sac"}) {
+    const PendulumResult free = run_pendulum_experiment(small(learner, INFINITY));
+    CHECK_MSG(free.max_abs_learned_input > limit, learner << ": unlimited max |u| " << free.max_abs_learned_input);
+    const PendulumResult r = run_pendulum_experiment(small(learner, limit));
+    CHECK_MSG(r.max_abs_learned_input <= limit, learner << ": max |u| " << r.max_abs_learned_input);
+    for (const auto& u : r.u_hat) CHECK(u.cwiseAbs().maxCoeff() <= limit);
+    // The reference and the model controller are the bounded min-norm ones.
+    for (const auto& u : r.u_star) CHECK(u.cwiseAbs().maxCoeff() <= limit + 1e-12);
+    for (const auto& u : r.u_model) CHECK(u.cwiseAbs().maxCoeff() <= limit + 1e-12);
+    std::printf("%s: max |u| %.3f unlimited, %.3f with limit %.1f; R_total %.3f / %.3f\n", learner.c_str(),
+                free.max_abs_learned_input, r.max_abs_learned_input, limit, free.learned.R_total, r.learned.R_total);
+    const PendulumResult again = run_pendulum_experiment(small(learner, limit));
+    CHECK(again.loss == r.loss && again.learned.R_total == r.learned.R_total);
+  }
+  CHECK_THROWS(run_pendulum_experiment(small("fit", -1.0)));
+  return minnorm_test::report();
+}
