@@ -79,3 +79,11 @@ if(MINNORM_BUILD_APPS AND TARGET train_swingup)
             "-DFILES=summary.json;learning_curve.csv;learning_curve.svg" "-DKEYS=eval_return_mean;eval_return_std;env_steps;wall_seconds"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
 endif()
+
+# The policy train_rabbit saves reproduces its own evaluation when simulate_rabbit loads it.
+if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND TARGET simulate_rabbit AND NOT train_rabbit_SKIPPED
+   AND NOT simulate_rabbit_SKIPPED)
+  add_test(NAME apps/rabbit_policy_roundtrip
+    COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_rabbit> -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DSTEPS=4
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_roundtrip -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_policy_roundtrip.cmake)
+endif()
