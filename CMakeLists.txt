@@ -24,6 +24,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # core/parallel.hpp (std::thread)
 include(GNUInstallDirs)
 
 add_library(minnorm INTERFACE)
@@ -31,7 +32,7 @@ add_library(minnorm::minnorm ALIAS minnorm)
 target_include_directories(minnorm INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(minnorm INTERFACE Eigen3::Eigen)
+target_link_libraries(minnorm INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(minnorm INTERFACE cxx_std_20)
 target_compile_definitions(minnorm INTERFACE
   $<BUILD_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models">

@@ -1,9 +1,11 @@
 // bench_core: speed of the core pieces on the double pendulum (medians of repeats): min-norm
-// controller evaluation, RBF policy evaluation, plant transitions, and a default training run.
+// controller evaluation, RBF policy evaluation, plant transitions, default training runs and an oracle
+// solve on 1 and 2 threads (--threads speeds them up without changing their numbers).
 #include <cstdio>
 
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/learn/oracle.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
@@ -36,16 +38,34 @@ int main(int argc, char** argv) {
     const double t_rbf = io::median_seconds_per_call([&] { io::do_not_optimize(policy.act(xs[i++ & 1023], theta)); }, 20000, repeats);
     const Vector<2> u(0.5, -0.3);
     const double t_plant = io::median_seconds_per_call([&] { io::do_not_optimize(plant.transition(xs[i++ & 1023], u)); }, 20000, repeats);
-    PendulumExperimentConfig cfg;
-    cfg.progress = false, cfg.evaluate = false;
-    const double t_train = io::median_seconds_per_call([&] { io::do_not_optimize(run_pendulum_experiment(cfg).env_steps); }, 1,
-                                                       std::min(repeats, 3));
+    // Default training runs and an oracle solve on 1 and 2 threads (same numbers, see the tests).
+    const int rt = std::min(repeats, 3);
+    double t_train[2][2];
+    const char* learners[2] = {"fit", "pg"};
+    for (int l = 0; l < 2; ++l)
+      for (int t = 0; t < 2; ++t) {
+        PendulumExperimentConfig cfg;
+        cfg.learner = learners[l], cfg.threads = t + 1;
+        cfg.progress = false, cfg.evaluate = false;
+        t_train[l][t] = io::median_seconds_per_call([&] { io::do_not_optimize(run_pendulum_experiment(cfg).env_steps); }, 1, rt);
+      }
+    Rng orng(3);
+    const auto oracle_states = region.sample(orng, 2000);
+    double t_oracle[2];
+    for (int t = 0; t < 2; ++t) {
+      OracleConfig oc;
+      oc.threads = t + 1;
+      t_oracle[t] = io::median_seconds_per_call([&] { io::do_not_optimize(oracle_minimize(policy, plant, clf, oracle_states, 10.0, oc).loss); }, 1, rt);
+    }
     std::printf("min-norm controller (closed form):      %8.3f us per call\n", 1e6 * t_mn);
     std::printf("min-norm controller (torque-bounded):   %8.3f us per call\n", 1e6 * t_mnb);
     std::printf("RBF residual policy (500 centres):      %8.3f us per call\n", 1e6 * t_rbf);
     std::printf("plant transition (dt 0.05, 10 RK4):     %8.3f us = %.0f transitions/s\n", 1e6 * t_plant, 1 / t_plant);
-    std::printf("default training run (pg, 200 epochs):  %8.3f s wall, training only (median of %d)\n", t_train,
-                std::min(repeats, 3));
+    for (int l = 0; l < 2; ++l)
+      std::printf("default training run (%s, 500 s data): %8.3f s on 1 thread, %.3f s on 2 (x%.2f), median of %d\n",
+                  learners[l], t_train[l][0], t_train[l][1], t_train[l][0] / t_train[l][1], rt);
+    std::printf("oracle solve (2000 states, 1000 params): %7.3f s on 1 thread, %.3f s on 2 (x%.2f), median of %d\n",
+                t_oracle[0], t_oracle[1], t_oracle[0] / t_oracle[1], rt);
     return 0;
   });
 }

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
         .add("probe", cfg.fit_probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
         .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
         .add("sac-scale", cfg.sac_scale, "SAC residual range (N m)", 1e-6, 1e4)
+        .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")
         .add("oracle-states", cfg.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("test-states", cfg.test_states, "states on which losses and loss_gap are measured", 10, 10000000)

@@ -64,6 +64,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   if (cfg.learner == "pg") {
     PolicyGradientConfig pc;
     pc.rollouts = cfg.rollouts, pc.noise = cfg.noise, pc.lambda = cfg.lambda, pc.step = cfg.pg_step;
+    pc.threads = cfg.threads;
     pg = std::make_unique<PolicyGradient<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, pc, rng);
     epoch = [&] { pg->epoch(rng); };
     theta = [&] { return pg->theta(); };
@@ -71,6 +72,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   } else if (cfg.learner == "ars") {
     ArsConfig ac;
     ac.rollouts = cfg.rollouts, ac.lambda = cfg.lambda, ac.step = cfg.ars_step, ac.nu = cfg.ars_nu;
+    ac.threads = cfg.threads;
     ars = std::make_unique<Ars<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, ac);
     epoch = [&] { ars->epoch(rng); };
     theta = [&] { return ars->theta(); };
@@ -78,6 +80,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   } else if (cfg.learner == "fit") {
     LocalModelFitConfig fc;
     fc.rollouts = cfg.rollouts, fc.probe = cfg.fit_probe, fc.lambda = cfg.lambda;
+    fc.solver.threads = cfg.threads;
     fit = std::make_unique<LocalModelFit<Policy, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>>(policy, plant, clf, region, fc, rng);
     epoch = [&] { fit->epoch(rng); };
     theta = [&] { return fit->theta(); };
@@ -111,6 +114,8 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
     if (cfg.learner == "sac") return learned_now;
     return [&policy, th, clip](const State& x) -> Vector<2> { return clip(policy.act(x, th)); };
   };
+  // SAC's actor keeps workspaces, so its controller is evaluated on one thread.
+  const int learned_threads = cfg.learner == "sac" ? 1 : cfg.threads;
   double eval_time = 0;
   io::ProgressBar bar(cfg.epochs, "train_pendulum " + cfg.learner, cfg.progress);
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
@@ -129,7 +134,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
       const VectorX th = theta();  // training work (the fit learner solves here), not evaluation
       const auto te = std::chrono::steady_clock::now();
       const auto ctrl = frozen(th);
-      const double loss = controller_data_loss(ctrl, plant, clf, test_states, cfg.lambda);
+      const double loss = controller_data_loss(ctrl, plant, clf, test_states, cfg.lambda, learned_threads);
       const auto err = controller_errors(ctrl, u_star, res.eval_states);
       res.curve.push_back({e, steps() * cfg.dt, loss, err.R, err.R_total});
       eval_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
@@ -146,32 +151,34 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   if (!cfg.evaluate) return res;
 
   const auto te = std::chrono::steady_clock::now();
-  const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda);
+  OracleConfig oc;
+  oc.threads = cfg.threads;
+  const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda, oc);
   res.oracle_kkt_violation = orc.kkt_violation;
   res.oracle_iterations = orc.outer_iterations;
   const auto learned = frozen(res.theta);
-  res.loss = controller_data_loss(learned, plant, clf, test_states, cfg.lambda);
-  res.oracle_loss = data_loss(policy, orc.theta, plant, clf, test_states, cfg.lambda);
-  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, test_states, cfg.lambda);
+  res.loss = controller_data_loss(learned, plant, clf, test_states, cfg.lambda, learned_threads);
+  res.oracle_loss = data_loss(policy, orc.theta, plant, clf, test_states, cfg.lambda, cfg.threads);
+  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, test_states, cfg.lambda, cfg.threads);
   res.loss_gap = res.loss / res.oracle_loss - 1;
-  res.loss_oracle_batch = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda);
+  res.loss_oracle_batch = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda, learned_threads);
   res.oracle_loss_oracle_batch = orc.loss;
   res.loss_gap_oracle_batch = res.loss_oracle_batch / res.oracle_loss_oracle_batch - 1;
 
   const auto oracle = [&](const State& x) { return clip(policy.act(x, orc.theta)); };
   const auto model = [&](const State& x) { return policy.base().act(x); };
-  auto report = [&](const auto& ctrl) {
+  auto report = [&](const auto& ctrl, int threads) {
     ControllerReport r;
     const auto e = controller_errors(ctrl, u_star, res.eval_states);
     r.R = e.R, r.R_total = e.R_total;
     r.violation_fraction = violation_fraction(ctrl, delta_true, res.eval_states);
-    r.stabilized_fraction = stabilized_fraction(truth, ctrl, clf, stab_states, cfg.stabilize_T, cfg.eval_control_dt);
+    r.stabilized_fraction = stabilized_fraction(truth, ctrl, clf, stab_states, cfg.stabilize_T, cfg.eval_control_dt, 0.1, threads);
     return r;
   };
-  res.learned = report(learned);
-  res.model_only = report(model);
-  res.oracle = report(oracle);
-  res.true_min_norm = report(u_star);
+  res.learned = report(learned, learned_threads);
+  res.model_only = report(model, cfg.threads);
+  res.oracle = report(oracle, cfg.threads);
+  res.true_min_norm = report(u_star, cfg.threads);
   for (const auto& x : test_states) res.max_abs_learned_input = std::max(res.max_abs_learned_input, learned(x).cwiseAbs().maxCoeff());
   for (const auto& x : res.eval_states) {
     res.u_hat.push_back(learned(x));

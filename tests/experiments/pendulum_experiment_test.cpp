@@ -1,6 +1,7 @@
 // The pendulum experiment under a torque limit: no learned action exceeds it (fit, pg and SAC, over the
 // evaluation and test states), while without the limit the same runs do exceed it (so the limit binds);
-// u* and u_m are the bounded min-norm controllers; the same seed gives the same numbers.
+// u* and u_m are the bounded min-norm controllers; the same seed gives the same numbers, and so do
+// 1 and 2 threads.
 #include <cmath>
 
 #include "check.hpp"
@@ -34,6 +35,19 @@ int main() {
                 free.max_abs_learned_input, r.max_abs_learned_input, limit, free.learned.R_total, r.learned.R_total);
     const PendulumResult again = run_pendulum_experiment(small(learner, limit));
     CHECK(again.loss == r.loss && again.learned.R_total == r.learned.R_total);
+  }
+  // --threads changes the speed, never the numbers: fit, pg and ars, training and evaluation.
+  for (const std::string learner : {"fit", "pg", "ars"}) {
+    PendulumExperimentConfig c = small(learner, INFINITY);
+    const PendulumResult one = run_pendulum_experiment(c);
+    c.threads = 2;
+    const PendulumResult two = run_pendulum_experiment(c);
+    CHECK_MSG(one.theta == two.theta, learner << ": theta differs between 1 and 2 threads");
+    CHECK_MSG(one.loss == two.loss && one.oracle_loss == two.oracle_loss && one.model_only_loss == two.model_only_loss,
+              learner << ": losses " << one.loss << " vs " << two.loss);
+    CHECK(one.learned.R_total == two.learned.R_total && one.learned.stabilized_fraction == two.learned.stabilized_fraction);
+    CHECK(one.oracle.stabilized_fraction == two.oracle.stabilized_fraction);
+    CHECK(one.curve.size() == two.curve.size() && one.curve.back().loss == two.curve.back().loss);
   }
   CHECK_THROWS(run_pendulum_experiment(small("fit", -1.0)));
   return minnorm_test::report();

@@ -3,9 +3,11 @@
 // the share of states violating the true CLF condition, and closed-loop stabilization from fine updates.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
+#include "minnorm/core/parallel.hpp"
 #include "minnorm/core/rk4.hpp"
 #include "minnorm/core/types.hpp"
 
@@ -60,14 +62,17 @@ std::vector<std::pair<double, typename System::State>> simulate_closed_loop(cons
 template <class System, class Ctrl, class C>
 double stabilized_fraction(const System& sys, const Ctrl& ctrl, const C& clf,
                            const std::vector<typename System::State>& starts, double T, double control_dt,
-                           double ratio = 0.1) {
-  int ok = 0;
-  for (const auto& x0 : starts) {
+                           double ratio = 0.1, int threads = 1) {
+  // One simulation per block; threads > 1 needs a ctrl that is safe to call concurrently.
+  std::vector<char> ok(starts.size(), 0);
+  parallel_for_blocks(static_cast<int>(starts.size()), threads, [&](int i) {
+    const auto& x0 = starts[i];
     const auto traj = simulate_closed_loop(sys, ctrl, x0, T, control_dt, 1 << 30);
     const auto& xT = traj.back().second;
-    ok += xT.allFinite() && clf.value(xT) < ratio * clf.value(x0);
-  }
-  return starts.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(starts.size());
+    ok[i] = xT.allFinite() && clf.value(xT) < ratio * clf.value(x0);
+  });
+  const long count = std::count(ok.begin(), ok.end(), 1);
+  return starts.empty() ? 0.0 : static_cast<double>(count) / static_cast<double>(starts.size());
 }
 
 }  // namespace minnorm

@@ -37,6 +37,7 @@ struct PendulumExperimentConfig {
   double fit_probe = 0.5;         // fit: length of the probing steps (N m)
   double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit (N m): plant saturates, controllers clipped
   double sac_scale = 10;          // SAC residual range (N m): u = u_m + scale * a, a in [-1, 1]^2
+  int threads = 1;                // rollouts, solves and evaluations in parallel (results do not depend on it)
   bool progress = true;
   bool evaluate = true;           // false: train only (for benchmarks)
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "minnorm/core/ellipsoid_sampling.hpp"
+#include "minnorm/core/parallel.hpp"
 #include "minnorm/loss/penalty_loss.hpp"
 
 namespace minnorm {
@@ -20,6 +21,7 @@ struct ArsConfig {
   double nu = 0.02;           // exploration std in parameter space
   double step = 0.02;         // alpha
   double lambda = 10;
+  int threads = 1;            // rollouts of an epoch in parallel (results do not depend on it)
 };
 
 template <class Policy, TransitionPlant Plant, class C>
@@ -44,17 +46,24 @@ class Ars {
     std::vector<VectorX> delta(dirs);
     std::vector<double> rp(dirs), rm(dirs);
     double loss_sum = 0;
+    // Random draws first, in a fixed order; then the rollouts, one direction per block.
+    const int S = cfg_.states_per_direction;
+    std::vector<State> xs(static_cast<size_t>(dirs * S));
     for (int i = 0; i < dirs; ++i) {
       delta[i].resize(P);
       fill_normal(delta[i], rng);
-      rp[i] = rm[i] = 0;
-      for (int s = 0; s < cfg_.states_per_direction; ++s) {
-        const State x = region_.sample(rng);
-        const double lp = loss(x, VectorX(theta_ + cfg_.nu * delta[i]));
-        const double lm = loss(x, VectorX(theta_ - cfg_.nu * delta[i]));
-        rp[i] -= lp, rm[i] -= lm, loss_sum += lp + lm;
-      }
+      for (int s = 0; s < S; ++s) xs[i * S + s] = region_.sample(rng);
     }
+    std::vector<double> lsum(dirs, 0.0);
+    parallel_for_blocks(dirs, cfg_.threads, [&](int i) {
+      const VectorX tp = theta_ + cfg_.nu * delta[i], tm = theta_ - cfg_.nu * delta[i];
+      rp[i] = rm[i] = 0;
+      for (int s = 0; s < S; ++s) {
+        const double lp = loss(xs[i * S + s], tp), lm = loss(xs[i * S + s], tm);
+        rp[i] -= lp, rm[i] -= lm, lsum[i] += lp + lm;
+      }
+    });
+    for (int i = 0; i < dirs; ++i) loss_sum += lsum[i];
     std::vector<int> order(dirs);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {

@@ -18,7 +18,7 @@ struct LocalModelFitConfig {
   double probe = 0.5;        // s, length of the probing steps (N m); the fit is exact for affine maps
   double lambda = 10;        // penalty weight
   int quad_states = 20000;   // states (no plant queries) for the known ||u||^2 part
-  OracleConfig solver{};
+  OracleConfig solver{};     // solver.threads also sets the threads of the ||u||^2 part
 };
 
 template <class Policy, TransitionPlant Plant, class C>
@@ -35,7 +35,7 @@ class LocalModelFit {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "LocalModelFit: rollouts is ", cfg.rollouts, ", expected >= 1");
     MINNORM_REQUIRE(cfg.probe > 0, "LocalModelFit: probe is ", cfg.probe, ", expected > 0");
     MINNORM_REQUIRE(cfg.lambda > 0, "LocalModelFit: lambda is ", cfg.lambda, ", expected > 0");
-    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), 0.0, false);
+    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), 0.0, false, cfg.solver.threads);
     theta_ = VectorX::Zero(policy.num_params());
   }
 

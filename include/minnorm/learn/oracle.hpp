@@ -27,6 +27,7 @@ struct OracleConfig {
   double curvature_margin = 0.3;  // L_i = margin * largest eigenvalue of 2 B_i' P B_i / dt
   double ridge = 1e-9;       // keeps the QP's Hessian positive definite (times mean diag E[Phi'Phi])
   double fd_step = 1e-4;     // finite-difference step on u for the one-step Jacobian
+  int threads = 1;           // for the per-state work and the solves (results do not depend on it)
 };
 
 struct OracleResult {
@@ -60,11 +61,10 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
   std::vector<MatrixX> feats(n);
   for (int i = 0; i < n; ++i) feats[i] = policy.features(states[i]);
   const auto loss = [&](const VectorX& theta) {
-    double hinge = 0;
-    for (int i = 0; i < n; ++i) {
+    const double hinge = parallel_sum(n, cfg.threads, [&](int i) {
       const Input u = policy.act(states[i], theta);
-      hinge += std::max(0.0, delta_tilde<N>(clf, states[i], next(i, u), dt));
-    }
+      return std::max(0.0, delta_tilde<N>(clf, states[i], next(i, u), dt));
+    });
     const double L = q.value(theta) + lambda * hinge / n;
     MINNORM_CHECK_FINITE(L, "minimize_penalty_loss: the loss over ", n, " states");
     return L;
@@ -72,8 +72,7 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
   const Matrix<N, N> P2 = 2.0 * clf.P();  // Hessian of V (quadratic CLF)
   // Curvature bounds from the one-step Jacobian at the start (it barely depends on u for short dt).
   const VectorX theta0 = theta_init.size() ? theta_init : VectorX::Zero(P);
-  MatrixX Hmaj = MatrixX::Zero(P, P);
-  for (int i = 0; i < n; ++i) {
+  MatrixX Hmaj = gram_matrix(n, P, cfg.threads, [&](int i) -> MatrixX {
     const Input u = policy.act(states[i], theta0);
     Matrix<N, NU> B;
     for (int j = 0; j < NU; ++j) {
@@ -84,9 +83,8 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
     }
     const Matrix<NU, NU> D2 = B.transpose() * P2 * B / dt;
     const double L = cfg.curvature_margin * Eigen::SelfAdjointEigenSolver<Matrix<NU, NU>>(D2).eigenvalues().maxCoeff();
-    Hmaj.selfadjointView<Eigen::Lower>().rankUpdate(feats[i].transpose(), lambda * L);
-  }
-  Hmaj = Hmaj.selfadjointView<Eigen::Lower>();
+    return std::sqrt(lambda * std::max(L, 0.0)) * feats[i];
+  });
   // Sum form: n Q(theta) + sum_i max(0, d_i + e_i' theta) + 1/2 (theta - theta_k)' Hmaj (theta - theta_k).
   MatrixX H = 2.0 * n * q.A + Hmaj;
   H.diagonal().array() += cfg.ridge * n * q.A.diagonal().mean();
@@ -103,7 +101,7 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
   for (int outer = 0; outer < cfg.max_outer; ++outer) {
     const VectorX theta_k = res.theta;
     // Linearize lambda * Delta~_i around theta_k.
-    for (int i = 0; i < n; ++i) {
+    parallel_for_blocks(n, cfg.threads, [&](int i) {
       const auto& x = states[i];
       const Input u = policy.act(x, theta_k);
       const double delta = delta_tilde<N>(clf, x, next(i, u), dt);
@@ -116,9 +114,14 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
       }
       E.col(i) = lambda * (feats[i].transpose() * grad.transpose());
       d(i) = lambda * delta - E.col(i).dot(theta_k);
-    }
+    });
     const VectorX g0 = 2.0 * n * q.c - Hmaj * theta_k;
-    const MatrixX W = llt.solve(E);  // H^-1 e_i
+    MatrixX W(P, n);  // H^-1 e_i, by column blocks (each column's solve is independent)
+    constexpr int cols = 256;
+    parallel_for_blocks((n + cols - 1) / cols, cfg.threads, [&](int b) {
+      const int c0 = b * cols, m = std::min(cols, n - c0);
+      W.middleCols(c0, m) = llt.solve(E.middleCols(c0, m));
+    });
     VectorX Qii(n);
     for (int i = 0; i < n; ++i) Qii(i) = std::max(E.col(i).dot(W.col(i)), 1e-300);
     VectorX alpha = Eigen::Map<VectorX>(res.alpha.data(), n);
@@ -170,10 +173,10 @@ OracleResult oracle_minimize(const Policy& policy, const Plant& plant, const C& 
                              const std::vector<typename Plant::State>& states, double lambda,
                              const OracleConfig& cfg = {}) {
   MINNORM_REQUIRE(lambda > 0, "oracle_minimize: lambda is ", lambda, ", expected > 0");
-  const QuadraticPart q = quadratic_part(policy, states, 0.0, false);
+  const QuadraticPart q = quadratic_part(policy, states, 0.0, false, cfg.threads);
   const auto next = [&](int i, const typename Plant::Input& u) { return plant.transition(states[i], u); };
   OracleResult res = minimize_penalty_loss(policy, q, states, next, clf, plant.dt(), lambda, cfg);
-  res.loss = data_loss(policy, res.theta, plant, clf, states, lambda);  // exactly the data loss
+  res.loss = data_loss(policy, res.theta, plant, clf, states, lambda, cfg.threads);  // exactly the data loss
   return res;
 }
 

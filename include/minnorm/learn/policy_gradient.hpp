@@ -29,6 +29,7 @@ struct PolicyGradientConfig {
   double average_from = 0.5;   // average the iterates after this share of the epochs
   int quad_states = 20000;     // states (no plant queries) for the known ||u||^2 part
   double ridge = 0.3;          // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
+  int threads = 1;             // for E[Phi' Phi] (results do not depend on it)
 };
 
 template <class Policy, TransitionPlant Plant, class C>
@@ -47,7 +48,7 @@ class PolicyGradient {
     MINNORM_REQUIRE(cfg.lambda > 0, "PolicyGradient: lambda is ", cfg.lambda, ", expected > 0");
     MINNORM_REQUIRE(cfg.step > 0 && cfg.step <= 1, "PolicyGradient: step is ", cfg.step, ", expected in (0, 1]");
     MINNORM_REQUIRE(cfg.step_power > 0.5 && cfg.step_power <= 1, "PolicyGradient: step_power is ", cfg.step_power);
-    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), cfg.ridge);
+    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), cfg.ridge, true, cfg.threads);
     theta_ = policy.theta();
   }
 

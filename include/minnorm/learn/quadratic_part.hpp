@@ -3,8 +3,10 @@
 // c = E[Phi' o]. It needs no plant data (only the policy's features), so learners use it exactly.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
+#include "minnorm/core/parallel.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
 
@@ -22,22 +24,44 @@ struct QuadraticPart {
   VectorX minimizer() const { return A_llt.solve(-c); }
 };
 
+// sum_i R_i' R_i for row blocks R_i = rows(i) (k x P each): in a fixed number of chunks (independent of
+// the thread count, so results are too), each stacking 64 items into one matrix for a blocked update.
+template <class Rows>
+MatrixX gram_matrix(int n, int P, int threads, Rows&& rows) {
+  constexpr int chunks = 8, stack = 64;
+  std::vector<MatrixX> part(chunks, MatrixX::Zero(P, P));
+  const int per = (n + chunks - 1) / chunks;
+  parallel_for_blocks(chunks, threads, [&](int c) {
+    MatrixX F;
+    for (int i0 = c * per, end = std::min(n, (c + 1) * per); i0 < end; i0 += stack) {
+      const int m = std::min(stack, end - i0);
+      int k = -1;
+      for (int j = 0; j < m; ++j) {
+        const MatrixX R = rows(i0 + j);
+        if (k < 0) k = static_cast<int>(R.rows()), F.resize(m * k, P);
+        F.middleRows(j * k, k) = R;
+      }
+      part[c].selfadjointView<Eigen::Lower>().rankUpdate(F.transpose());
+    }
+  });
+  MatrixX A = MatrixX::Zero(P, P);
+  for (const auto& a : part) A += a;
+  return A.selfadjointView<Eigen::Lower>();
+}
+
 template <class Policy, class State>
-QuadraticPart quadratic_part(const Policy& policy, const std::vector<State>& states, double ridge, bool factorize = true) {
+QuadraticPart quadratic_part(const Policy& policy, const std::vector<State>& states, double ridge, bool factorize = true,
+                             int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "quadratic_part: no states");
-  const int P = policy.num_params();
+  const int P = policy.num_params(), n = static_cast<int>(states.size());
   QuadraticPart q;
-  q.A = MatrixX::Zero(P, P);
+  q.A = gram_matrix(n, P, threads, [&](int i) { return MatrixX(policy.features(states[i])); });
   q.c = VectorX::Zero(P);
   for (const auto& x : states) {
-    const MatrixX F = policy.features(x);
     const auto o = policy.offset(x);
-    q.A.selfadjointView<Eigen::Lower>().rankUpdate(F.transpose());
-    q.c.noalias() += F.transpose() * o;
+    q.c.noalias() += policy.features(x).transpose() * o;
     q.c0 += o.squaredNorm();
   }
-  const double n = static_cast<double>(states.size());
-  q.A = q.A.selfadjointView<Eigen::Lower>();
   q.A /= n, q.c /= n, q.c0 /= n;
   if (!factorize) return q;
   MatrixX reg = q.A;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "minnorm/core/concepts.hpp"
+#include "minnorm/core/parallel.hpp"
 #include "minnorm/core/require.hpp"
 
 namespace minnorm {
@@ -33,29 +34,30 @@ struct Transition {
 // Mean data loss of policy parameters theta over fixed states, by querying the plant once per state.
 template <class Policy, TransitionPlant Plant, class C>
 double data_loss(const Policy& policy, const VectorX& theta, const Plant& plant, const C& clf,
-                 const std::vector<typename Plant::State>& states, double lambda) {
+                 const std::vector<typename Plant::State>& states, double lambda, int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "data_loss: no states");
   constexpr int N = Plant::State::RowsAtCompileTime;
-  double sum = 0;
-  for (const auto& x : states) {
+  const double sum = parallel_sum(static_cast<int>(states.size()), threads, [&](int i) {
+    const auto& x = states[i];
     const auto u = policy.act(x, theta);
-    sum += penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
-  }
+    return penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
+  });
   MINNORM_CHECK_FINITE(sum, "data_loss: the loss over ", states.size(), " states");
   return sum / static_cast<double>(states.size());
 }
 
 // The same for any controller u = ctrl(x) (for learners whose policy is not linear in parameters).
+// threads > 1 needs a ctrl that is safe to call concurrently.
 template <class Ctrl, TransitionPlant Plant, class C>
 double controller_data_loss(const Ctrl& ctrl, const Plant& plant, const C& clf,
-                            const std::vector<typename Plant::State>& states, double lambda) {
+                            const std::vector<typename Plant::State>& states, double lambda, int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "controller_data_loss: no states");
   constexpr int N = Plant::State::RowsAtCompileTime;
-  double sum = 0;
-  for (const auto& x : states) {
+  const double sum = parallel_sum(static_cast<int>(states.size()), threads, [&](int i) {
+    const auto& x = states[i];
     const typename Plant::Input u = ctrl(x);
-    sum += penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
-  }
+    return penalty_loss(u, delta_tilde<N>(clf, x, plant.transition(x, u), plant.dt()), lambda);
+  });
   MINNORM_CHECK_FINITE(sum, "controller_data_loss: the loss over ", states.size(), " states");
   return sum / static_cast<double>(states.size());
 }
