@@ -1,0 +1,192 @@
+// Robustness of the RABBIT controllers (issue 6 part 3): steps walked on the Bullet plant across plant mass
+// scales and noise, for the nominal controller (law (a) on the x1 model), the true-model controller (law (a)
+// on the plant's own model, x mass) and the learned one (u_m + the SAC residual, trained once at x2).
+// Noise, i.i.d. normal each 1 ms period: sensor noise on what the controller sees, q + N(0, sigma_q^2) on
+// every coordinate of q (m for x, z; rad for angles) and qdot + N(0, sigma_qdot^2); actuator noise on what
+// the plant gets, u + N(0, sigma_u^2) before the 150 N m box. Every walk starts from the published gait state.
+// Determinism: a walk's noise comes from a seed derived from its grid cell (mass, noise level, seed index),
+// never from a shared generator, and results are stored by job index, so any thread count gives the same
+// results; the three controllers of a cell see the same noise sequence. A noiseless cell is deterministic:
+// it is walked once and that result is given to every seed index.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "minnorm/core/random.hpp"
+#include "minnorm/core/require.hpp"
+#include "minnorm_bullet/rabbit_training.hpp"
+
+namespace minnorm::bullet {
+
+enum class RobustController { nominal = 0, true_model = 1, learned = 2 };
+inline constexpr int robust_controller_count = 3;
+inline const char* robust_controller_name(RobustController c) {
+  return c == RobustController::nominal ? "nominal" : c == RobustController::true_model ? "true" : "learned";
+}
+
+struct NoiseLevel {
+  double sigma_q = 0, sigma_qdot = 0, sigma_u = 0;  // rad (m), rad/s (m/s), N m
+  bool noiseless() const { return sigma_q == 0 && sigma_qdot == 0 && sigma_u == 0; }
+};
+
+struct RobustnessConfig {
+  std::vector<double> mass_scales = {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0};
+  std::vector<NoiseLevel> noises = {{}};
+  int seeds = 3;              // noisy cells: this many walks, seed indices 0 .. seeds-1
+  std::uint64_t seed = 0;     // base of every derived noise seed
+  int max_steps = 100;        // cap of one walk
+  int threads = 1;
+  std::vector<RobustController> controllers = {RobustController::nominal, RobustController::true_model,
+                                                RobustController::learned};
+  RabbitEnvConfig env{};      // torque box, residual limit S, plant settings (its mass scale is set per cell)
+};
+
+struct RobustnessWalk {
+  int mass_index = 0, noise_index = 0, seed_index = 0;
+  RobustController controller = RobustController::nominal;
+  double mass_scale = 1;
+  NoiseLevel noise{};
+  int steps_walked = 0;
+  bool fell = false;
+  double sim_seconds = 0, torque_rms = 0;
+};
+
+// The noise seed of a cell (shared by its controllers).
+inline std::uint64_t robustness_walk_seed(const RobustnessConfig& c, int mass_index, int noise_index, int seed_index) {
+  const auto cell = static_cast<std::uint64_t>(
+      (static_cast<long long>(mass_index) * static_cast<long long>(c.noises.size()) + noise_index) * c.seeds +
+      seed_index);
+  return derive_seed(c.seed, cell);
+}
+
+// A controller seen through the noise: u = inner(q + n_q, qdot + n_qdot) + n_u, drawing 18 normals a period.
+inline WalkController noisy_controller(WalkController inner, const NoiseLevel& n, std::uint64_t seed) {
+  if (n.noiseless()) return inner;
+  auto rng = std::make_shared<Rng>(seed);
+  return [inner = std::move(inner), n, rng](const Q& q, const Q& qdot) {
+    Q qn = q, vn = qdot;
+    for (int i = 0; i < 7; ++i) qn(i) += n.sigma_q * standard_normal(*rng);
+    for (int i = 0; i < 7; ++i) vn(i) += n.sigma_qdot * standard_normal(*rng);
+    U u = inner(qn, vn);
+    for (int i = 0; i < 4; ++i) u(i) += n.sigma_u * standard_normal(*rng);
+    return u;
+  };
+}
+
+// One walk of the study (any thread; builds its own plant and controller).
+inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::SquashedGaussianPolicy<float>* learned,
+                                      int mass_index, int noise_index, int seed_index, RobustController which) {
+  RobustnessWalk w;
+  w.mass_index = mass_index, w.noise_index = noise_index, w.seed_index = seed_index, w.controller = which;
+  w.mass_scale = c.mass_scales[static_cast<size_t>(mass_index)];
+  w.noise = c.noises[static_cast<size_t>(noise_index)];
+  RabbitEnvConfig ec = c.env;
+  ec.plant_mass_scale = w.mass_scale;
+  const rabbit::Gait& gait = ec.plant.gait;
+  const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
+  WalkController inner;
+  if (which == RobustController::learned) {
+    MINNORM_REQUIRE(learned != nullptr, "robustness_walk: the learned controller needs a policy");
+    auto ctrl = std::make_shared<LearnedRabbitController<float>>(*learned, gait, ec.residual_limit, ec.torque_limit);
+    inner = [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
+  } else {
+    const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
+    auto ctrl = std::make_shared<rabbit::RabbitController>(rabbit::default_model(model_scale), gait, cc);
+    inner = [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
+  }
+  const WalkController control =
+      noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));
+  const WalkResult r = rabbit_walk(ec, control, gait.q0, gait.dq0, c.max_steps, false);
+  w.steps_walked = r.steps_walked, w.fell = r.fell, w.sim_seconds = r.sim_seconds, w.torque_rms = r.torque_rms;
+  return w;
+}
+
+// Walks run_robustness takes (noiseless cells once).
+inline long robustness_walk_count(const RobustnessConfig& c) {
+  long n = 0;
+  for (const NoiseLevel& l : c.noises) n += l.noiseless() ? 1 : c.seeds;
+  return n * static_cast<long>(c.mass_scales.size() * c.controllers.size());
+}
+
+// Every walk of the grid, in the order (mass, noise, seed, controller); progress(done, total) is called
+// (serialized) after each walk. Runs on c.threads std::threads.
+inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
+                                                  const policy::SquashedGaussianPolicy<float>* learned,
+                                                  const std::function<void(long, long)>& progress = {}) {
+  MINNORM_REQUIRE(!c.mass_scales.empty() && !c.noises.empty() && c.seeds >= 1 && c.max_steps >= 1 &&
+                      c.threads >= 1 && !c.controllers.empty(),
+                  "run_robustness: ", c.mass_scales.size(), " mass scales, ", c.noises.size(), " noise levels, seeds ",
+                  c.seeds, ", max_steps ", c.max_steps, ", threads ", c.threads, ", ", c.controllers.size(),
+                  " controllers");
+  for (double m : c.mass_scales) MINNORM_REQUIRE(m > 0, "run_robustness: mass scale ", m, ", expected > 0");
+  for (const NoiseLevel& n : c.noises)
+    MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
+                    n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");
+  for (RobustController k : c.controllers)
+    MINNORM_REQUIRE(k != RobustController::learned || learned != nullptr,
+                    "run_robustness: the learned controller needs a policy");
+  // The jobs: noiseless cells once (seed index 0).
+  struct Job {
+    int m, n, s;
+    RobustController k;
+  };
+  std::vector<Job> jobs;
+  const int nm = static_cast<int>(c.mass_scales.size()), nn = static_cast<int>(c.noises.size());
+  for (int m = 0; m < nm; ++m)
+    for (int n = 0; n < nn; ++n)
+      for (int s = 0; s < (c.noises[static_cast<size_t>(n)].noiseless() ? 1 : c.seeds); ++s)
+        for (RobustController k : c.controllers) jobs.push_back({m, n, s, k});
+  std::vector<RobustnessWalk> done(jobs.size());
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  long finished = 0;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (size_t i = next++; i < jobs.size(); i = next++) {
+      try {
+        done[i] = robustness_walk(c, learned, jobs[i].m, jobs[i].n, jobs[i].s, jobs[i].k);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = jobs.size();  // stop handing out work
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      ++finished;
+      if (progress) progress(finished, static_cast<long>(jobs.size()));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < c.threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  // Expand the noiseless cells to every seed index.
+  std::vector<RobustnessWalk> out;
+  out.reserve(static_cast<size_t>(nm) * nn * c.seeds * c.controllers.size());
+  size_t j = 0;
+  for (int m = 0; m < nm; ++m)
+    for (int n = 0; n < nn; ++n) {
+      const bool once = c.noises[static_cast<size_t>(n)].noiseless();
+      const size_t first = j;
+      for (int s = 0; s < c.seeds; ++s) {
+        if (once) j = first;
+        for (size_t k = 0; k < c.controllers.size(); ++k) {
+          RobustnessWalk w = done[j++];
+          w.seed_index = s;
+          out.push_back(w);
+        }
+      }
+    }
+  return out;
+}
+
+}  // namespace minnorm::bullet
