@@ -24,6 +24,10 @@ target_include_directories(minnorm_bullet SYSTEM PRIVATE ${MINNORM_BULLET_INCLUD
 # Bullet's headers change layout with the precision: this must match the *-float64 libraries.
 target_compile_definitions(minnorm_bullet PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(minnorm_bullet
-  PUBLIC minnorm::minnorm
-  PRIVATE minnorm_project_flags ${MINNORM_BULLET_DYNAMICS} ${MINNORM_BULLET_COLLISION} ${MINNORM_BULLET_LINEARMATH})
+  PUBLIC minnorm::rabbit
+  PRIVATE $<BUILD_INTERFACE:minnorm_project_flags> ${MINNORM_BULLET_DYNAMICS} ${MINNORM_BULLET_COLLISION} ${MINNORM_BULLET_LINEARMATH})
+# As for minnorm_compiled_library: fixed-size Eigen types in our headers change layout with the ISA.
+if(MINNORM_NATIVE)
+  target_compile_options(minnorm_bullet PUBLIC -march=native)
+endif()
 set_target_properties(minnorm_bullet PROPERTIES POSITION_INDEPENDENT_CODE ON)

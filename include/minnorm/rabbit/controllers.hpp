@@ -5,28 +5,18 @@
 // plus PD, u = (L_g L_f y)^-1 (-L_f^2 y - (Kp/eps^2) y - (Kd/eps) ydot). Laws (b), (c) clip to the box.
 #pragma once
 
-#include <Eigen/LU>
 #include <limits>
 #include <string>
 
 #include "minnorm/clf/res_clf.hpp"
-#include "minnorm/control/min_norm.hpp"
 #include "minnorm/rabbit/hzd.hpp"
 
 namespace minnorm::rabbit {
 
 enum class Law { min_norm_u, min_norm_yddot, pd };
 
-inline Law parse_law(const std::string& s) {
-  if (s == "min-norm") return Law::min_norm_u;
-  if (s == "min-norm-yddot") return Law::min_norm_yddot;
-  if (s == "pd") return Law::pd;
-  MINNORM_REQUIRE(false, "unknown law '", s, "' (expected min-norm, min-norm-yddot or pd)");
-  return Law::min_norm_u;
-}
-inline const char* law_name(Law l) {
-  return l == Law::min_norm_u ? "min-norm" : l == Law::min_norm_yddot ? "min-norm-yddot" : "pd";
-}
+Law parse_law(const std::string& s);  // "min-norm", "min-norm-yddot" or "pd"
+const char* law_name(Law l);
 
 struct ControllerConfig {
   Law law = Law::min_norm_u;
@@ -50,11 +40,7 @@ struct ControlOutput {
 
 class RabbitController {
  public:
-  RabbitController(const Model& model, const Gait& gait, const ControllerConfig& config = {})
-      : model_(model), gait_(gait), config_(config), clf_(config.clf) {
-    MINNORM_REQUIRE(config.torque_limit > 0.0, "RabbitController: torque_limit is ", config.torque_limit,
-                    ", expected > 0");
-  }
+  RabbitController(const Model& model, const Gait& gait, const ControllerConfig& config = {});
 
   const Model& model() const { return model_; }
   const Gait& gait() const { return gait_; }
@@ -64,49 +50,10 @@ class RabbitController {
   U act(const Q& q, const Q& qdot) const { return evaluate(q, qdot).u; }
 
   // V(eta(q, qdot)) and the required decrease (c3/eps) V, without the dynamics (for Delta~ from data).
-  double clf_value(const Q& q, const Q& qdot) const { return clf_.value(outputs(gait_, q, qdot).eta()); }
-  double clf_rate(const Q& q, const Q& qdot) const { return clf_.rate(outputs(gait_, q, qdot).eta()); }
+  double clf_value(const Q& q, const Q& qdot) const;
+  double clf_rate(const Q& q, const Q& qdot) const;
 
-  ControlOutput evaluate(const Q& q, const Q& qdot) const {
-    const HzdTerms t = hzd_terms(model_, gait_, q, qdot);
-    ControlOutput out;
-    out.eta = t.eta();
-    out.tau = t.tau;
-    out.V = clf_.value(out.eta);
-    out.rate = clf_.rate(out.eta);
-    const auto lie = clf_.lie_u<4>(out.eta, t.lf2y, t.lglfy);
-    out.lf_v = lie.lf_v;
-    out.lg_v = lie.lg_v;
-    out.a = lie.lf_v + out.rate;
-    const bool bounded = std::isfinite(config_.torque_limit);
-    const U hi = U::Constant(config_.torque_limit), lo = -hi;
-    switch (config_.law) {
-      case Law::min_norm_u: {
-        const MinNormResult<4> r =
-            bounded ? min_norm_bounded<4>(out.a, out.lg_v, lo, hi) : min_norm_solve<4>(out.a, out.lg_v);
-        out.u = r.u;
-        out.multiplier = r.multiplier;
-        break;
-      }
-      case Law::min_norm_yddot: {
-        const auto l = clf_.lie_mu(out.eta);
-        const Vec4 mu = min_norm_solve<4>(l.lf_v + out.rate, l.lg_v).u;
-        out.u = t.lglfy.partialPivLu().solve(mu - t.lf2y);
-        break;
-      }
-      case Law::pd: {
-        const double eps = config_.clf.eps;
-        const Vec4 mu = -(config_.clf.kp / (eps * eps)) * t.y - (config_.clf.kd / eps) * t.ydot;
-        out.u = t.lglfy.partialPivLu().solve(mu - t.lf2y);
-        break;
-      }
-    }
-    if (bounded && config_.law != Law::min_norm_u) out.u = out.u.cwiseMax(lo).cwiseMin(hi);
-    MINNORM_CHECK_FINITE(out.u, "RabbitController (", law_name(config_.law), "): u at tau = ", t.tau);
-    out.feasible = out.a + out.lg_v.dot(out.u.transpose()) <= 1e-9 * (1.0 + std::abs(out.a));
-    out.stance_force = t.stance.force0 + t.stance.force_u * out.u;
-    return out;
-  }
+  ControlOutput evaluate(const Q& q, const Q& qdot) const;
 
  private:
   Model model_;

@@ -26,23 +26,13 @@ struct Model {
   double reflected_inertia() const { return rotor_inertia * gear_ratio * gear_ratio; }
 
   // Masses, link inertias and rotor inertia all times s (s = 2: the paper's true plant).
-  Model scaled(double s) const {
-    MINNORM_REQUIRE(s > 0.0, "Model::scaled: scale is ", s, ", expected > 0");
-    Model m = *this;
-    for (Link* l : {&m.torso, &m.femur, &m.tibia}) {
-      l->mass *= s;
-      l->inertia *= s;
-    }
-    m.rotor_inertia *= s;
-    m.mass_scale *= s;
-    return m;
-  }
+  Model scaled(double s) const;
 
   // Torso + 2 femurs + 2 tibias (32 kg at scale 1).
   double total_mass() const { return torso.mass + 2.0 * (femur.mass + tibia.mass); }
 };
 
-inline Model default_model(double mass_scale = 1.0) { return Model{}.scaled(mass_scale); }
+Model default_model(double mass_scale = 1.0);
 
 constexpr int nq = 7;  // q = [x_hip, z_hip, theta_T, q1R, q2R, q1L, q2L], right leg in stance
 constexpr int nu = 4;  // torques on q1R, q2R, q1L, q2L (hips and knees)
