@@ -4,9 +4,7 @@
 // measured from the plant at 1 ms (FACTS 1, 6). The learner sees transitions only, never the masses.
 #pragma once
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <Eigen/Core>
 
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
@@ -41,11 +39,7 @@ struct RabbitEnvConfig {
 // Observation, 19 entries: q (7; x from the stance toe), qdot (7), u_m / S (4) and the phase tau.
 // FACTS 6: u_m in the observation made 3 of 3 seeds walk against 2 of 3 with q, qdot alone.
 inline constexpr int rabbit_obs_dim = 19;
-inline Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit) {
-  Eigen::VectorXd o(rabbit_obs_dim);
-  o << q, qdot, u_m / limit, tau;
-  return o;
-}
+Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit);
 
 // What the last step saw (for tests, logs and the reward's hand check).
 struct RabbitStepInfo {
@@ -60,81 +54,23 @@ class RabbitEnv {
   using Observation = Eigen::VectorXd;
   using Action = Eigen::Matrix<double, 4, 1>;
 
-  explicit RabbitEnv(const RabbitEnvConfig& config = {})
-      : config_(config), gait_(config.plant.gait), plant_model_(rabbit::default_model(config.plant_mass_scale)),
-        nominal_(rabbit::default_model(1.0), gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
-    MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
-                        config.max_episode_time > 0 && config.published_start_prob >= 0 &&
-                        config.published_start_prob <= 1,
-                    "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
-                    ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
-                    ", published_start_prob ", config.published_start_prob);
-  }
+  explicit RabbitEnv(const RabbitEnvConfig& config = {});
 
-  static rabbit::ControllerConfig nominal_config(const RabbitEnvConfig& c) {
-    rabbit::ControllerConfig cc;
-    cc.law = rabbit::Law::min_norm_u;
-    cc.torque_limit = c.torque_limit;
-    return cc;
-  }
+  // The nominal controller's settings: law (a) on the x1 model, the actuator box of `c`.
+  static rabbit::ControllerConfig nominal_config(const RabbitEnvConfig& c);
 
   int observation_dim() const { return rabbit_obs_dim; }
   int action_dim() const { return 4; }
 
   // A start drawn from rng (see RabbitEnvConfig), then the episode from there.
-  Observation reset(Rng& rng) {
-    Q q = gait_.q0, v = gait_.dq0;
-    if (uniform(rng, 0.0, 1.0) >= config_.published_start_prob)
-      perturbed_start(plant_model_, gait_, rng(), config_.start_sq, config_.start_sv, q, v);
-    return reset_to(q, v);
-  }
-  Observation reset_to(const Q& q, const Q& qdot) {
-    plant_.set_state(q, qdot);
-    t_ = 0;
-    evaluate_nominal();
-    return observation();
-  }
+  Observation reset(Rng& rng);
+  Observation reset_to(const Q& q, const Q& qdot);
 
-  StepResult<Observation> step(const Action& a) {
-    MINNORM_CHECK_FINITE(a, "RabbitEnv::step action");
-    RabbitStepInfo& s = info_;
-    s = RabbitStepInfo{};
-    s.u_m = nominal_out_.u;
-    s.V0 = nominal_out_.V;
-    s.rate0 = nominal_out_.rate;
-    const U delta_u = config_.residual_limit * a.cwiseMax(-1.0).cwiseMin(1.0);
-    s.u = (s.u_m + delta_u).cwiseMax(-config_.torque_limit).cwiseMin(config_.torque_limit);
-    const auto t0 = std::chrono::steady_clock::now();
-    const StepEvent ev = plant_.step(s.u);
-    const auto t1 = std::chrono::steady_clock::now();
-    plant_seconds_ += std::chrono::duration<double>(t1 - t0).count();
-    t_ += RabbitPlant::dt;
-    ++plant_steps_;
-    evaluate_nominal();
-    s.V1 = nominal_out_.V;
-    s.stepped = ev.stepped;
-    s.fell = ev.fell;
-    // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
-    s.delta = ev.stepped ? 0.0 : (s.V1 - s.V0) / RabbitPlant::dt + s.rate0;
-    s.reward = std::max(config_.reward_floor,
-                        -config_.reward_scale * (s.u.squaredNorm() + config_.lambda * std::max(0.0, s.delta)));
-    if (s.fell) s.reward -= config_.fall_penalty;
-    s.time_limit = !s.fell && !s.stepped && t_ >= config_.max_episode_time - 0.5 * RabbitPlant::dt;
-    StepResult<Observation> r;
-    r.observation = observation();
-    r.reward = s.reward;
-    r.terminated = s.fell;
-    // The walk goes on after a step switch: it ends the episode but bootstraps (a terminal there
-    // would reward stepping early, since every reward is negative).
-    r.truncated = !s.fell && (s.stepped || s.time_limit);
-    return r;
-  }
+  StepResult<Observation> step(const Action& a);
 
   const RabbitStepInfo& last_step() const { return info_; }
   const rabbit::ControlOutput& nominal_output() const { return nominal_out_; }
-  Observation observation() const {
-    return rabbit_observation(plant_.q(), plant_.qdot(), nominal_out_.u, nominal_out_.tau, config_.residual_limit);
-  }
+  Observation observation() const;
   RabbitPlant& plant() { return plant_; }
   const rabbit::Model& plant_model() const { return plant_model_; }
   const rabbit::RabbitController& nominal() const { return nominal_; }
@@ -146,11 +82,7 @@ class RabbitEnv {
   long long plant_steps() const { return plant_steps_; }
 
  private:
-  void evaluate_nominal() {
-    const auto t0 = std::chrono::steady_clock::now();
-    nominal_out_ = nominal_.evaluate(plant_.q(), plant_.qdot());
-    controller_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
+  void evaluate_nominal();
 
   RabbitEnvConfig config_;
   rabbit::Gait gait_;
@@ -166,31 +98,15 @@ static_assert(Environment<RabbitEnv>);
 
 // The learned controller u = u_m + S tanh(mu(obs)) (deterministic), clipped to the actuator box: what
 // the evaluation walks, train_rabbit's final evaluation and simulate_rabbit --controller learned run.
+// Compiled for Scalar = float (train_rabbit's SAC) and double (src/bullet/rabbit_env.cpp).
 template <class Scalar>
 class LearnedRabbitController {
  public:
   LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
-                          double residual_limit, double torque_limit = 150)
-      : actor_(std::move(actor)), nominal_(rabbit::default_model(1.0), gait, nominal_cfg(torque_limit)),
-        limit_(residual_limit), torque_limit_(torque_limit) {
-    MINNORM_REQUIRE(actor_.obs_dim() == rabbit_obs_dim && actor_.act_dim() == 4, "LearnedRabbitController: actor has obs ",
-                    actor_.obs_dim(), ", act ", actor_.act_dim(), "; expected ", rabbit_obs_dim, ", 4");
-    actor_.net().make_workspace(ws_, 1);
-  }
-  U act(const Q& q, const Q& qdot) {
-    const rabbit::ControlOutput o = nominal_.evaluate(q, qdot);
-    obs_ = rabbit_observation(q, qdot, o.u, o.tau, limit_).cast<Scalar>();
-    actor_.mean_action(obs_, ws_, a_);
-    const U u = o.u + limit_ * a_.col(0).template cast<double>();
-    return u.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
-  }
+                          double residual_limit, double torque_limit = 150);
+  U act(const Q& q, const Q& qdot);
 
  private:
-  static rabbit::ControllerConfig nominal_cfg(double torque_limit) {
-    rabbit::ControllerConfig cc;
-    cc.torque_limit = torque_limit;
-    return cc;
-  }
   policy::SquashedGaussianPolicy<Scalar> actor_;
   rabbit::RabbitController nominal_;
   double limit_, torque_limit_;

@@ -4,8 +4,6 @@
 // Shared by simulate_rabbit, bench_rabbit and the learners' evaluation walks.
 #pragma once
 
-#include <chrono>
-#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
@@ -57,92 +55,11 @@ struct WalkResult {
   std::vector<double> post_impact_change;  // ||(q, qdot)_k - (q, qdot)_{k-1}|| at post_impact_periods after touchdown
   std::vector<WalkSample> samples;
   // Last entries of post_impact_change: the periodicity reached (inf if fewer than n steps).
-  double final_post_impact_change(int n = 5) const {
-    if (static_cast<int>(post_impact_change.size()) < n) return std::numeric_limits<double>::infinity();
-    double m = 0;
-    for (size_t i = post_impact_change.size() - n; i < post_impact_change.size(); ++i) m = std::max(m, post_impact_change[i]);
-    return m;
-  }
+  double final_post_impact_change(int n = 5) const;
 };
 
 // Walks from the plant's current state. `clf` and `gait` only measure (y, V); the controller decides.
-inline WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait,
-                       const ResClf<4>& clf, const WalkConfig& cfg = {},
-                       const std::function<void(const WalkSample&)>& on_sample = {}) {
-  MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1,
-                  "walk: max_steps ", cfg.max_steps, ", stall_time ", cfg.stall_time, ", torque_limit ",
-                  cfg.torque_limit, ", post_impact_periods ", cfg.post_impact_periods);
-  const auto wall0 = std::chrono::steady_clock::now();
-  WalkResult r;
-  const double max_time = cfg.max_time > 0 ? cfg.max_time : 1.0 * std::max(cfg.max_steps, 1);
-  const double t0 = plant.time(), x0 = plant.hip_x_world();
-  double sum_u2 = 0, sum_y2 = 0, last_step_t = t0;
-  long n = 0;
-  int since_step = -1;  // periods since the last touchdown (-1: none yet)
-  bool have_prev = false;
-  Q q_prev = Q::Zero(), v_prev = Q::Zero();
-  while (r.steps_walked < cfg.max_steps && plant.time() - t0 < max_time - 0.5 * RabbitPlant::dt) {
-    WalkSample s;
-    s.t = plant.time();
-    s.x_world = plant.hip_x_world();
-    s.q = plant.q();
-    s.qdot = plant.qdot();
-    s.step = r.steps_walked;
-    U u = control(s.q, s.qdot);
-    MINNORM_CHECK_FINITE(u, "walk: controller output at t = ", s.t);
-    if (cfg.torque_limit > 0) u = u.cwiseMax(-cfg.torque_limit).cwiseMin(cfg.torque_limit);
-    s.u = u;
-    const rabbit::Outputs o = rabbit::outputs(gait, s.q, s.qdot);
-    s.y = o.y;
-    s.tau = o.tau;
-    s.V = clf.value(o.eta());
-    sum_u2 += u.squaredNorm();
-    sum_y2 += o.y.squaredNorm();
-    r.torque_peak = std::max(r.torque_peak, u.cwiseAbs().maxCoeff());
-    ++n;
-
-    const StepEvent ev = plant.step(u);
-    const ContactForce f = plant.stance_force();
-    s.stance_fx = f.force(0);
-    s.stance_fz = f.force(1);
-    // Stance-force statistics between impacts (the impulse itself is not a stance force).
-    if (!ev.stepped && since_step != 0 && since_step + 1 >= cfg.post_impact_periods) {
-      r.min_stance_fz = std::min(r.min_stance_fz, f.force(1));
-      if (f.force(1) > 0) r.max_friction_ratio = std::max(r.max_friction_ratio, std::abs(f.force(0) / f.force(1)));
-    }
-    if (cfg.record) r.samples.push_back(s);
-    if (on_sample) on_sample(s);
-
-    if (ev.stepped) {
-      ++r.steps_walked;
-      r.step_times.push_back(plant.time());
-      last_step_t = plant.time();
-      since_step = 0;
-    } else if (since_step >= 0) {
-      ++since_step;
-    }
-    if (since_step == cfg.post_impact_periods) {
-      if (have_prev)
-        r.post_impact_change.push_back(
-            std::sqrt((plant.q() - q_prev).squaredNorm() + (plant.qdot() - v_prev).squaredNorm()));
-      q_prev = plant.q();
-      v_prev = plant.qdot();
-      have_prev = true;
-    }
-    if (ev.fell || plant.time() - last_step_t > cfg.stall_time) {
-      r.fell = true;
-      r.fall_time = plant.time() - t0;
-      r.fall_reason = ev.fell ? plant.fall_reason() : "stalled: no step for " + std::to_string(cfg.stall_time) + " s";
-      break;
-    }
-  }
-  r.sim_seconds = plant.time() - t0;
-  r.distance = plant.hip_x_world() - x0;
-  r.mean_speed = r.sim_seconds > 0 ? r.distance / r.sim_seconds : 0;
-  r.torque_rms = n > 0 ? std::sqrt(sum_u2 / (4.0 * n)) : 0;
-  r.tracking_error_rms = n > 0 ? std::sqrt(sum_y2 / n) : 0;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return r;
-}
+WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
+                const WalkConfig& cfg = {}, const std::function<void(const WalkSample&)>& on_sample = {});
 
 }  // namespace minnorm::bullet

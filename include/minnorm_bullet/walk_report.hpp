@@ -19,98 +19,19 @@ namespace minnorm::bullet {
 
 // The gait's start with joint angles perturbed by N(0, sq^2) and velocities by N(0, sv^2); then the hip
 // is moved so the stance toe is on the ground (x = 0) and the velocity is projected so it does not move.
-inline void perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_t seed, double sq, double sv,
-                            Q& q, Q& qdot) {
-  Rng rng(seed);
-  q = g.q0;
-  qdot = g.dq0;
-  for (int i = 2; i < 7; ++i) q(i) += sq * standard_normal(rng);
-  for (int i = 2; i < 7; ++i) qdot(i) += sv * standard_normal(rng);
-  q.head<2>() -= rabbit::toe_position(m, q, rabbit::Leg::right);
-  qdot.head<2>() -= rabbit::toe_jacobian(m, q, rabbit::Leg::right) * qdot;
-}
+void perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_t seed, double sq, double sv, Q& q,
+                     Q& qdot);
 
 // summary.json fields of simulate_rabbit; callers add their own keys to the returned object.
-inline io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
-  io::Json j;
-  j.set("steps_walked", r.steps_walked)
-      .set("fell", r.fell)
-      .set("fall_time", r.fall_time)
-      .set("fall_reason", r.fall_reason)
-      .set("mean_speed", r.mean_speed)
-      .set("tracking_error_rms", r.tracking_error_rms)
-      .set("torque_rms", r.torque_rms)
-      .set("torque_peak", r.torque_peak)
-      .set("plant_total_mass", plant_total_mass)
-      .set("sim_seconds", r.sim_seconds)
-      .set("wall_seconds", r.wall_seconds)
-      .set("distance", r.distance)
-      .set("min_stance_fz", std::isfinite(r.min_stance_fz) ? r.min_stance_fz : std::nan(""))
-      .set("max_friction_ratio", r.max_friction_ratio)
-      .set("final_post_impact_change", r.final_post_impact_change());
-  return j;
-}
+io::Json walk_summary(const WalkResult& r, double plant_total_mass);
 
 // log.csv: every `every`-th period (every = 1: one row per ms).
-inline void write_walk_log(const std::string& path, const WalkResult& r, int every) {
-  std::vector<std::string> h = {"t", "x_world"};
-  for (const char* n : {"x", "z", "thT", "q1R", "q2R", "q1L", "q2L"}) h.push_back(std::string("q_") + n);
-  for (const char* n : {"x", "z", "thT", "q1R", "q2R", "q1L", "q2L"}) h.push_back(std::string("qdot_") + n);
-  for (int i = 1; i <= 4; ++i) h.push_back("y" + std::to_string(i));
-  for (int i = 1; i <= 4; ++i) h.push_back("u" + std::to_string(i));
-  for (const char* n : {"V", "tau", "stance_fx", "stance_fz", "step"}) h.push_back(n);
-  io::CsvWriter csv(path, h);
-  for (size_t k = 0; k < r.samples.size(); k += static_cast<size_t>(std::max(every, 1))) {
-    const WalkSample& s = r.samples[k];
-    std::vector<double> row = {s.t, s.x_world};
-    for (int i = 0; i < 7; ++i) row.push_back(s.q(i));
-    for (int i = 0; i < 7; ++i) row.push_back(s.qdot(i));
-    for (int i = 0; i < 4; ++i) row.push_back(s.y(i));
-    for (int i = 0; i < 4; ++i) row.push_back(s.u(i));
-    for (double v : {s.V, s.tau, s.stance_fx, s.stance_fz, static_cast<double>(s.step)}) row.push_back(v);
-    csv.row(row);
-  }
-}
+void write_walk_log(const std::string& path, const WalkResult& r, int every);
 
 // The paper's figure 5 panels: tracking error ||y|| and torque ||u|| over time.
-inline void write_walk_plots(const std::string& path, const WalkResult& r, const std::string& title, int every) {
-  io::Series y{"||y||", {}, {}}, u{"||u||", {}, {}};
-  for (size_t k = 0; k < r.samples.size(); k += static_cast<size_t>(std::max(every, 1))) {
-    y.x.push_back(r.samples[k].t), y.y.push_back(r.samples[k].y.norm());
-    u.x.push_back(r.samples[k].t), u.y.push_back(r.samples[k].u.norm());
-  }
-  io::Figure fig;
-  fig.title = title;
-  fig.panels.push_back({"tracking error", "t (s)", "||y|| (rad)", {y}});
-  fig.panels.push_back({"control effort", "t (s)", "||u|| (N m)", {u}});
-  io::write_svg(path, fig);
-}
+void write_walk_plots(const std::string& path, const WalkResult& r, const std::string& title, int every);
 
 // Stick figures (torso, stance leg, swing leg) every `period` seconds, drawn at their world x.
-inline void write_stick_strip(const std::string& path, const rabbit::Model& m, const WalkResult& r, double period) {
-  if (r.samples.empty()) return;
-  const double x_lo = r.samples.front().x_world - 0.6, x_hi = r.samples.back().x_world + 0.6;
-  const double scale = 120, width = std::min(12000.0, (x_hi - x_lo) * scale + 40), height = 1.5 * scale + 40;
-  io::SvgCanvas c(width, height);
-  const auto X = [&](double x) { return 20 + (x - x_lo) * scale; };
-  const auto Y = [&](double z) { return height - 20 - z * scale; };
-  c.line(0, Y(0), width, Y(0), "#888", 1);
-  double next = r.samples.front().t;
-  for (const WalkSample& s : r.samples) {
-    if (s.t + 1e-9 < next) continue;
-    next += period;
-    Q q = s.q;
-    q(0) = s.x_world;  // draw in the world frame
-    const rabbit::Vec2 hip(q(0), q(1)), top = rabbit::torso_top(m, q);
-    c.line(X(hip(0)), Y(hip(1)), X(top(0)), Y(top(1)), "#333", 2);
-    for (auto [leg, color] : {std::pair{rabbit::Leg::right, "#1f77b4"}, std::pair{rabbit::Leg::left, "#d62728"}}) {
-      const rabbit::Vec2 knee = rabbit::knee_position(m, q, leg), toe = rabbit::toe_position(m, q, leg);
-      c.line(X(hip(0)), Y(hip(1)), X(knee(0)), Y(knee(1)), color, 1.5);
-      c.line(X(knee(0)), Y(knee(1)), X(toe(0)), Y(toe(1)), color, 1.5);
-    }
-  }
-  c.text(10, 16, "stance leg blue, swing leg red; one figure every " + io::detail::fmt(period) + " s", 12);
-  c.write(path);
-}
+void write_stick_strip(const std::string& path, const rabbit::Model& m, const WalkResult& r, double period);
 
 }  // namespace minnorm::bullet

@@ -1,5 +1,6 @@
-# minnorm::bullet: the compiled Bullet (btMultiBody) plant for RABBIT. Its public headers
-# (include/minnorm_bullet/) contain no Bullet types, so consumers need Bullet only at link time.
+# minnorm::bullet: the compiled Bullet (btMultiBody) plant for RABBIT, and what runs on it (walks and
+# their reports, the learning environment, SAC training). Its public headers (include/minnorm_bullet/)
+# contain no Bullet types, so consumers need Bullet only at link time.
 # Debian's libbullet-dev ships double-precision *-float64 libraries; its BulletConfig-float64.cmake
 # is not found by find_package under that name, so we locate headers and libraries ourselves.
 find_path(MINNORM_BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet)
@@ -15,7 +16,7 @@ if(NOT MINNORM_BULLET_INCLUDE_DIR OR NOT MINNORM_BULLET_DYNAMICS OR NOT MINNORM_
     "to build without the Bullet plant.")
 endif()
 
-add_library(minnorm_bullet rabbit_plant.cpp)
+add_library(minnorm_bullet rabbit_plant.cpp walk.cpp walk_report.cpp rabbit_env.cpp rabbit_training.cpp)
 add_library(minnorm::bullet ALIAS minnorm_bullet)
 target_include_directories(minnorm_bullet PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

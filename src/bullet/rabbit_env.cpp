@@ -1,0 +1,129 @@
+// The RABBIT learning environment on the Bullet plant and the learned controller
+// (minnorm_bullet/rabbit_env.hpp).
+#include "minnorm_bullet/rabbit_env.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "minnorm/core/random.hpp"
+#include "minnorm/core/require.hpp"
+
+namespace minnorm::bullet {
+
+Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit) {
+  Eigen::VectorXd o(rabbit_obs_dim);
+  o << q, qdot, u_m / limit, tau;
+  return o;
+}
+
+RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
+    : config_(config), gait_(config.plant.gait), plant_model_(rabbit::default_model(config.plant_mass_scale)),
+      nominal_(rabbit::default_model(1.0), gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
+  MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
+                      config.max_episode_time > 0 && config.published_start_prob >= 0 &&
+                      config.published_start_prob <= 1,
+                  "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
+                  ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
+                  ", published_start_prob ", config.published_start_prob);
+}
+
+rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
+  rabbit::ControllerConfig cc;
+  cc.law = rabbit::Law::min_norm_u;
+  cc.torque_limit = c.torque_limit;
+  return cc;
+}
+
+RabbitEnv::Observation RabbitEnv::reset(Rng& rng) {
+  Q q = gait_.q0, v = gait_.dq0;
+  if (uniform(rng, 0.0, 1.0) >= config_.published_start_prob)
+    perturbed_start(plant_model_, gait_, rng(), config_.start_sq, config_.start_sv, q, v);
+  return reset_to(q, v);
+}
+
+RabbitEnv::Observation RabbitEnv::reset_to(const Q& q, const Q& qdot) {
+  plant_.set_state(q, qdot);
+  t_ = 0;
+  evaluate_nominal();
+  return observation();
+}
+
+StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
+  MINNORM_CHECK_FINITE(a, "RabbitEnv::step action");
+  RabbitStepInfo& s = info_;
+  s = RabbitStepInfo{};
+  s.u_m = nominal_out_.u;
+  s.V0 = nominal_out_.V;
+  s.rate0 = nominal_out_.rate;
+  const U delta_u = config_.residual_limit * a.cwiseMax(-1.0).cwiseMin(1.0);
+  s.u = (s.u_m + delta_u).cwiseMax(-config_.torque_limit).cwiseMin(config_.torque_limit);
+  const auto t0 = std::chrono::steady_clock::now();
+  const StepEvent ev = plant_.step(s.u);
+  const auto t1 = std::chrono::steady_clock::now();
+  plant_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+  t_ += RabbitPlant::dt;
+  ++plant_steps_;
+  evaluate_nominal();
+  s.V1 = nominal_out_.V;
+  s.stepped = ev.stepped;
+  s.fell = ev.fell;
+  // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
+  s.delta = ev.stepped ? 0.0 : (s.V1 - s.V0) / RabbitPlant::dt + s.rate0;
+  s.reward = std::max(config_.reward_floor,
+                      -config_.reward_scale * (s.u.squaredNorm() + config_.lambda * std::max(0.0, s.delta)));
+  if (s.fell) s.reward -= config_.fall_penalty;
+  s.time_limit = !s.fell && !s.stepped && t_ >= config_.max_episode_time - 0.5 * RabbitPlant::dt;
+  StepResult<Observation> r;
+  r.observation = observation();
+  r.reward = s.reward;
+  r.terminated = s.fell;
+  // The walk goes on after a step switch: it ends the episode but bootstraps (a terminal there
+  // would reward stepping early, since every reward is negative).
+  r.truncated = !s.fell && (s.stepped || s.time_limit);
+  return r;
+}
+
+RabbitEnv::Observation RabbitEnv::observation() const {
+  return rabbit_observation(plant_.q(), plant_.qdot(), nominal_out_.u, nominal_out_.tau, config_.residual_limit);
+}
+
+void RabbitEnv::evaluate_nominal() {
+  const auto t0 = std::chrono::steady_clock::now();
+  nominal_out_ = nominal_.evaluate(plant_.q(), plant_.qdot());
+  controller_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+namespace {
+rabbit::ControllerConfig learned_nominal_config(double torque_limit) {
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = torque_limit;
+  return cc;
+}
+}  // namespace
+
+template <class Scalar>
+LearnedRabbitController<Scalar>::LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor,
+                                                         const rabbit::Gait& gait, double residual_limit,
+                                                         double torque_limit)
+    : actor_(std::move(actor)), nominal_(rabbit::default_model(1.0), gait, learned_nominal_config(torque_limit)),
+      limit_(residual_limit), torque_limit_(torque_limit) {
+  MINNORM_REQUIRE(actor_.obs_dim() == rabbit_obs_dim && actor_.act_dim() == 4, "LearnedRabbitController: actor has obs ",
+                  actor_.obs_dim(), ", act ", actor_.act_dim(), "; expected ", rabbit_obs_dim, ", 4");
+  actor_.net().make_workspace(ws_, 1);
+}
+
+template <class Scalar>
+U LearnedRabbitController<Scalar>::act(const Q& q, const Q& qdot) {
+  const rabbit::ControlOutput o = nominal_.evaluate(q, qdot);
+  obs_ = rabbit_observation(q, qdot, o.u, o.tau, limit_).cast<Scalar>();
+  actor_.mean_action(obs_, ws_, a_);
+  const U u = o.u + limit_ * a_.col(0).template cast<double>();
+  return u.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
+}
+
+template class LearnedRabbitController<float>;
+template class LearnedRabbitController<double>;
+
+}  // namespace minnorm::bullet
