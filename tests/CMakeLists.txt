@@ -51,7 +51,11 @@ if(MINNORM_BUILD_APPS)
     "train_rabbit|--lambda|-1"
     "simulate_rabbit|--controller|learned|--policy|/nonexistent/policy.ckpt"
     "simulate_rabbit|--controller|learned"
-    "simulate_rabbit|--mass-scale|abc")
+    "simulate_rabbit|--mass-scale|abc"
+    "robustness_rabbit|--bogus"
+    "robustness_rabbit|--threads|0"
+    "bench_controllers|--bogus"
+    "bench_controllers|--policy|/nonexistent/policy.ckpt")
   set(i 0)
   foreach(case ${minnorm_bad_inputs})
     string(REPLACE "|" ";" args "${case}")
