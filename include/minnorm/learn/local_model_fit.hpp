@@ -32,8 +32,6 @@ class LocalModelFit {
   LocalModelFit(const Policy& policy, const Plant& plant, const C& clf, const EllipsoidSampler<N>& region,
                 LocalModelFitConfig cfg, Rng& rng)
       : policy_(policy), plant_(plant), clf_(clf), region_(region), cfg_(cfg),
-        // Built in place: an unfactorized QuadraticPart holds an Eigen LLT whose status is unset, so it
-        // must not be copied or moved (UBSan flags the load).
         q_(quadratic_part(policy, region.sample(rng, cfg.quad_states), 0.0, false, cfg.solver.threads)) {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "LocalModelFit: rollouts is ", cfg.rollouts, ", expected >= 1");
     MINNORM_REQUIRE(cfg.probe > 0, "LocalModelFit: probe is ", cfg.probe, ", expected > 0");

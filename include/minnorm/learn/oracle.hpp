@@ -72,7 +72,7 @@ OracleResult minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
   const Matrix<N, N> P2 = 2.0 * clf.P();  // Hessian of V (quadratic CLF)
   // Curvature bounds from the one-step Jacobian at the start (it barely depends on u for short dt).
   const VectorX theta0 = theta_init.size() ? theta_init : VectorX::Zero(P);
-  MatrixX Hmaj = gram_matrix(n, P, cfg.threads, [&](int i) -> MatrixX {
+  MatrixX Hmaj = gram_matrix(n, P, cfg.threads, [&](int i, int) -> MatrixX {
     const Input u = policy.act(states[i], theta0);
     Matrix<N, NU> B;
     for (int j = 0; j < NU; ++j) {

@@ -100,7 +100,7 @@ class PolicyGradient {
   void epoch(Rng& rng) {
     const VectorX g = gradient_estimate(rng);
     const double eta = std::min(1.0, cfg_.step / std::pow(1.0 + epochs_ / cfg_.step_t0, cfg_.step_power));
-    theta_ -= eta * q_.A_llt.solve(0.5 * g);
+    theta_ -= eta * q_.llt().solve(0.5 * g);
     MINNORM_CHECK_FINITE(theta_, "PolicyGradient: theta after epoch ", epochs_);
     ++epochs_;
     history_.push_back(theta_);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "minnorm/core/parallel.hpp"
@@ -16,19 +17,27 @@ struct QuadraticPart {
   MatrixX A;   // E[Phi' Phi]
   VectorX c;   // E[Phi' o]
   double c0 = 0;  // E[o' o]
-  Eigen::LLT<MatrixX> A_llt;  // of A + ridge I
+  // Of A + ridge I, when factorized. Optional because a default-constructed Eigen::LLT leaves its status
+  // unset, and copying or moving it then reads an indeterminate value (UBSan flags it).
+  std::optional<Eigen::LLT<MatrixX>> A_llt;
 
   double value(const VectorX& theta) const { return theta.dot(A * theta) + 2 * c.dot(theta) + c0; }
   VectorX gradient(const VectorX& theta) const { return 2 * (A * theta + c); }
   // argmin_theta Q(theta) (with the ridge).
-  VectorX minimizer() const { return A_llt.solve(-c); }
+  VectorX minimizer() const { return llt().solve(-c); }
+  const Eigen::LLT<MatrixX>& llt() const {
+    MINNORM_REQUIRE(A_llt.has_value(), "QuadraticPart: built without factorization");
+    return *A_llt;
+  }
 };
 
-// sum_i R_i' R_i for row blocks R_i = rows(i) (k x P each): in a fixed number of chunks (independent of
+// sum_i R_i' R_i for row blocks R_i = rows(i, chunk) (k x P each): in gram_chunks chunks (independent of
 // the thread count, so results are too), each stacking 64 items into one matrix for a blocked update.
+// rows also learns which chunk item i is in, so callers can accumulate their own per-chunk sums.
+inline constexpr int gram_chunks = 8;
 template <class Rows>
 MatrixX gram_matrix(int n, int P, int threads, Rows&& rows) {
-  constexpr int chunks = 8, stack = 64;
+  constexpr int chunks = gram_chunks, stack = 64;
   std::vector<MatrixX> part(chunks, MatrixX::Zero(P, P));
   const int per = (n + chunks - 1) / chunks;
   parallel_for_blocks(chunks, threads, [&](int c) {
@@ -37,7 +46,7 @@ MatrixX gram_matrix(int n, int P, int threads, Rows&& rows) {
       const int m = std::min(stack, end - i0);
       int k = -1;
       for (int j = 0; j < m; ++j) {
-        const MatrixX R = rows(i0 + j);
+        const MatrixX R = rows(i0 + j, c);
         if (k < 0) k = static_cast<int>(R.rows()), F.resize(m * k, P);
         F.middleRows(j * k, k) = R;
       }
@@ -55,19 +64,24 @@ QuadraticPart quadratic_part(const Policy& policy, const std::vector<State>& sta
   MINNORM_REQUIRE(!states.empty(), "quadratic_part: no states");
   const int P = policy.num_params(), n = static_cast<int>(states.size());
   QuadraticPart q;
-  q.A = gram_matrix(n, P, threads, [&](int i) { return MatrixX(policy.features(states[i])); });
+  // c and c0 in the same pass as A (features computed once per state), per chunk, combined in order.
+  std::vector<VectorX> c(gram_chunks, VectorX::Zero(P));
+  std::vector<double> c0(gram_chunks, 0.0);
+  q.A = gram_matrix(n, P, threads, [&](int i, int chunk) {
+    MatrixX F = policy.features(states[i]);
+    const auto o = policy.offset(states[i]);
+    c[chunk].noalias() += F.transpose() * o;
+    c0[chunk] += o.squaredNorm();
+    return F;
+  });
   q.c = VectorX::Zero(P);
-  for (const auto& x : states) {
-    const auto o = policy.offset(x);
-    q.c.noalias() += policy.features(x).transpose() * o;
-    q.c0 += o.squaredNorm();
-  }
+  for (int k = 0; k < gram_chunks; ++k) q.c += c[k], q.c0 += c0[k];
   q.A /= n, q.c /= n, q.c0 /= n;
   if (!factorize) return q;
   MatrixX reg = q.A;
   reg.diagonal().array() += ridge * q.A.diagonal().mean();
-  q.A_llt.compute(reg);
-  MINNORM_REQUIRE(q.A_llt.info() == Eigen::Success, "quadratic_part: E[Phi' Phi] + ridge is not positive definite");
+  q.A_llt.emplace(reg);
+  MINNORM_REQUIRE(q.A_llt->info() == Eigen::Success, "quadratic_part: E[Phi' Phi] + ridge is not positive definite");
   return q;
 }
 
