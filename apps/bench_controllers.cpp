@@ -155,11 +155,7 @@ int main(int argc, char** argv) {
     // The learned controller: a train_rabbit checkpoint, or an untrained network of the same shape.
     learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
     if (!policy_file.empty()) {
-      try {
-        learn::load_sac_checkpoint(policy_file, sac, nullptr);
-      } catch (const io::CheckpointError& e) {
-        throw io::UsageError(std::string("--policy: ") + e.what());
-      }
+      bullet::load_policy_flag("--policy", policy_file, sac);
     }
     bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit);
     ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);

@@ -107,11 +107,7 @@ int main(int argc, char** argv) {
       train_seconds = tr.wall_seconds;
       learn::load_sac_checkpoint(tc.best_path, sac, nullptr);
     } else {
-      try {
-        learn::load_sac_checkpoint(policy_file, sac, nullptr);
-      } catch (const io::CheckpointError& e) {
-        throw io::UsageError(std::string("--policy: ") + e.what());
-      }
+      bullet::load_policy_flag("--policy", policy_file, sac);
     }
 
     const auto walks0 = std::chrono::steady_clock::now();

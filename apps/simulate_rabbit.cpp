@@ -58,11 +58,7 @@ int main(int argc, char** argv) {
       if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
       learn::Sac<float> sac(bullet::rabbit_sac_config(0));
-      try {
-        learn::load_sac_checkpoint(policy_file, sac, nullptr);
-      } catch (const io::CheckpointError& e) {
-        throw io::UsageError(std::string("--policy: ") + e.what());
-      }
+      bullet::load_policy_flag("--policy", policy_file, sac);
       learned = std::make_shared<bullet::LearnedRabbitController<float>>(sac.actor(), gait, residual_limit,
                                                                          torque_limit > 0 ? torque_limit : 1e9);
     } else if (!policy_file.empty()) {

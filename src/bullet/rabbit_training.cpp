@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "minnorm/io/cli.hpp"
 #include "minnorm/learn/sac_train.hpp"
 
 namespace minnorm::bullet {
@@ -36,6 +37,14 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const
   const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
   const rabbit::RabbitController meter(rabbit::default_model(1.0), ec.plant.gait, cc);
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
+}
+
+void load_policy_flag(const std::string& flag, const std::string& path, learn::Sac<float>& sac) {
+  try {
+    learn::load_sac_checkpoint(path, sac, nullptr);
+  } catch (const io::CheckpointError& e) {
+    throw io::UsageError(flag + ": " + e.what());
+  }
 }
 
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
