@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   using rabbit::Q;
   return io::run_app("train_rabbit", [&] {
     long env_steps = 20000, seed = 0;
-    double lambda = 1e4, residual_limit = 40;
+    double lambda = 1e4, residual_limit = 40, torque_limit = 150;
     int eval_steps = 100, threads = 1, eval_walk = 20;
     long eval_interval = 2000, eval_start_seed = 5;
     std::string out = "out/rabbit_train";
@@ -25,6 +25,10 @@ int main(int argc, char** argv) {
              std::numeric_limits<long>::max())
         .add("lambda", lambda, "penalty weight on max(0, Delta~) (FACTS 6: above the CLF-QP multiplier 1e4)", 0.0, 1e9)
         .add("residual-limit", residual_limit, "bound S of the learned residual per joint, N m", 1e-3, 150.0)
+        .add("torque-limit", torque_limit,
+             "actuator box |u_j| <= limit, N m: the learned u is clipped to it by construction, and the nominal "
+             "and true-model references use the bounded min-norm law",
+             1.0, 1e4)
         .add("eval-steps", eval_steps, "walking steps of the final evaluation", 1, 100000)
         .add("eval-interval", eval_interval, "env steps between evaluation walks during training", 1L, 10'000'000L)
         .add("eval-walk", eval_walk, "step cap of one evaluation walk during training", 1, 10000)
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
     tc.seed = static_cast<std::uint64_t>(seed);
     tc.env.lambda = lambda;
     tc.env.residual_limit = residual_limit;
+    tc.env.torque_limit = torque_limit;
     tc.eval_interval = eval_interval;
     tc.eval_walk_steps = eval_walk;
     tc.best_path = (dir / "policy.ckpt").string();
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
         .set("wall_seconds", wall)
         .set("lambda", lambda)
         .set("residual_limit", residual_limit)
+        .set("torque_limit", torque_limit)
         .set("seed", seed)
         .set("threads", threads)
         .set("eval_steps", eval_steps)
@@ -180,9 +186,9 @@ int main(int argc, char** argv) {
     std::printf("trained %lld env steps (%.1f s of data), %lld updates; best policy at %lld (eval score %d)\n",
                 tr.env_steps, tr.env_steps * 1e-3, tr.updates, tr.best_at, tr.best_score);
     for (const Run& r : runs)
-      std::printf("%-8s %4d steps%s  ||y|| rms %.4f  torque rms %.2f  speed %.3f m/s\n", r.name, r.r.steps_walked,
-                  r.r.fell ? (" (fell: " + r.r.fall_reason + ")").c_str() : "", r.r.tracking_error_rms,
-                  r.r.torque_rms, r.r.mean_speed);
+      std::printf("%-8s %4d steps%s  ||y|| rms %.4f  torque rms %.2f  peak %.1f  speed %.3f m/s\n", r.name,
+                  r.r.steps_walked, r.r.fell ? (" (fell: " + r.r.fall_reason + ")").c_str() : "",
+                  r.r.tracking_error_rms, r.r.torque_rms, r.r.torque_peak, r.r.mean_speed);
     std::printf("wall %.1f s: plant %.1f, controller %.1f, SAC %.1f, training evaluation walks %.1f, final %.1f\n",
                 wall, tr.plant_seconds, tr.controller_seconds, tr.sac_seconds, tr.eval_seconds, final_eval_seconds);
     std::printf("wrote %s\n", out.c_str());

@@ -49,6 +49,7 @@ if(MINNORM_BUILD_APPS)
     "train_pendulum|--out|/proc/minnorm_no_such_dir"
     "train_rabbit|--bogus"
     "train_rabbit|--lambda|-1"
+    "train_rabbit|--torque-limit|0"
     "simulate_rabbit|--controller|learned|--policy|/nonexistent/policy.ckpt"
     "simulate_rabbit|--controller|learned"
     "simulate_rabbit|--mass-scale|abc"
