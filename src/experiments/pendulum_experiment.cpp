@@ -27,29 +27,94 @@
 namespace minnorm {
 
 namespace detail {
+namespace {  // this file's helpers
 using PendulumModelCtrl = MinNormController<DoublePendulum, QuadraticClf<4>>;
+using State = Vector<4>;
+
+// Fixed evaluation sets, independent of the training seed.
+struct PendulumBatches {
+  std::vector<State> eval, stabilize, oracle, test;
+};
+PendulumBatches sample_batches(const PendulumExperimentConfig& cfg, const EllipsoidSampler<4>& region) {
+  Rng eval_rng(20200421);
+  PendulumBatches b;
+  b.eval = region.sample(eval_rng, cfg.eval_states);
+  b.stabilize = region.sample(eval_rng, cfg.stabilize_states);
+  b.oracle = region.sample(eval_rng, cfg.oracle_states);
+  // The expected loss E_x[...] is estimated on a large independent batch: the oracle's own batch
+  // favours it (it fits that batch's sample), so gaps are measured here.
+  b.test = region.sample(eval_rng, cfg.test_states);
+  return b;
+}
+
+// Actuator limits belong to the plant: learners see saturated transitions, and every controller we
+// report is clipped to the limit, so no learned action exceeds it.
+SimulatedPlant<DoublePendulum> pendulum_plant(const PendulumExperimentConfig& cfg) {
+  return SimulatedPlant<DoublePendulum>(DoublePendulum::truth(), cfg.dt, cfg.substeps, cfg.torque_limit);
+}
+
+// The oracle (exact minimizer of the data loss over the basis on the oracle batch) and the data losses
+// of the oracle and of u_m (theta = 0) on the test batch.
+struct OraclePart {
+  OracleResult orc;
+  double oracle_loss = 0, model_only_loss = 0;
+};
+template <class Policy>
+OraclePart oracle_part(const PendulumExperimentConfig& cfg, const Policy& policy, const SimulatedPlant<DoublePendulum>& plant,
+                       const QuadraticClf<4>& clf, const PendulumBatches& batches) {
+  OracleConfig oc;
+  oc.threads = cfg.threads;
+  OraclePart o;
+  o.orc = oracle_minimize(policy, plant, clf, batches.oracle, cfg.lambda, oc);
+  o.oracle_loss = data_loss(policy, o.orc.theta, plant, clf, batches.test, cfg.lambda, cfg.threads);
+  o.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, batches.test, cfg.lambda, cfg.threads);
+  return o;
+}
+
+// R, R_total against u* and the fraction of states where the true CLF condition is violated.
+template <class Ctrl>
+ControllerReport open_loop_report(const Ctrl& ctrl, const PendulumModelCtrl& u_star_ctrl, const std::vector<State>& states) {
+  ControllerReport r;
+  const auto e = controller_errors(ctrl, [&](const State& x) { return u_star_ctrl.act(x); }, states);
+  r.R = e.R, r.R_total = e.R_total;
+  r.violation_fraction = violation_fraction(ctrl, [&](const State& x, const Vector<2>& u) { return u_star_ctrl.delta(x, u); }, states);
+  return r;
+}
+
+template <class Policy>
+PendulumOracleReport oracle_report(const PendulumExperimentConfig& cfg, const Policy& policy, const PendulumModelCtrl& u_star_ctrl,
+                                   const EllipsoidSampler<4>& region, const QuadraticClf<4>& clf) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PendulumBatches batches = sample_batches(cfg, region);
+  const auto plant = pendulum_plant(cfg);
+  const OraclePart o = oracle_part(cfg, policy, plant, clf, batches);
+  const double L = cfg.torque_limit;
+  PendulumOracleReport r;
+  r.oracle_loss = o.oracle_loss, r.model_only_loss = o.model_only_loss, r.oracle_loss_oracle_batch = o.orc.loss;
+  r.oracle_kkt_violation = o.orc.kkt_violation, r.oracle_iterations = o.orc.outer_iterations;
+  r.num_params = policy.num_params();
+  r.oracle = open_loop_report([&](const State& x) -> Vector<2> { return policy.act(x, o.orc.theta).cwiseMax(-L).cwiseMin(L); },
+                              u_star_ctrl, batches.eval);
+  r.model_only = open_loop_report([&](const State& x) { return policy.base().act(x); }, u_star_ctrl, batches.eval);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
 template <class Policy>
 PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& policy, const PendulumModelCtrl& u_star_ctrl,
                             const EllipsoidSampler<4>& region, const QuadraticClf<4>& clf) {
-  using State = Vector<4>;
-  // Actuator limits belong to the plant: learners see saturated transitions, and every controller we
-  // report is clipped to the limit, so no learned action exceeds it.
-  const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), cfg.dt, cfg.substeps, cfg.torque_limit);
+  const auto plant = pendulum_plant(cfg);
   const double L = cfg.torque_limit;
   const auto clip = [L](const Vector<2>& u) -> Vector<2> { return u.cwiseMax(-L).cwiseMin(L); };
   const DoublePendulum truth = DoublePendulum::truth();
   PendulumResult res;
   res.num_params = policy.num_params();
-  // Fixed evaluation sets, independent of the training seed.
-  Rng eval_rng(20200421);
-  res.eval_states = region.sample(eval_rng, cfg.eval_states);
-  const std::vector<State> stab_states = region.sample(eval_rng, cfg.stabilize_states);
-  const std::vector<State> oracle_states = region.sample(eval_rng, cfg.oracle_states);
-  // The expected loss E_x[...] is estimated on a large independent batch: the oracle's own batch
-  // favours it (it fits that batch's sample), so gaps are measured here.
-  const std::vector<State> test_states = region.sample(eval_rng, cfg.test_states);
+  const PendulumBatches batches = sample_batches(cfg, region);
+  res.eval_states = batches.eval;
+  const std::vector<State>& stab_states = batches.stabilize;
+  const std::vector<State>& oracle_states = batches.oracle;
+  const std::vector<State>& test_states = batches.test;
   const auto u_star = [&](const State& x) { return u_star_ctrl.act(x); };
-  const auto delta_true = [&](const State& x, const Vector<2>& u) { return u_star_ctrl.delta(x, u); };
 
   Rng rng(cfg.seed);
   const auto t0 = std::chrono::steady_clock::now();
@@ -148,18 +213,17 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.theta = theta();
   res.env_steps = steps();
   res.data_seconds = res.env_steps * cfg.dt;
-  if (!cfg.evaluate) return res;
+  if (!cfg.evaluate || !cfg.final_evaluation) return res;
 
   const auto te = std::chrono::steady_clock::now();
-  OracleConfig oc;
-  oc.threads = cfg.threads;
-  const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, cfg.lambda, oc);
+  const OraclePart op = oracle_part(cfg, policy, plant, clf, batches);
+  const OracleResult& orc = op.orc;
   res.oracle_kkt_violation = orc.kkt_violation;
   res.oracle_iterations = orc.outer_iterations;
   const auto learned = frozen(res.theta);
   res.loss = controller_data_loss(learned, plant, clf, test_states, cfg.lambda, learned_threads);
-  res.oracle_loss = data_loss(policy, orc.theta, plant, clf, test_states, cfg.lambda, cfg.threads);
-  res.model_only_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, test_states, cfg.lambda, cfg.threads);
+  res.oracle_loss = op.oracle_loss;
+  res.model_only_loss = op.model_only_loss;
   res.loss_gap = res.loss / res.oracle_loss - 1;
   res.loss_oracle_batch = controller_data_loss(learned, plant, clf, oracle_states, cfg.lambda, learned_threads);
   res.oracle_loss_oracle_batch = orc.loss;
@@ -168,10 +232,7 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   const auto oracle = [&](const State& x) { return clip(policy.act(x, orc.theta)); };
   const auto model = [&](const State& x) { return policy.base().act(x); };
   auto report = [&](const auto& ctrl, int threads) {
-    ControllerReport r;
-    const auto e = controller_errors(ctrl, u_star, res.eval_states);
-    r.R = e.R, r.R_total = e.R_total;
-    r.violation_fraction = violation_fraction(ctrl, delta_true, res.eval_states);
+    ControllerReport r = open_loop_report(ctrl, u_star_ctrl, res.eval_states);
     r.stabilized_fraction = stabilized_fraction(truth, ctrl, clf, stab_states, cfg.stabilize_T, cfg.eval_control_dt, 0.1, threads);
     return r;
   };
@@ -198,32 +259,48 @@ PendulumResult run_pendulum(const PendulumExperimentConfig& cfg, const Policy& p
   res.eval_seconds = eval_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
   return res;
 }
-}  // namespace detail
 
-PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg) {
+// Builds the CLF, u_m, u* and cfg.basis's residual policy, and returns f(policy, u*, region, clf).
+template <class F>
+auto with_pendulum_policy(const PendulumExperimentConfig& cfg, F&& f) {
   MINNORM_REQUIRE(cfg.basis == "rbf" || cfg.basis == "structured", "unknown basis '", cfg.basis, "'");
   const QuadraticClf<4> clf = double_pendulum_clf();
   const EllipsoidSampler<4> region(clf.P(), clf.level());
   MINNORM_REQUIRE(cfg.torque_limit > 0, "torque_limit is ", cfg.torque_limit, ", expected > 0");
   // Under a torque limit, u_m and the reference u* are the bounded min-norm controllers (exact box solver).
   const auto min_norm = [&](const DoublePendulum& sys) {
-    if (!std::isfinite(cfg.torque_limit)) return detail::PendulumModelCtrl(sys, clf);
+    if (!std::isfinite(cfg.torque_limit)) return PendulumModelCtrl(sys, clf);
     const Vector<2> hi = Vector<2>::Constant(cfg.torque_limit);
-    return detail::PendulumModelCtrl(sys, clf, -hi, hi);
+    return PendulumModelCtrl(sys, clf, -hi, hi);
   };
-  const detail::PendulumModelCtrl u_m = min_norm(DoublePendulum::half_model());
-  const detail::PendulumModelCtrl u_star = min_norm(DoublePendulum::truth());
+  const PendulumModelCtrl u_m = min_norm(DoublePendulum::half_model());
+  const PendulumModelCtrl u_star = min_norm(DoublePendulum::truth());
   // The basis's centres come from the seed too, but from their own stream.
+  const std::uint64_t centres_seed = derive_seed(cfg.basis_seed.value_or(cfg.seed), 1);
   if (cfg.basis == "rbf") {
-    RbfBasis<4> basis(region, cfg.rbf, cfg.width, derive_seed(cfg.seed, 1));
+    RbfBasis<4> basis(region, cfg.rbf, cfg.width, centres_seed);
     const ResidualPolicy policy(u_m, RbfPolicy<4, 2>(std::move(basis)));
-    return detail::run_pendulum(cfg, policy, u_star, region, clf);
+    return f(policy, u_star, region, clf);
   }
   MINNORM_REQUIRE(cfg.rbf >= 4, "structured basis needs rbf >= 4, got ", cfg.rbf);
-  RbfBasis<4> basis(region, cfg.rbf / 4, cfg.width, derive_seed(cfg.seed, 1));
-  const ResidualPolicy policy(u_m, RbfPolicy<4, 2, MinNormStructure<detail::PendulumModelCtrl>>(
-                                       std::move(basis), MinNormStructure<detail::PendulumModelCtrl>{u_m}));
-  return detail::run_pendulum(cfg, policy, u_star, region, clf);
+  RbfBasis<4> basis(region, cfg.rbf / 4, cfg.width, centres_seed);
+  const ResidualPolicy policy(u_m, RbfPolicy<4, 2, MinNormStructure<PendulumModelCtrl>>(
+                                       std::move(basis), MinNormStructure<PendulumModelCtrl>{u_m}));
+  return f(policy, u_star, region, clf);
+}
+}  // namespace
+}  // namespace detail
+
+PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg) {
+  return detail::with_pendulum_policy(cfg, [&](const auto& policy, const auto& u_star, const auto& region, const auto& clf) {
+    return detail::run_pendulum(cfg, policy, u_star, region, clf);
+  });
+}
+
+PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg) {
+  return detail::with_pendulum_policy(cfg, [&](const auto& policy, const auto& u_star, const auto& region, const auto& clf) {
+    return detail::oracle_report(cfg, policy, u_star, region, clf);
+  });
 }
 
 }  // namespace minnorm

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,9 @@ struct PendulumExperimentConfig {
   double lambda = 10;             // see README: the gradient noise grows with lambda^2
   double noise = 0.3;             // probing noise std (N m)
   std::uint64_t seed = 1;
+  // The RBF centres are drawn as for this training seed (default: seed itself), so runs with several
+  // training seeds can share one basis, and with it one oracle (apps/compare_learners).
+  std::optional<std::uint64_t> basis_seed;
   int substeps = 10;              // RK4 substeps per control period in the simulated plant
   int eval_states = 1000;         // for R, R_total, violation_fraction (fixed evaluation seed)
   int stabilize_states = 100;     // for stabilized_fraction
@@ -40,6 +44,7 @@ struct PendulumExperimentConfig {
   int threads = 1;                // rollouts, solves and evaluations in parallel (results do not depend on it)
   bool progress = true;
   bool evaluate = true;           // false: train only (for benchmarks)
+  bool final_evaluation = true;   // false: the learning curve only (no oracle, no closed-loop evaluation)
 };
 
 struct ControllerReport {
@@ -74,6 +79,21 @@ struct PendulumResult {
   };
   std::vector<Trajectory> trajectories;
 };
+
+// What depends on the basis only (not on the learner or its training seed): the oracle, the exact
+// minimizer of the data loss over the basis on its fixed batch, and the model-only u_m (theta = 0).
+// Losses are on the same test batch as PendulumResult's (the same cfg gives the same batches).
+struct PendulumOracleReport {
+  double oracle_loss = 0, model_only_loss = 0;  // on the test batch
+  double oracle_loss_oracle_batch = 0;
+  ControllerReport oracle, model_only;          // R, R_total and violation_fraction (no closed loop)
+  double oracle_kkt_violation = 0;
+  int oracle_iterations = 0, num_params = 0;
+  double wall_seconds = 0;
+};
+
+// The oracle for cfg.basis (and cfg.basis_seed, or cfg.seed); cfg.learner is not used.
+PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg);
 
 // Trains with cfg.learner from transitions of the true pendulum, then (unless cfg.evaluate is false)
 // evaluates against u*, u_m and the oracle. Compiled once in minnorm::experiments (src/experiments).
