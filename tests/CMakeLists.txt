@@ -56,7 +56,11 @@ if(MINNORM_BUILD_APPS)
     "robustness_rabbit|--bogus"
     "robustness_rabbit|--threads|0"
     "bench_controllers|--bogus"
-    "bench_controllers|--policy|/nonexistent/policy.ckpt")
+    "bench_controllers|--policy|/nonexistent/policy.ckpt"
+    "compare_learners|--bogus"
+    "compare_learners|--learners|pg,sgd"
+    "compare_learners|--seeds|0"
+    "compare_learners|--data-seconds|1")
   set(i 0)
   foreach(case ${minnorm_bad_inputs})
     string(REPLACE "|" ";" args "${case}")
@@ -76,6 +80,14 @@ if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_pendulum
             "-DFILES=summary.json;controller_eval.csv;learning_curve.csv;learning_curve.svg;trajectories.csv;trajectories.svg"
             "-DKEYS=R;R_total;violation_fraction;stabilized_fraction;loss;oracle_loss;loss_gap;R_model_only;R_total_model_only;violation_fraction_model_only;stabilized_fraction_model_only;R_oracle;R_total_oracle;data_seconds;env_steps;wall_seconds;learner;basis;seed;rbf;lambda;dt"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
+endif()
+if(MINNORM_BUILD_APPS AND TARGET compare_learners AND NOT compare_learners_SKIPPED)
+  add_test(NAME apps/compare_learners_smoke
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:compare_learners>;--data-seconds;10;--seeds;2;--rbf;40;--test-states;500;--oracle-states;300;--eval-states;200;--curve-points;4;--quiet"
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_compare_learners
+            "-DFILES=summary.json;compare_learners.csv;compare_learners.svg"
+            "-DKEYS=seeds;data_seconds;wall_seconds;cpu_seconds;oracle_loss;R_total_oracle;pg_rbf;ars_structured;sac_rbf;fit_rbf;R_total_median;loss_gap_median;paper_R"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
 endif()
 if(MINNORM_BUILD_APPS AND TARGET train_swingup)

@@ -1,0 +1,85 @@
+// compare_learners: policy gradient, ARS and SAC (and the fit learner) on the double pendulum with the same
+// data budget, several training seeds and both bases (issue 6, item 4); learning curves of R_total and of
+// the loss gap to the oracle (median and spread over the seeds) in compare_learners.csv / .svg.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "minnorm/experiments/learner_comparison_report.hpp"
+#include "minnorm/io/cli.hpp"
+
+namespace {
+// "pg,ars" -> {"pg", "ars"}; every entry one of the allowed names.
+std::vector<std::string> parse_names(const std::string& flag, const std::string& text, const std::vector<std::string>& allowed) {
+  std::vector<std::string> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (std::find(allowed.begin(), allowed.end(), item) == allowed.end())
+      throw minnorm::io::UsageError("--" + flag + ": '" + item + "' is not one of the allowed values");
+    v.push_back(item);
+  }
+  if (v.empty()) throw minnorm::io::UsageError("--" + flag + ": empty list");
+  return v;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace minnorm;
+  return io::run_app("compare_learners", [&] {
+    LearnerComparisonConfig cfg;
+    cfg.run.test_states = 20000;
+    cfg.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::string out = "out/compare_learners", learners = "fit,pg,ars,sac", bases = "rbf,structured";
+    double data_seconds = 500;
+    bool quiet = false;
+    io::Cli cli("compare_learners",
+                "Policy gradient, ARS, SAC and the fit learner on the double pendulum with the same data budget\n"
+                "(one-step transitions), --seeds training seeds and both bases (sharing the RBF centres of\n"
+                "train_pendulum --seed 1, so one oracle per basis). Learning curves of R_total against u* and of\n"
+                "the loss gap to the oracle, loss / oracle_loss - 1 on the same --test-states states; median and\n"
+                "min-max over the seeds. SAC does not use the basis: its runs are shared by both bases.\n"
+                "Defaults: 3 seeds x 4 learners x 2 bases (21 trainings) of 500 s of data each, 20 curve points\n"
+                "(fit: 7), 20,000 test states, 2 oracles: 9 minutes wall / 6.5 CPU-minutes on a busy 2-core machine.");
+    cli.add("learners", learners, "comma-separated: fit, pg, ars, sac")
+        .add("bases", bases, "comma-separated: rbf, structured")
+        .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
+        .add("data-seconds", data_seconds, "data budget per run (s): epochs = this / (rollouts x dt)", 0.0, 1e6)
+        .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", 2, 1000000)
+        .add("rbf", cfg.run.rbf, "RBF centres (structured: rbf/4 centres, same parameter count)", 4, 100000)
+        .add("lambda", cfg.run.lambda, "penalty weight lambda", 1e-9, 1e9)
+        .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run (fit: a third, by doubling)", 1, 10000)
+        .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10, 10000000)
+        .add("oracle-states", cfg.run.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
+        .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", 10, 1000000)
+        .add("threads", cfg.threads, "runs in parallel (the numbers do not depend on it)", 1, 256)
+        .add("out", out, "output directory")
+        .add_switch("quiet", quiet, "no progress output");
+    if (!cli.parse(argc, argv)) return 0;
+    const std::vector<std::string> learner_names{"fit", "pg", "ars", "sac"};
+    cfg.learners = parse_names("learners", learners, learner_names);
+    cfg.bases = parse_names("bases", bases, {"rbf", "structured"});
+    if (cfg.run.rollouts % 2 != 0)
+      throw io::UsageError("--rollouts must be even (pg's antithetic pairs), got " + std::to_string(cfg.run.rollouts));
+    cfg.run.epochs = static_cast<int>(std::lround(data_seconds / (cfg.run.rollouts * cfg.run.dt)));
+    if (cfg.run.epochs < 1) throw io::UsageError("--data-seconds: less than one epoch of data");
+    cfg.progress = !quiet;
+    const auto dir = io::prepare_out_dir(out);
+    const LearnerComparison c = compare_learners(cfg);
+    write_comparison_report(dir, cfg, c);
+    std::printf("%zu runs of %.0f s of data (%d epochs x %d rollouts), %d seeds: %.0f s wall, %.0f s CPU, %d threads\n",
+                c.runs.size(), cfg.run.epochs * cfg.run.rollouts * cfg.run.dt, cfg.run.epochs, cfg.run.rollouts, cfg.seeds,
+                c.wall_seconds, c.cpu_seconds, cfg.threads);
+    for (const auto& o : c.oracles)
+      std::printf("oracle, %s basis: loss %.4f, R_total %.3f (u_m: loss %.4f, R_total %.3f)\n", o.basis.c_str(),
+                  o.report.oracle_loss, o.report.oracle.R_total, o.report.model_only_loss, o.report.model_only.R_total);
+    std::printf("%-6s %-11s %24s %24s %8s\n", "", "", "R_total med [min, max]", "loss_gap med [min, max]", "train s");
+    for (const auto& b : c.bands)
+      std::printf("%-6s %-11s %7.3f [%6.3f, %6.3f] %7.3f [%6.3f, %6.3f] %8.1f\n", b.learner.c_str(), b.basis.c_str(),
+                  b.R_total.median.back(), b.R_total.min.back(), b.R_total.max.back(), b.loss_gap.median.back(),
+                  b.loss_gap.min.back(), b.loss_gap.max.back(), b.median_train_seconds);
+    std::printf("paper (pg): R = %.3f at %.0f s of data\nwrote %s\n", kPaperR, kPaperDataSeconds, out.c_str());
+    return 0;
+  });
+}

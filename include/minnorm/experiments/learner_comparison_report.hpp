@@ -1,0 +1,128 @@
+// Writes a learner comparison (learner_comparison.hpp): compare_learners.csv (one row per run and curve
+// point), compare_learners.svg (R_total and loss gap against seconds of data per basis: median over the
+// seeds and the min-max band's outline per learner, the oracle and u_m for reference, the paper's point)
+// and summary.json (the oracles, and per learner and basis the final medians and spreads).
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "minnorm/experiments/learner_comparison.hpp"
+#include "minnorm/io/json.hpp"
+#include "minnorm/io/svg.hpp"
+
+namespace minnorm {
+
+// The paper's result for the double pendulum (policy gradient): R = 0.044 after 8.3 min = 500 s of data.
+inline constexpr double kPaperR = 0.044, kPaperDataSeconds = 500;
+
+inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const LearnerComparison& c) {
+  const PendulumExperimentConfig& r = cfg.run;
+  io::Json j;
+  j.set("seeds", cfg.seeds).set("basis_seed", static_cast<unsigned long long>(cfg.basis_seed));
+  j.set("epochs", r.epochs).set("rollouts", r.rollouts).set("dt", r.dt).set("data_seconds", r.epochs * r.rollouts * r.dt);
+  j.set("rbf", r.rbf).set("lambda", r.lambda).set("curve_points", r.curve_points);
+  j.set("test_states", r.test_states).set("oracle_states", r.oracle_states).set("eval_states", r.eval_states);
+  j.set("threads", cfg.threads).set("wall_seconds", c.wall_seconds).set("cpu_seconds", c.cpu_seconds);
+  j.set("paper_R", kPaperR).set("paper_data_seconds", kPaperDataSeconds);
+  io::Json oracles;
+  for (const auto& o : c.oracles) {
+    io::Json k;
+    k.set("oracle_loss", o.report.oracle_loss).set("model_only_loss", o.report.model_only_loss);
+    k.set("R_oracle", o.report.oracle.R).set("R_total_oracle", o.report.oracle.R_total);
+    k.set("R_model_only", o.report.model_only.R).set("R_total_model_only", o.report.model_only.R_total);
+    k.set("num_params", o.report.num_params).set("oracle_kkt_violation", o.report.oracle_kkt_violation);
+    k.set("wall_seconds", o.report.wall_seconds);
+    oracles.set(o.basis, k);
+  }
+  j.set("oracles", oracles);
+  io::Json finals;
+  for (const auto& b : c.bands) {
+    io::Json k;
+    k.set("seeds", b.seeds).set("data_seconds", b.data_seconds.back());
+    k.set("R_total_median", b.R_total.median.back()).set("R_total_min", b.R_total.min.back()).set("R_total_max", b.R_total.max.back());
+    k.set("loss_gap_median", b.loss_gap.median.back()).set("loss_gap_min", b.loss_gap.min.back());
+    k.set("loss_gap_max", b.loss_gap.max.back()).set("R_median", b.R.median.back());
+    k.set("train_seconds_median", b.median_train_seconds);
+    finals.set(b.learner + "_" + b.basis, k);
+  }
+  j.set("final", finals);
+  return j;
+}
+
+inline void write_comparison_csv(const std::string& path, const LearnerComparison& c) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f << "learner,basis,seed,epoch,data_seconds,loss,oracle_loss,loss_gap,R,R_total,train_seconds\n";
+  for (const auto& r : c.runs) {
+    double oracle_loss = 0;
+    for (const auto& o : c.oracles)
+      if (o.basis == r.basis) oracle_loss = o.report.oracle_loss;
+    for (const auto& p : r.curve) {
+      char row[256];
+      std::snprintf(row, sizeof row, "%s,%s,%llu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.learner.c_str(), r.basis.c_str(),
+                    static_cast<unsigned long long>(r.seed), p.epoch, p.data_seconds, p.loss, oracle_loss, p.loss_gap, p.R,
+                    p.R_total, r.train_seconds);
+      f << row;
+    }
+  }
+}
+
+inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const LearnerComparison& c) {
+  io::Figure fig;
+  char title[160];
+  std::snprintf(title, sizeof title, "double pendulum: learners side by side (%d seeds: median and min-max band)", cfg.seeds);
+  fig.title = title;
+  fig.width = 900;
+  const auto band_outline = [](const std::string& label, const std::vector<double>& x, const SeedSpread& s, const char* col) {
+    io::Series o{label, {}, {}, col};
+    o.dashed = true;
+    for (size_t i = 0; i < x.size(); ++i) o.x.push_back(x[i]), o.y.push_back(s.min[i]);
+    for (size_t i = x.size(); i-- > 0;) o.x.push_back(x[i]), o.y.push_back(s.max[i]);
+    if (!x.empty()) o.x.push_back(x[0]), o.y.push_back(s.min[0]);
+    return o;
+  };
+  for (const bool gap : {false, true})
+    for (const auto& o : c.oracles) {
+      io::Panel p;
+      p.title = std::string(gap ? "loss gap to the oracle, loss / oracle_loss - 1 (log)" : "R_total against u* (clipped at 1.2)") +
+                ", " + o.basis + " basis";
+      p.xlabel = "seconds of data";
+      p.ylabel = gap ? "loss gap" : "R_total";
+      p.log_y = gap;
+      double x_end = 0;
+      for (size_t l = 0; l < cfg.learners.size(); ++l)
+        for (const auto& b : c.bands) {
+          if (b.learner != cfg.learners[l] || b.basis != o.basis) continue;
+          const char* col = io::palette(l);
+          const SeedSpread& s = gap ? b.loss_gap : b.R_total;
+          io::Series m{b.learner + " median", b.data_seconds, s.median, col};
+          m.markers = true;
+          p.series.push_back(m);
+          p.series.push_back(band_outline(b.learner + " min-max", b.data_seconds, s, col));
+          x_end = std::max(x_end, b.data_seconds.back());
+        }
+      if (!gap) {
+        io::Series orc{"oracle", {0, x_end}, {o.report.oracle.R_total, o.report.oracle.R_total}, "#555555"};
+        io::Series um{"u_m (model only)", {0, x_end}, {o.report.model_only.R_total, o.report.model_only.R_total}, "#aaaaaa"};
+        orc.dashed = um.dashed = true;
+        io::Series paper{"paper: R 0.044 (pg)", {kPaperDataSeconds}, {kPaperR}, "#000000"};
+        paper.markers = true;
+        p.series.push_back(orc), p.series.push_back(um), p.series.push_back(paper);
+        p.y_min = 0, p.y_max = 1.2;  // u_m is 0.79; SAC's early transient (up to ~4.6) would flatten the rest
+      }
+      fig.panels.push_back(p);
+    }
+  return fig;
+}
+
+inline void write_comparison_report(const std::filesystem::path& out, const LearnerComparisonConfig& cfg,
+                                    const LearnerComparison& c) {
+  comparison_summary(cfg, c).write((out / "summary.json").string());
+  write_comparison_csv((out / "compare_learners.csv").string(), c);
+  io::write_svg((out / "compare_learners.svg").string(), comparison_figure(cfg, c));
+}
+
+}  // namespace minnorm
