@@ -104,8 +104,14 @@ int main(int argc, char** argv) {
                 law.c_str(), mass_scale, r.steps_walked,
                 r.fell ? (" then fell at " + io::detail::fmt(r.fall_time) + " s (" + r.fall_reason + ")").c_str() : "",
                 r.sim_seconds, r.wall_seconds);
-    std::printf("speed %.3f m/s, torque rms %.2f / peak %.1f N m, ||y|| rms %.4f rad, post-impact change %.2g\n",
-                r.mean_speed, r.torque_rms, r.torque_peak, r.tracking_error_rms, r.final_post_impact_change());
+    std::printf("speed %.3f m/s, torque rms %.2f / peak %.1f N m, ||y|| rms %.4f rad\n", r.mean_speed, r.torque_rms,
+                r.torque_peak, r.tracking_error_rms);
+    // Periodicity (walk.hpp): the raw post-impact sample is mostly the 1 ms clock's jitter against the
+    // impact; the Poincare section (swing toe descending through 2 cm, interpolated) is the gait's own.
+    std::printf("step-to-step change, last 5 steps: post-impact sample (raw) %.2g, Poincare section %.2g "
+                "(after step 20: median %.2g, p90 %.2g, max %.2g)\n",
+                r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
+                r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

@@ -26,6 +26,13 @@ struct WalkConfig {
   // an impact over the first one or two periods (a speculative contact, then the rest of the impulse),
   // so the state at the touchdown itself is mid-impact.
   int post_impact_periods = 3;
+  // Poincare section for the periodicity that does not depend on the 1 ms clock: the state when the
+  // swing toe descends through this height late in the step (tau > 0.5), linearly interpolated between
+  // the two 1 ms samples that bracket the crossing. Both samples are in flight, before any contact, so
+  // nothing of the impact is mixed in; the crossing is about 25 ms before touchdown at the gait's toe
+  // speed (0.76 m/s). Linear interpolation moves the section state by under 1e-4 (checked against a
+  // cubic through four samples).
+  double section_toe_height = 0.02;  // m
   bool record = true;        // keep one WalkSample per period (for logs and plots)
 };
 
@@ -52,10 +59,23 @@ struct WalkResult {
   double min_stance_fz = std::numeric_limits<double>::infinity();  // between impacts, N
   double max_friction_ratio = 0;        // max |Fx / Fz| on the stance toe between impacts
   std::vector<double> step_times;       // touchdown times
-  std::vector<double> post_impact_change;  // ||(q, qdot)_k - (q, qdot)_{k-1}|| at post_impact_periods after touchdown
+  // Raw figure: ||(q, qdot)_k - (q, qdot)_{k-1}|| of the 1 ms sample post_impact_periods after touchdown.
+  // The sample falls 3.0 to 4.0 ms after the impact depending on where the impact lands in the 1 ms
+  // clock, and right after an impact the legs accelerate at about 170 rad/s^2 (norm), so this figure
+  // is mostly that timing jitter (about 0.17 per ms of difference between consecutive steps), not a
+  // change of the gait.
+  std::vector<double> post_impact_change;
+  // Poincare-section figure: the same norm between consecutive steps' states on the pre-impact section
+  // (WalkConfig::section_toe_height), one entry per step from the second section crossing on.
+  std::vector<double> pre_impact_change;
   std::vector<WalkSample> samples;
   // Last entries of post_impact_change: the periodicity reached (inf if fewer than n steps).
   double final_post_impact_change(int n = 5) const;
+  // Max of the last n entries of pre_impact_change (inf if fewer than n).
+  double final_pre_impact_change(int n = 5) const;
+  // Quantile p in [0, 1] of pre_impact_change after the first `skip` entries (the transient from the
+  // start); inf if none are left.
+  double pre_impact_change_quantile(double p, int skip = 20) const;
 };
 
 // Walks from the plant's current state. `clf` and `gait` only measure (y, V); the controller decides.

@@ -23,6 +23,14 @@ void perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_
                      Q& qdot);
 
 // summary.json fields of simulate_rabbit; callers add their own keys to the returned object.
+// Periodicity (walk.hpp), all in the norm ||(q, qdot)_k - (q, qdot)_{k-1}|| over the 14 coordinates:
+//   final_post_impact_change  max over the last 5 steps of the raw figure, the 1 ms sample 3 periods
+//                             after touchdown. Mostly the jitter of that sample against the impact
+//                             instant (it falls 3.0 to 4.0 ms after the impact), not a change of the gait.
+//   final_pre_impact_change   max over the last 5 steps on the Poincare section (the state when the swing
+//                             toe descends through 2 cm, interpolated between the two bracketing samples).
+//   pre_impact_change_median, _p90, _max   the same section figure over all steps after the first 20.
+// A figure that cannot be formed (too few steps) is null.
 io::Json walk_summary(const WalkResult& r, double plant_total_mass);
 
 // log.csv: every `every`-th period (every = 1: one row per ms).

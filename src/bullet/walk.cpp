@@ -6,21 +6,34 @@
 #include <cmath>
 
 #include "minnorm/core/require.hpp"
+#include "minnorm/rabbit/planar_dynamics.hpp"
 
 namespace minnorm::bullet {
+namespace {
+double max_of_last(const std::vector<double>& v, int n) {
+  if (n < 1 || static_cast<int>(v.size()) < n) return std::numeric_limits<double>::infinity();
+  return *std::max_element(v.end() - n, v.end());
+}
+}  // namespace
 
-double WalkResult::final_post_impact_change(int n) const {
-  if (static_cast<int>(post_impact_change.size()) < n) return std::numeric_limits<double>::infinity();
-  double m = 0;
-  for (size_t i = post_impact_change.size() - n; i < post_impact_change.size(); ++i) m = std::max(m, post_impact_change[i]);
-  return m;
+double WalkResult::final_post_impact_change(int n) const { return max_of_last(post_impact_change, n); }
+double WalkResult::final_pre_impact_change(int n) const { return max_of_last(pre_impact_change, n); }
+
+double WalkResult::pre_impact_change_quantile(double p, int skip) const {
+  MINNORM_REQUIRE(p >= 0 && p <= 1 && skip >= 0, "pre_impact_change_quantile: p ", p, ", skip ", skip);
+  if (static_cast<int>(pre_impact_change.size()) <= skip) return std::numeric_limits<double>::infinity();
+  std::vector<double> v(pre_impact_change.begin() + skip, pre_impact_change.end());
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::lround(p * static_cast<double>(v.size() - 1)))];
 }
 
 WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
                 const WalkConfig& cfg, const std::function<void(const WalkSample&)>& on_sample) {
-  MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1,
+  MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1 &&
+                      cfg.section_toe_height > 0,
                   "walk: max_steps ", cfg.max_steps, ", stall_time ", cfg.stall_time, ", torque_limit ",
-                  cfg.torque_limit, ", post_impact_periods ", cfg.post_impact_periods);
+                  cfg.torque_limit, ", post_impact_periods ", cfg.post_impact_periods, ", section_toe_height ",
+                  cfg.section_toe_height);
   const auto wall0 = std::chrono::steady_clock::now();
   WalkResult r;
   const double max_time = cfg.max_time > 0 ? cfg.max_time : 1.0 * std::max(cfg.max_steps, 1);
@@ -30,6 +43,11 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
   int since_step = -1;  // periods since the last touchdown (-1: none yet)
   bool have_prev = false;
   Q q_prev = Q::Zero(), v_prev = Q::Zero();
+  // Pre-impact Poincare section (WalkConfig::section_toe_height): at most one crossing per step.
+  using State = Eigen::Matrix<double, 14, 1>;
+  bool section_done = false, have_section = false;
+  State section_prev = State::Zero();
+  const auto swing_toe_z = [&](const Q& q) { return rabbit::toe_position(plant.model(), q, rabbit::Leg::left)(1); };
   while (r.steps_walked < cfg.max_steps && plant.time() - t0 < max_time - 0.5 * RabbitPlant::dt) {
     WalkSample s;
     s.t = plant.time();
@@ -62,11 +80,28 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
     if (cfg.record) r.samples.push_back(s);
     if (on_sample) on_sample(s);
 
+    // The swing toe descends through the section height within this period (no touchdown in it, so
+    // both ends carry the same labels): interpolate the state linearly to the crossing.
+    if (!ev.stepped && !section_done && plant.tau() > 0.5) {
+      const double z0 = swing_toe_z(s.q), z1 = swing_toe_z(plant.q()), h = cfg.section_toe_height;
+      if (z0 > h && z1 <= h) {
+        const double w = (z0 - h) / (z0 - z1);
+        State x;
+        x.head<7>() = (1 - w) * s.q + w * plant.q();
+        x.tail<7>() = (1 - w) * s.qdot + w * plant.qdot();
+        if (have_section) r.pre_impact_change.push_back((x - section_prev).norm());
+        section_prev = x;
+        have_section = true;
+        section_done = true;
+      }
+    }
+
     if (ev.stepped) {
       ++r.steps_walked;
       r.step_times.push_back(plant.time());
       last_step_t = plant.time();
       since_step = 0;
+      section_done = false;
     } else if (since_step >= 0) {
       ++since_step;
     }

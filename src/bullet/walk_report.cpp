@@ -40,7 +40,11 @@ io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
       .set("distance", r.distance)
       .set("min_stance_fz", std::isfinite(r.min_stance_fz) ? r.min_stance_fz : std::nan(""))
       .set("max_friction_ratio", r.max_friction_ratio)
-      .set("final_post_impact_change", r.final_post_impact_change());
+      .set("final_post_impact_change", r.final_post_impact_change())
+      .set("final_pre_impact_change", r.final_pre_impact_change())
+      .set("pre_impact_change_median", r.pre_impact_change_quantile(0.5))
+      .set("pre_impact_change_p90", r.pre_impact_change_quantile(0.9))
+      .set("pre_impact_change_max", r.pre_impact_change_quantile(1.0));
   return j;
 }
 
