@@ -2,7 +2,9 @@
 // Long walks on the Bullet plant against FACTS 2 and the Eigen reference simulator (rabbit/hybrid_sim.hpp):
 // 100 steps with the nominal law on the x1 plant and with the true-model law on the x2 plant, torque rms
 // within 20% of the reference's; and on the x2 plant with the nominal model, each law falls after about
-// as many steps as in the reference simulation (FACTS 2: 2, 5, 10 to 11).
+// as many steps as in the reference simulation (FACTS 2: 2, 5, 10 to 11). The nominal x1 walk settles to a
+// periodic gait: its state on the pre-impact Poincare section (walk.hpp) changes by less than 1e-2 from
+// step to step over the last 5 steps and on 90% of the steps after the first 20.
 #include <cstdio>
 
 #include "check.hpp"
@@ -28,16 +30,27 @@ bullet::WalkResult bullet_walk(double ctrl_scale, double plant_scale, rabbit::La
   return bullet::walk(plant, [&](const Q& q, const Q& v) { return ctrl.act(q, v); }, gait, ctrl.clf(), wc);
 }
 
-void walks_100_steps(double ctrl_scale, double plant_scale, double ref_torque_rms) {
+void walks_100_steps(double ctrl_scale, double plant_scale, double ref_torque_rms, bool check_periodic) {
   const auto r = bullet_walk(ctrl_scale, plant_scale, rabbit::Law::min_norm_u, 100);
   CHECK_MSG(!r.fell && r.steps_walked == 100, "(c, p) = (" << ctrl_scale << ", " << plant_scale << "): "
                                                            << r.steps_walked << " steps, " << r.fall_reason);
   CHECK_MSG(r.mean_speed > 0.70 && r.mean_speed < 0.85, "speed " << r.mean_speed);
   CHECK_MSG(std::abs(r.torque_rms - ref_torque_rms) < 0.2 * ref_torque_rms, "torque rms " << r.torque_rms);
   CHECK_MSG(r.min_stance_fz > 0, "stance toe pulled: min Fz " << r.min_stance_fz);
-  std::printf("(c, p) = (%g, %g): %d steps, %.3f m/s, torque rms %.2f (reference %.1f), peak %.1f, post-impact change %.3g\n",
+  if (check_periodic) {
+    CHECK_MSG(r.final_pre_impact_change() < 1e-2, "Poincare section change over the last 5 steps "
+                                                      << r.final_pre_impact_change());
+    CHECK_MSG(r.pre_impact_change_quantile(0.9) < 1e-2, "Poincare section change p90 "
+                                                            << r.pre_impact_change_quantile(0.9));
+    // One section crossing per step: the section figure is not missing steps.
+    CHECK_MSG(r.pre_impact_change.size() + 1 == static_cast<size_t>(r.steps_walked),
+              r.pre_impact_change.size() << " section changes for " << r.steps_walked << " steps");
+  }
+  std::printf("(c, p) = (%g, %g): %d steps, %.3f m/s, torque rms %.2f (reference %.1f), peak %.1f, step-to-step change "
+              "(last 5): post-impact sample %.3g, Poincare section %.3g (after step 20: median %.3g, p90 %.3g, max %.3g)\n",
               ctrl_scale, plant_scale, r.steps_walked, r.mean_speed, r.torque_rms, ref_torque_rms, r.torque_peak,
-              r.final_post_impact_change());
+              r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
+              r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
 }
 
 void nominal_on_heavy_plant(rabbit::Law law) {
@@ -64,8 +77,8 @@ void nominal_on_heavy_plant(rabbit::Law law) {
 }  // namespace
 
 int main() {
-  walks_100_steps(1.0, 1.0, 21.5);
-  walks_100_steps(2.0, 2.0, 43.0);
+  walks_100_steps(1.0, 1.0, 21.5, true);
+  walks_100_steps(2.0, 2.0, 43.0, false);
   for (auto law : {rabbit::Law::min_norm_u, rabbit::Law::min_norm_yddot, rabbit::Law::pd}) nominal_on_heavy_plant(law);
   return minnorm_test::report();
 }

@@ -4,6 +4,7 @@
 #include "minnorm_bullet/walk.hpp"
 
 #include <cstdio>
+#include <vector>
 
 #include "check.hpp"
 #include "minnorm/rabbit/controllers.hpp"
@@ -81,6 +82,29 @@ void short_walk() {
   CHECK_MSG(std::abs(r.torque_rms - 21.5) < 0.2 * 21.5, "torque rms " << r.torque_rms);
   CHECK_MSG(r.tracking_error_rms < 0.1, "||y|| rms " << r.tracking_error_rms);
   CHECK(static_cast<int>(r.samples.size()) == static_cast<int>(std::lround(r.sim_seconds / bullet::RabbitPlant::dt)));
+  // The Poincare section (swing toe descending through 2 cm) is crossed once per step; recomputed from the
+  // recorded 1 ms samples its states give the same step-to-step changes, and they lie on the section.
+  CHECK_MSG(r.pre_impact_change.size() == 11, r.pre_impact_change.size() << " section changes for 12 steps");
+  std::vector<Eigen::Matrix<double, 14, 1>> sec;
+  double worst_z = 0;
+  for (size_t k = 0; k + 1 < r.samples.size(); ++k) {
+    const bullet::WalkSample &a = r.samples[k], &b = r.samples[k + 1];
+    if (a.step != b.step) continue;
+    const double za = rabbit::toe_position(model, a.q, rabbit::Leg::left)(1);
+    const double zb = rabbit::toe_position(model, b.q, rabbit::Leg::left)(1);
+    if (!(b.tau > 0.5 && za > wc.section_toe_height && zb <= wc.section_toe_height)) continue;
+    const double w = (za - wc.section_toe_height) / (za - zb);
+    Eigen::Matrix<double, 14, 1> x;
+    x.head<7>() = (1 - w) * a.q + w * b.q;
+    x.tail<7>() = (1 - w) * a.qdot + w * b.qdot;
+    worst_z = std::max(worst_z, std::abs(rabbit::toe_position(model, x.head<7>(), rabbit::Leg::left)(1) -
+                                         wc.section_toe_height));
+    sec.push_back(x);
+  }
+  CHECK_MSG(sec.size() == r.pre_impact_change.size() + 1, sec.size() << " crossings in the samples");
+  for (size_t k = 1; k < sec.size() && k <= r.pre_impact_change.size(); ++k)
+    CHECK_NEAR((sec[k] - sec[k - 1]).norm(), r.pre_impact_change[k - 1], 1e-12);
+  CHECK_MSG(worst_z < 1e-5, "interpolated section states are " << worst_z << " m off the section height");
   std::printf("12 steps: %.3f m/s, torque rms %.2f N m, ||y|| rms %.4f, min stance Fz %.0f N, |Fx/Fz| <= %.2f\n",
               r.mean_speed, r.torque_rms, r.tracking_error_rms, r.min_stance_fz, r.max_friction_ratio);
 }
