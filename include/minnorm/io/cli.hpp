@@ -43,7 +43,7 @@ class Cli {
       r << " [" << lo << ", " << hi << "]";
       range = r.str();
     }
-    flags_.push_back({name, help + range, def.str(), false, [this, name, &target, lo, hi](const std::string& v) {
+    flags_.push_back({name, help + range, def.str(), false, [name, &target, lo, hi](const std::string& v) {
                         T parsed{};
                         const char* end = v.data() + v.size();
                         auto [ptr, ec] = std::from_chars(v.data(), end, parsed);
