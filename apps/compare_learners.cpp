@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                 "the loss gap to the oracle, loss / oracle_loss - 1 on the same --test-states states; median and\n"
                 "min-max over the seeds. SAC does not use the basis: its runs are shared by both bases.\n"
                 "Defaults: 3 seeds x 4 learners x 2 bases (21 trainings) of 500 s of data each, 20 curve points\n"
-                "(fit: 7), 20,000 test states, 2 oracles: 9 minutes wall / 6.5 CPU-minutes on a busy 2-core machine.");
+                "(fit: 7), 20,000 test states, 2 oracles: 9 minutes wall / 6.5-7 CPU-minutes on a busy 2-core machine.");
     cli.add("learners", learners, "comma-separated: fit, pg, ars, sac")
         .add("bases", bases, "comma-separated: rbf, structured")
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
