@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's two set-up commands, for a fresh Debian machine:
 #   bash setup.sh run    install what is missing, build in Release, run train_pendulum with defaults
-#   bash setup.sh test   install what is missing, build in Release, run the test suite
+#   bash setup.sh test   install what is missing, build in Release in build-test/ (clang++ when it works), run the test suite
 # Extra: bash setup.sh sanitize   the same tests built with -fsanitize=address,undefined
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -21,6 +21,23 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
+
+# The Release tests are built with clang++ when it works here: it compiles our Eigen-heavy templates faster
+# than g++ 12 (nine heaviest units: 228 CPU s against 397), which keeps .ci/run shorter. The main job and the
+# sanitizer build keep the default compiler (the README's figures were measured with it; sanitized by clang 14,
+# the pendulum experiment test alone ran 199 s, the whole g++-sanitized suite about 30 s). An existing build
+# directory keeps its compiler.
+test_cxx() {  # $1: build directory
+  local dir=$1 probe
+  [ -f "$dir/CMakeCache.txt" ] && return 0
+  command -v clang++ >/dev/null 2>&1 || return 0
+  probe=$(mktemp -d)
+  if echo 'int main() { return 0; }' | clang++ -std=c++20 -x c++ - -o "$probe/a.out" >/dev/null 2>&1 &&
+     "$probe/a.out"; then
+    echo "-DCMAKE_CXX_COMPILER=clang++"
+  fi
+  rm -rf "$probe"
+}
 case "$mode" in
   run)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -28,9 +45,9 @@ case "$mode" in
     ./build/train_pendulum
     ;;
   test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build build -j"$jobs"
-    ctest --test-dir build --output-on-failure -j"$jobs"
+    cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release $(test_cxx build-test) >/dev/null
+    cmake --build build-test -j"$jobs"
+    ctest --test-dir build-test --output-on-failure -j"$jobs"
     ;;
   sanitize)
     # Sanitized code is slow: the slow learning tests are left to the Release run above.
