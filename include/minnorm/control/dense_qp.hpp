@@ -69,11 +69,13 @@ class DenseQp {
   using MatMN = Matrix<M, N>;
   using Result = DenseQpResult<N, M>;
 
-  explicit DenseQp(int n = N, int m = M, DenseQpSettings settings = {}) : settings_(settings), n_(n), m_(m) {
+  // llt_ is sized where it is constructed (move-assigning a fresh LLT would copy its unset status), with a
+  // valid size even for bad arguments, which MINNORM_REQUIRE then reports.
+  explicit DenseQp(int n = N, int m = M, DenseQpSettings settings = {})
+      : settings_(settings), n_(n), m_(m), llt_(N == Eigen::Dynamic ? std::max(n, 0) : N) {
     MINNORM_REQUIRE(n >= 1 && m >= 0 && (N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M),
                     "DenseQp: sizes n = ", n, ", m = ", m, " for template sizes N = ", N, ", M = ", M);
     // Size every workspace once; solve() only writes into them.
-    llt_ = Eigen::LLT<MatN>(n);
     H_.setZero(n, n), J0_.setZero(n, n), J_.setZero(n, n), R_.setZero(n, n);
     d_.setZero(n), zdir_.setZero(n), r_.setZero(n), u_.setZero(n), np_.setZero(n), tmp_.setZero(n);
     active_.setZero(n);
