@@ -26,6 +26,7 @@ int main() {
     CHECK_NEAR(V.sigma(x), x.squaredNorm(), 1e-12);
   }
   CHECK_THROWS(QuadraticClf<4>(-P, Matrix<4, 4>::Identity(), 2.0));
+  CHECK_THROWS(QuadraticClf<4>(Matrix<4, 4>(Vector<4>(1, 1, 1, 0).asDiagonal()), Matrix<4, 4>::Identity(), 2.0));  // singular
   CHECK_THROWS(QuadraticClf<4>(P, Matrix<4, 4>::Identity(), 0.0));
   return minnorm_test::report();
 }

@@ -3,9 +3,9 @@
 // and the sublevel set W^c = {V <= c} on which the controller is learned.
 #pragma once
 
-#include "minnorm/core/require.hpp"
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 
+#include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
 
 namespace minnorm {
@@ -16,8 +16,9 @@ class QuadraticClf {
   QuadraticClf(const Matrix<N, N>& P, const Matrix<N, N>& S, double c) : P_(P), S_(S), c_(c) {
     MINNORM_REQUIRE(P.isApprox(P.transpose(), 1e-12), "QuadraticClf: P is not symmetric:\n", P);
     MINNORM_REQUIRE(c > 0, "QuadraticClf: level c is ", c, ", expected > 0");
-    const auto eig = Eigen::SelfAdjointEigenSolver<Matrix<N, N>>(P).eigenvalues();
-    MINNORM_REQUIRE(eig.minCoeff() > 0, "QuadraticClf: P is not positive definite, eigenvalues ", eig.transpose());
+    // Cholesky rather than an eigen decomposition: same verdict, and far cheaper to compile in every unit.
+    const bool positive_definite = Eigen::LLT<Matrix<N, N>>(P).info() == Eigen::Success;
+    MINNORM_REQUIRE(positive_definite, "QuadraticClf: P is not positive definite:\n", P);
   }
 
   double value(const Vector<N>& x) const { return x.dot(P_ * x); }
