@@ -1,31 +1,14 @@
 // bench_rabbit: how fast the Bullet RABBIT plant runs with the nominal controller in the loop (1 ms
 // control periods per second, real-time factor), the plant alone (recorded torques replayed), and one
 // controller evaluation (closed form and torque-bounded); medians of repeats, written to summary.json.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <vector>
 
+#include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm_bullet/walk.hpp"
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-// CPU time of this thread: on a machine shared with other jobs wall time overstates our cost.
-double cpu_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace minnorm;
@@ -65,8 +48,8 @@ int main(int argc, char** argv) {
     for (int rep = 0; rep < repeats; ++rep) {
       plant.set_state(gait.q0, gait.dq0);
       const bool keep = rep == 0;
-      const double c0 = cpu_now();
-      const auto t0 = Clock::now();
+      const double c0 = io::thread_cpu_seconds();
+      const auto t0 = io::BenchClock::now();
       for (int k = 0; k < periods; ++k) {
         const U u = in_loop.act(plant.q(), plant.qdot());
         if (keep) qs.push_back(plant.q()), vs.push_back(plant.qdot()), us.push_back(u);
@@ -75,28 +58,28 @@ int main(int argc, char** argv) {
           plant.set_state(gait.q0, gait.dq0);
         }
       }
-      loop_rate.push_back(periods / seconds_since(t0));
-      loop_cpu_rate.push_back(periods / (cpu_now() - c0));
+      loop_rate.push_back(periods / io::seconds_since(t0));
+      loop_cpu_rate.push_back(periods / (io::thread_cpu_seconds() - c0));
     }
     // Plant alone: replay the recorded torques from the same start (the walk is deterministic).
     std::vector<double> plant_rate, plant_cpu_rate;
     for (int rep = 0; rep < repeats; ++rep) {
       plant.set_state(gait.q0, gait.dq0);
-      const double c0 = cpu_now();
-      const auto t0 = Clock::now();
+      const double c0 = io::thread_cpu_seconds();
+      const auto t0 = io::BenchClock::now();
       for (int k = 0; k < periods; ++k)
         if (plant.step(us[static_cast<size_t>(k)]).fell) plant.set_state(gait.q0, gait.dq0);
-      plant_rate.push_back(periods / seconds_since(t0));
-      plant_cpu_rate.push_back(periods / (cpu_now() - c0));
+      plant_rate.push_back(periods / io::seconds_since(t0));
+      plant_cpu_rate.push_back(periods / (io::thread_cpu_seconds() - c0));
     }
     // One controller evaluation over the recorded states.
     const auto time_controller = [&](const rabbit::RabbitController& c) {
       std::vector<double> us_per;
       double sink = 0;
       for (int rep = 0; rep < repeats; ++rep) {
-        const auto t0 = Clock::now();
+        const auto t0 = io::BenchClock::now();
         for (size_t k = 0; k < qs.size(); ++k) sink += c.act(qs[k], vs[k])(0);
-        us_per.push_back(1e6 * seconds_since(t0) / static_cast<double>(qs.size()));
+        us_per.push_back(1e6 * io::seconds_since(t0) / static_cast<double>(qs.size()));
       }
       if (sink == 12345.678) std::printf(" ");  // keep the loop from being optimized away
       return median(us_per);

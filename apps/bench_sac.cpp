@@ -2,29 +2,15 @@
 // 2 x 64 tanh + LayerNorm, twin critics) in float and double, against the GEMM floor (FACTS 5),
 // and the pendulum swing-up's environment steps per second with the policy in the loop.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 
+#include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/learn/sac_train.hpp"
 #include "minnorm/systems/pendulum_swingup.hpp"
 
 using namespace minnorm;
-using Clock = std::chrono::steady_clock;
-
-static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-// CPU time of this thread: on a shared machine it excludes the time other processes held the core.
-static double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-static double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Median GFLOP/s of C = A B with A 64x64, B 64x256 (the hidden layer's GEMM) in this build,
 // by wall clock and by this thread's CPU time.
@@ -35,14 +21,14 @@ std::pair<double, double> gemm_gflops(int repeats) {
   std::vector<double> wall, cpu;
   const double flop = 2.0 * 64 * 64 * 256 * 2000;
   for (int r = 0; r < repeats; ++r) {
-    const auto t = Clock::now();
-    const double c0 = thread_cpu_seconds();
+    const auto t = io::BenchClock::now();
+    const double c0 = io::thread_cpu_seconds();
     for (int i = 0; i < 2000; ++i) {
       C.noalias() = A * B;
       A(0, 0) += C(0, 0) * S(1e-30);  // keep the loop from being folded
     }
-    wall.push_back(flop / seconds_since(t) / 1e9);
-    cpu.push_back(flop / (thread_cpu_seconds() - c0) / 1e9);
+    wall.push_back(flop / io::seconds_since(t) / 1e9);
+    cpu.push_back(flop / (io::thread_cpu_seconds() - c0) / 1e9);
   }
   return {median(wall), median(cpu)};
 }
@@ -61,11 +47,11 @@ void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
   for (int i = 0; i < 20; ++i) sac.update(rng);
   std::vector<double> rates, cpu_rates;
   for (int r = 0; r < repeats; ++r) {
-    const auto t = Clock::now();
-    const double c0 = thread_cpu_seconds();
+    const auto t = io::BenchClock::now();
+    const double c0 = io::thread_cpu_seconds();
     for (int i = 0; i < updates; ++i) sac.update(rng);
-    rates.push_back(updates / seconds_since(t));
-    cpu_rates.push_back(updates / (thread_cpu_seconds() - c0));
+    rates.push_back(updates / io::seconds_since(t));
+    cpu_rates.push_back(updates / (io::thread_cpu_seconds() - c0));
   }
   // Median of many short repeats; the best repeat shows the rate on a quiet core (others share
   // this machine: both figures are reported).
@@ -117,14 +103,14 @@ int main(int argc, char** argv) {
     systems::PendulumSwingup env;
     Rng rng(2);
     auto obs = env.reset(rng);
-    const auto t = Clock::now();
+    const auto t = io::BenchClock::now();
     double sum = 0;
     for (long i = 0; i < env_steps; ++i) {
       const auto r = env.step(systems::PendulumSwingup::Action(sac.act(obs, rng)(0)));
       sum += r.reward;
       obs = r.truncated ? env.reset(rng) : r.observation;
     }
-    const double sps = static_cast<double>(env_steps) / seconds_since(t);
+    const double sps = static_cast<double>(env_steps) / io::seconds_since(t);
     std::printf("swingup env_steps_per_s %.0f with the policy in the loop (return sum %.0f)\n", sps, sum);
     io::Json sw;
     sw.set("env_steps_per_s", sps);

@@ -9,17 +9,12 @@
 
 #include "minnorm/core/parallel.hpp"
 #include "minnorm/core/require.hpp"
+#include "minnorm/core/statistics.hpp"
 #include "minnorm/io/progress.hpp"
 
 namespace minnorm {
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 SeedSpread spread(const std::vector<std::vector<double>>& per_seed) {
   SeedSpread s;
