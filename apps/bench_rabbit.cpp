@@ -72,17 +72,14 @@ int main(int argc, char** argv) {
       plant_rate.push_back(periods / io::seconds_since(t0));
       plant_cpu_rate.push_back(periods / (io::thread_cpu_seconds() - c0));
     }
-    // One controller evaluation over the recorded states.
+    // One controller evaluation over the recorded states, in microseconds.
     const auto time_controller = [&](const rabbit::RabbitController& c) {
-      std::vector<double> us_per;
-      double sink = 0;
-      for (int rep = 0; rep < repeats; ++rep) {
-        const auto t0 = io::BenchClock::now();
-        for (size_t k = 0; k < qs.size(); ++k) sink += c.act(qs[k], vs[k])(0);
-        us_per.push_back(1e6 * io::seconds_since(t0) / static_cast<double>(qs.size()));
-      }
-      if (sink == 12345.678) std::printf(" ");  // keep the loop from being optimized away
-      return median(us_per);
+      size_t k = 0;
+      const auto act = [&] {
+        io::do_not_optimize(c.act(qs[k], vs[k]));
+        k = (k + 1) % qs.size();
+      };
+      return 1e6 * io::median_seconds_per_call(act, static_cast<int>(qs.size()), repeats);
     };
     const double t_closed = time_controller(closed_form), t_bounded = time_controller(bounded);
     const double loop = median(loop_rate), alone = median(plant_rate);
