@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     cfg.run.test_states = 20000;
     cfg.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::string out = "out/compare_learners", learners = "fit,pg,ars,sac", bases = "rbf,structured";
-    double data_seconds = 500;
+    double data_seconds = 60;
     bool quiet = false;
     io::Cli cli("compare_learners",
                 "Policy gradient, ARS, SAC and the fit learner on the double pendulum with the same data budget\n"
@@ -40,16 +40,17 @@ int main(int argc, char** argv) {
                 "train_pendulum --seed 1, so one oracle per basis). Learning curves of R_total against u* and of\n"
                 "the loss gap to the oracle, loss / oracle_loss - 1 on the same --test-states states; median and\n"
                 "min-max over the seeds. SAC does not use the basis: its runs are shared by both bases.\n"
-                "Defaults: 3 seeds x 4 learners x 2 bases (21 trainings) of 500 s of data each, 20 curve points\n"
-                "(fit: 7), 20,000 test states, 2 oracles: 9 minutes wall / 6.5-7 CPU-minutes on a busy 2-core machine.");
+                "Defaults: train_pendulum's problem (dt 1 ms, lambda 1e4), 3 seeds x 4 learners x 2 bases (21\n"
+                "trainings) of 60 s of data each, 20 curve points (fit: 4), 20,000 test states, 2 oracles.");
     cli.add("learners", learners, "comma-separated: fit, pg, ars, sac")
         .add("bases", bases, "comma-separated: rbf, structured")
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
         .add("data-seconds", data_seconds, "data budget per run (s): epochs = this / (rollouts x dt)", 0.0, 1e6)
         .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", 2, 1000000)
-        .add("rbf", cfg.run.rbf, "RBF centres (structured: rbf/4 centres, same parameter count)", 4, 100000)
-        .add("lambda", cfg.run.lambda, "penalty weight lambda", 1e-9, 1e9)
-        .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run (fit: a third, by doubling)", 1, 10000)
+        .add("centres", cfg.run.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", 1, 20000)
+        .add("dt", cfg.run.dt, "control period of the data (s)", 1e-4, 1.0)
+        .add("lambda", cfg.run.lambda, "penalty weight lambda", 1e-6, 1e8)
+        .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run (fit: 4, by doubling)", 1, 10000)
         .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10, 10000000)
         .add("oracle-states", cfg.run.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", 10, 1000000)
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
-    const std::vector<std::string> learner_names{"fit", "pg", "ars", "sac"};
+    const std::vector<std::string> learner_names = pendulum_learner_names();
     cfg.learners = parse_names("learners", learners, learner_names);
     cfg.bases = parse_names("bases", bases, {"rbf", "structured"});
     if (cfg.run.rollouts % 2 != 0)

@@ -1,59 +1,103 @@
-// train_pendulum: learn the min-norm stabilizing controller of the true double pendulum from one-step
-// transitions, starting from the half-size model's controller (Westenbroek et al. IV-A).
+// train_pendulum: learn the min-norm stabilizing controller of the true double pendulum from one-step transitions,
+// starting from the half-size model's controller (Westenbroek et al. IV-A); or re-evaluate a saved one (--evaluate).
 #include <cstdio>
+#include <cstring>
 
+#include "minnorm/experiments/pendulum_controller_file.hpp"
 #include "minnorm/experiments/pendulum_report.hpp"
 #include "minnorm/io/cli.hpp"
 
 int main(int argc, char** argv) {
-  return minnorm::io::run_app("train_pendulum", [&] {
-    minnorm::PendulumExperimentConfig cfg;
+  using namespace minnorm;
+  return io::run_app("train_pendulum", [&] {
+    // A preset sets the defaults; flags after it override them.
+    std::string preset = "default", evaluate_file;
+    for (int i = 1; i + 1 < argc; ++i)
+      if (std::strcmp(argv[i], "--preset") == 0) preset = argv[i + 1];
+    PendulumExperimentConfig cfg = preset == "paper" ? pendulum_paper_preset() : PendulumExperimentConfig{};
+    auto& fit = std::get<LocalModelFitConfig>(cfg.learners);
+    auto& pg = std::get<PolicyGradientConfig>(cfg.learners);
+    auto& ars = std::get<ArsConfig>(cfg.learners);
+    auto& sac = std::get<SacLearnerConfig>(cfg.learners);
     std::string out = "out/pendulum";
     bool quiet = false;
-    minnorm::io::Cli cli("train_pendulum",
-                         "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the\n"
-                         "half-size model's min-norm controller); compare with the true min-norm controller u*.");
-    cli.add("learner", cfg.learner, "learner: fit (local models + exact solve), pg (the paper's), ars, sac",
-            {"fit", "pg", "ars", "sac"})
+    io::Cli cli("train_pendulum",
+                "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the half-size\n"
+                "model's min-norm controller); compare with the true min-norm controller u* in open and closed loop.");
+    cli.add("preset", preset, "defaults: ours (structured basis, dt 1 ms, lambda 1e4, fit, 60 s of data) or the "
+                              "paper's (500 plain RBFs, dt 0.05, lambda 10, pg, 500 s)", {"default", "paper"})
+        .add("learner", cfg.learner, "learner: fit (local models + exact solve), pg (the paper's), ars, sac",
+             pendulum_learner_names())
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
         .add("dt", cfg.dt, "control period of the data (s)", 1e-4, 1.0)
         .add("epochs", cfg.epochs, "training epochs", 1, 1000000)
         .add("rollouts", cfg.rollouts, "one-step rollouts per epoch (even for pg)", 2, 1000000)
-        .add("rbf", cfg.rbf, "RBF centres (structured: rbf/4 centres, same parameter count)", 1, 100000)
+        .add("centres", cfg.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", 1, 20000)
         .add("width", cfg.width, "RBF width in centre spacings", 1e-3, 100.0)
-        .add("lambda", cfg.lambda, "penalty weight lambda", 1e-9, 1e9)
-        .add("noise", cfg.noise, "probing noise std s (N m)", 1e-9, 1e3)
-        .add("step", cfg.pg_step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
-        .add("probe", cfg.fit_probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
+        .add("lambda", cfg.lambda, "penalty weight lambda", 1e-6, 1e8)
+        .add("noise", pg.noise, "probing noise std s (pg, N m)", 1e-9, 1e3)
+        .add("step", pg.step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
+        .add("ars-step", ars.step, "ARS step alpha", 1e-9, 1e3)
+        .add("probe", fit.probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
+        .add("theta-ridge", cfg.theta_ridge, "ridge on theta in the fit learner's and the oracle's objective, relative "
+             "to mean diag E[Phi'Phi]", 0.0, 1.0)
+        .add("sac-scale", sac.scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
-        .add("sac-scale", cfg.sac_scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")
         .add("oracle-states", cfg.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("test-states", cfg.test_states, "states on which losses and loss_gap are measured", 10, 10000000)
-        .add("stabilize-states", cfg.stabilize_states, "closed-loop starts for stabilized_fraction", 1, 100000)
+        .add("stabilize-states", cfg.stabilize_states, "closed-loop starts (stabilized and converged shares)", 1, 100000)
+        .add("evaluate", evaluate_file, "re-evaluate a saved controller (policy.ckpt of a run) instead of training")
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
-    MINNORM_REQUIRE(cfg.learner != "pg" || cfg.rollouts % 2 == 0,
-                    "--rollouts must be even for pg (antithetic pairs), got ", cfg.rollouts);
+    if (cfg.learner == "pg" && cfg.rollouts % 2 != 0)
+      throw io::UsageError("--rollouts must be even for pg (antithetic pairs), got " + std::to_string(cfg.rollouts));
     cfg.progress = !quiet;
-    const auto dir = minnorm::io::prepare_out_dir(out);
-    const minnorm::PendulumResult r = minnorm::run_pendulum_experiment(cfg);
-    minnorm::write_pendulum_report(dir, cfg, r);
-    std::printf("learner %s, basis %s: %ld env steps = %.0f s of data, %.1f s wall (eval %.1f s)\n", cfg.learner.c_str(),
-                cfg.basis.c_str(), r.env_steps, r.data_seconds, r.wall_seconds, r.eval_seconds);
-    std::printf("%-16s %8s %8s %10s %10s\n", "controller", "R", "R_total", "violation", "stabilized");
-    const auto row = [](const char* n, const minnorm::ControllerReport& c) {
-      std::printf("%-16s %8.3f %8.3f %10.3f %10.2f\n", n, c.R, c.R_total, c.violation_fraction, c.stabilized_fraction);
+    PendulumControllerFile file;
+    if (!evaluate_file.empty()) {
+      try {
+        file = load_pendulum_controller(evaluate_file);
+      } catch (const io::CheckpointError& e) {
+        throw io::UsageError(std::string("--evaluate: ") + e.what());
+      }
+    }
+    const auto dir = io::prepare_out_dir(out);
+    const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
+    std::string policy_file;
+    if (evaluate_file.empty() && r.controller) {
+      policy_file = (dir / "policy.ckpt").string();
+      save_pendulum_controller(policy_file, *r.controller);
+    }
+    write_pendulum_report(dir, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
+    std::printf("learner %s, basis %s (%d parameters): %ld env steps = %.1f s of data, train %.1f s, eval %.1f s\n",
+                cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,
+                r.eval_seconds);
+    std::printf("%-16s %8s %8s %10s %11s %10s\n", "controller", "R", "R_total", "violation", "stabilized", "converged");
+    const auto row = [](const char* n, const ControllerReport& c) {
+      std::printf("%-16s %8.3f %8.3f %10.3f %11.3f %10.3f\n", n, c.R, c.R_total, c.violation_fraction,
+                  c.stabilized_fraction, c.converged_fraction);
     };
     row("learned", r.learned);
     row("model only", r.model_only);
     row("oracle", r.oracle);
     row("true min-norm", r.true_min_norm);
-    std::printf("loss %.4f, oracle loss %.4f, loss_gap %.4f (%d test states; on the oracle's own batch: %.4f); "
-                "paper's R: 0.044\nwrote %s\n", r.loss, r.oracle_loss, r.loss_gap, cfg.test_states, r.loss_gap_oracle_batch,
-                out.c_str());
+    std::printf("loss %.4f, oracle loss %.4f, loss_gap %.4f (%d test states); figure starts: max |q - q*| %.3f %.3f "
+                "%.3f %.3f rad; paper's R: 0.044\n", r.loss, r.oracle_loss, r.loss_gap, cfg.test_states,
+                r.figure_max_q_deviation[0], r.figure_max_q_deviation[1], r.figure_max_q_deviation[2],
+                r.figure_max_q_deviation[3]);
+    if (!evaluate_file.empty()) {
+      const ControllerReport& m = file.metrics;
+      const bool same = m.R == r.learned.R && m.R_total == r.learned.R_total &&
+                        m.violation_fraction == r.learned.violation_fraction &&
+                        m.stabilized_fraction == r.learned.stabilized_fraction &&
+                        m.converged_fraction == r.learned.converged_fraction;
+      std::printf("saved run: R %.6g, R_total %.6g, violation %.6g, stabilized %.6g, converged %.6g: %s\n", m.R,
+                  m.R_total, m.violation_fraction, m.stabilized_fraction, m.converged_fraction,
+                  same ? "reproduced exactly" : "DIFFERENT (other evaluation settings?)");
+    }
+    std::printf("wrote %s\n", out.c_str());
     return 0;
   });
 }

@@ -60,7 +60,9 @@ if(MINNORM_BUILD_APPS)
     "compare_learners|--bogus"
     "compare_learners|--learners|pg,sgd"
     "compare_learners|--seeds|0"
-    "compare_learners|--data-seconds|1")
+    "compare_learners|--data-seconds|0.01"
+    "train_pendulum|--evaluate|/nonexistent/policy.ckpt"
+    "train_pendulum|--preset|fast")
   set(i 0)
   foreach(case ${minnorm_bad_inputs})
     string(REPLACE "|" ";" args "${case}")
@@ -76,15 +78,15 @@ endif()
 # Smoke runs of the apps with small budgets (examples that cannot rot).
 if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/train_pendulum_smoke
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;6;--oracle-states;300;--test-states;2000;--stabilize-states;3;--rbf;60;--quiet"
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_pendulum>;--epochs;60;--oracle-states;300;--test-states;2000;--stabilize-states;3;--centres;8;--quiet"
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_pendulum
-            "-DFILES=summary.json;controller_eval.csv;learning_curve.csv;learning_curve.svg;trajectories.csv;trajectories.svg"
-            "-DKEYS=R;R_total;violation_fraction;stabilized_fraction;loss;oracle_loss;loss_gap;R_model_only;R_total_model_only;violation_fraction_model_only;stabilized_fraction_model_only;R_oracle;R_total_oracle;data_seconds;env_steps;wall_seconds;learner;basis;seed;rbf;lambda;dt"
+            "-DFILES=summary.json;controller_eval.csv;learning_curve.csv;learning_curve.svg;trajectories.csv;trajectories.svg;policy.ckpt"
+            "-DKEYS=R;R_total;violation_fraction;stabilized_fraction;loss;oracle_loss;loss_gap;R_model_only;R_total_model_only;violation_fraction_model_only;stabilized_fraction_model_only;R_oracle;R_total_oracle;data_seconds;env_steps;wall_seconds;learner;basis;seed;rbf;lambda;dt;converged_fraction;figure_max_q_deviation;policy_file"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
 endif()
 if(MINNORM_BUILD_APPS AND TARGET compare_learners AND NOT compare_learners_SKIPPED)
   add_test(NAME apps/compare_learners_smoke
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:compare_learners>;--data-seconds;10;--seeds;2;--rbf;40;--test-states;500;--oracle-states;300;--eval-states;200;--curve-points;4;--quiet"
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:compare_learners>;--data-seconds;10;--dt;0.05;--lambda;10;--seeds;2;--centres;20;--test-states;500;--oracle-states;300;--eval-states;200;--curve-points;4;--quiet"
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_compare_learners
             "-DFILES=summary.json;compare_learners.csv;compare_learners.svg"
             "-DKEYS=seeds;data_seconds;wall_seconds;cpu_seconds;oracle_loss;R_total_oracle;pg_rbf;ars_structured;sac_rbf;fit_rbf;R_total_median;loss_gap_median;paper_R"
@@ -95,6 +97,13 @@ if(MINNORM_BUILD_APPS AND TARGET train_swingup)
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_swingup>;--env-steps;1500" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_swingup
             "-DFILES=summary.json;learning_curve.csv;learning_curve.svg" "-DKEYS=eval_return_mean;eval_return_std;env_steps;wall_seconds"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
+endif()
+
+# The controller train_pendulum saves reproduces its own evaluation when train_pendulum --evaluate loads it.
+if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
+  add_test(NAME apps/pendulum_policy_roundtrip
+    COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_pendulum> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pendulum_roundtrip
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/pendulum_policy_roundtrip.cmake)
 endif()
 
 # The policy train_rabbit saves reproduces its own evaluation when simulate_rabbit loads it.

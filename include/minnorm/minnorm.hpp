@@ -21,9 +21,13 @@
 #include "minnorm/policy/structured_basis.hpp"
 
 #include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/learner.hpp"
+#include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/oracle.hpp"
+#include "minnorm/learn/penalty_solver.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
 #include "minnorm/learn/quadratic_part.hpp"
+#include "minnorm/learn/sac_learner.hpp"
 
 #include "minnorm/eval/controller_metrics.hpp"
 #include "minnorm/systems/double_pendulum.hpp"

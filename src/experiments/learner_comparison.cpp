@@ -91,7 +91,7 @@ LearnerComparison compare_learners(const LearnerComparisonConfig& cfg) {
       for (int s = 1; s <= cfg.seeds; ++s) {
         const int i = static_cast<int>(out.runs.size());
         out.runs.push_back({learner, cfg.bases[k], static_cast<std::uint64_t>(s), {}, 0, 0});
-        const bool shared = learner == "sac" && k > 0;
+        const bool shared = !pendulum_learner_uses_basis(learner) && k > 0;
         source.push_back(shared ? i - static_cast<int>(k) * cfg.seeds : i);
         if (!shared) jobs.push_back({-1, i, expected_cost(learner, cfg.bases[k])});
       }
@@ -99,7 +99,7 @@ LearnerComparison compare_learners(const LearnerComparisonConfig& cfg) {
   const auto config_for = [&](const std::string& learner, const std::string& basis, std::uint64_t seed) {
     PendulumExperimentConfig c = cfg.run;
     c.learner = learner, c.basis = basis, c.seed = seed, c.basis_seed = cfg.basis_seed;
-    c.threads = 1, c.progress = false, c.evaluate = true, c.final_evaluation = false;
+    c.threads = 1, c.progress = false, c.evaluation = PendulumEvaluation::curve;
     return c;
   };
   std::vector<PendulumResult> results(out.runs.size());

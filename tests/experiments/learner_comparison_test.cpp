@@ -13,7 +13,8 @@ static LearnerComparisonConfig tiny() {
   LearnerComparisonConfig c;
   c.learners = {"pg", "ars", "sac"};
   c.seeds = 2;
-  c.run.rbf = 20, c.run.epochs = 4, c.run.rollouts = 50, c.run.curve_points = 2;
+  c.run.basis = "rbf", c.run.centres = 10, c.run.dt = 0.05, c.run.lambda = 10;
+  c.run.epochs = 4, c.run.rollouts = 50, c.run.curve_points = 2;
   c.run.eval_states = 100, c.run.stabilize_states = 2, c.run.oracle_states = 200, c.run.test_states = 300;
   c.run.stabilize_T = 0.5, c.run.eval_control_dt = 1e-3;
   c.progress = false;

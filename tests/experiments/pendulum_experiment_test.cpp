@@ -1,7 +1,8 @@
 // The pendulum experiment under a torque limit: no learned action exceeds it (fit, pg and SAC, over the
 // evaluation and test states), while without the limit the same runs do exceed it (so the limit binds);
 // u* and u_m are the bounded min-norm controllers; the same seed gives the same numbers, and so do
-// 1 and 2 threads.
+// 1 and 2 threads; the learners are listed by name and unknown ones refused; a saved controller re-evaluates to
+// the same numbers.
 #include <cmath>
 
 #include "check.hpp"
@@ -12,7 +13,7 @@ using namespace minnorm;
 static PendulumExperimentConfig small(const std::string& learner, double limit) {
   PendulumExperimentConfig c;
   c.learner = learner;
-  c.rbf = 30, c.epochs = 12, c.rollouts = 50;
+  c.basis = "rbf", c.centres = 30, c.dt = 0.05, c.lambda = 10, c.epochs = 12, c.rollouts = 50;
   c.eval_states = 200, c.stabilize_states = 2, c.oracle_states = 200, c.test_states = 500;
   c.stabilize_T = 0.5, c.eval_control_dt = 1e-3;
   c.torque_limit = limit;
@@ -50,5 +51,27 @@ int main() {
     CHECK(one.curve.size() == two.curve.size() && one.curve.back().loss == two.curve.back().loss);
   }
   CHECK_THROWS(run_pendulum_experiment(small("fit", -1.0)));
+  CHECK_THROWS(run_pendulum_experiment(small("sgd", INFINITY)));
+  CHECK((pendulum_learner_names() == std::vector<std::string>{"fit", "pg", "ars", "sac"}));
+  CHECK(pendulum_learner_uses_basis("fit") && !pendulum_learner_uses_basis("sac"));
+  {
+    // The defaults' shape (structured basis, dt 1 ms) on a small budget; the saved controller's re-evaluation
+    // gives the same numbers.
+    PendulumExperimentConfig c;
+    c.centres = 8, c.epochs = 60, c.eval_states = 200, c.stabilize_states = 4, c.oracle_states = 300;
+    c.test_states = 500, c.stabilize_T = 0.5, c.converge_T = 1.0, c.progress = false;
+    const PendulumResult r = run_pendulum_experiment(c);
+    CHECK(r.num_params == 64 && r.env_steps == 3000 && r.controller);
+    CHECK(r.controller && r.controller->theta == r.theta && r.controller->metrics.R == r.learned.R);
+    if (r.controller) {
+      const PendulumResult again = evaluate_pendulum_controller(*r.controller, c);
+      CHECK(again.learned.R == r.learned.R && again.learned.R_total == r.learned.R_total);
+      CHECK(again.learned.violation_fraction == r.learned.violation_fraction);
+      CHECK(again.learned.stabilized_fraction == r.learned.stabilized_fraction);
+      CHECK(again.learned.converged_fraction == r.learned.converged_fraction && again.loss == r.loss);
+    }
+    for (double d : r.figure_max_q_deviation) CHECK(d >= 0);
+    CHECK(r.trajectories.size() == 12u);
+  }
   return minnorm_test::report();
 }

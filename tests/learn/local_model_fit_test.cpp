@@ -42,10 +42,11 @@ int main() {
     Rng rng(5);
     LocalModelFitConfig cfg;
     cfg.quad_states = 3000;
-    LocalModelFit fit(policy, plant, clf, region, cfg, rng);
+    LocalModelFit fit(make_penalty_problem(policy, plant, clf, region, lambda), cfg, rng);
+    static_assert(LinearLearner<decltype(fit)>);
     for (int e = 0; e < 20; ++e) fit.epoch(rng);
     CHECK(fit.env_steps() == 1000);
-    CHECK(plant.queries == 1000);
+    CHECK(fit.problem().plant.queries == 1000);  // the learner owns its copy of the plant
     CHECK(fit.probed_states() == 333);  // 3 rollouts per state, the last one incomplete
     const VectorX theta = fit.theta();
     CHECK_MSG(fit.last_solve().kkt_violation < 1e-5, "kkt violation " << fit.last_solve().kkt_violation);
@@ -76,7 +77,7 @@ int main() {
     const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), 0.05, 10);
     const auto run = [&](std::uint64_t seed) {
       Rng rng(seed);
-      LocalModelFit fit(policy, plant, clf, region, LocalModelFitConfig{}, rng);
+      LocalModelFit fit(make_penalty_problem(policy, plant, clf, region, lambda), LocalModelFitConfig{}, rng);
       for (int e = 0; e < 40; ++e) fit.epoch(rng);
       return VectorX(fit.theta());
     };
@@ -85,7 +86,7 @@ int main() {
     CHECK(theta != run(8));
     Rng erng(11);
     const auto oracle_states = region.sample(erng, 2000), test = region.sample(erng, 5000);
-    const OracleResult orc = oracle_minimize(policy, plant, clf, oracle_states, lambda);
+    const PenaltySolution orc = oracle_minimize(policy, plant, clf, oracle_states, lambda, {}, LocalModelFitConfig{}.theta_ridge);
     const double fit_loss = data_loss(policy, theta, plant, clf, test, lambda);
     const double oracle_loss = data_loss(policy, orc.theta, plant, clf, test, lambda);
     const double model_loss = data_loss(policy, VectorX::Zero(P), plant, clf, test, lambda);
@@ -97,12 +98,16 @@ int main() {
   {
     const SimulatedPlant<DoublePendulum> plant(DoublePendulum::truth(), 0.05, 10);
     Rng rng(1);
+    const auto problem = make_penalty_problem(policy, plant, clf, region, lambda);
     LocalModelFitConfig bad;
     bad.probe = 0;
-    CHECK_THROWS(LocalModelFit(policy, plant, clf, region, bad, rng));
+    CHECK_THROWS(LocalModelFit(problem, bad, rng));
     bad = {};
     bad.rollouts = 0;
-    CHECK_THROWS(LocalModelFit(policy, plant, clf, region, bad, rng));
+    CHECK_THROWS(LocalModelFit(problem, bad, rng));
+    bad = {};
+    bad.theta_ridge = -1;
+    CHECK_THROWS(LocalModelFit(problem, bad, rng));
   }
   return minnorm_test::report();
 }

@@ -1,5 +1,5 @@
-// The oracle's solution satisfies its optimality conditions: the last QP's KKT conditions hold,
-// and no random perturbation of theta lowers the exact data loss.
+// The oracle's solution satisfies its optimality conditions: the interior-point duality gap is closed, the hinge
+// multipliers are complementary to the margins, and no random perturbation of theta lowers the exact data loss.
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
@@ -21,13 +21,14 @@ int main() {
   Rng rng(2);
   const auto states = region.sample(rng, 600);
   const double lambda = 10;
-  const OracleResult r = oracle_minimize(policy, plant, clf, states, lambda);
-  CHECK_MSG(r.kkt_violation < 1e-5, "kkt violation " << r.kkt_violation);
+  const PenaltySolution r = oracle_minimize(policy, plant, clf, states, lambda);
+  CHECK_MSG(r.kkt_violation < 1e-7, "duality gap " << r.kkt_violation);
+  CHECK_MSG(r.stationarity < 1e-5, "stationarity " << r.stationarity);
   // Complementarity, sample by sample: alpha = 0 where the margin is negative, 1 where positive.
   int bad = 0;
   for (size_t i = 0; i < states.size(); ++i) {
     const double m = r.margin[i] / lambda, a = r.alpha[i];
-    if ((m < -1e-4 && a > 1e-6) || (m > 1e-4 && a < 1 - 1e-6)) ++bad;
+    if ((m < -1e-3 && a > 1e-4) || (m > 1e-3 && a < 1 - 1e-4)) ++bad;
   }
   CHECK_MSG(bad == 0, bad << " samples violate complementarity");
   const double zero_loss = data_loss(policy, VectorX::Zero(policy.num_params()), plant, clf, states, lambda);

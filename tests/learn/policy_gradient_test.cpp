@@ -24,9 +24,10 @@ int main() {
     // the two-point-smoothed one. Both against closed forms.
     for (const bool orthogonal : {false, true}) {
       PolicyGradientConfig cfg;
-      cfg.lambda = 3, cfg.noise = 0.2, cfg.rollouts = 50, cfg.quad_states = 200000, cfg.orthogonal = orthogonal;
+      cfg.noise = 0.2, cfg.rollouts = 50, cfg.quad_states = 200000, cfg.orthogonal = orthogonal;
+      const double lambda = 3;
       Rng rng(11);
-      PolicyGradient pg(policy, plant, V, region, cfg, rng);
+      PolicyGradient pg(make_penalty_problem(policy, plant, V, region, lambda), cfg, rng);
       const VectorX theta = (VectorX(2) << -0.8, 0.1).finished();
       pg.set_theta(theta);
       const int reps = 4000;
@@ -37,8 +38,8 @@ int main() {
       }
       mean /= reps;
       const VectorX se = ((sq / reps - mean.cwiseProduct(mean)) / reps).cwiseSqrt();
-      const VectorX exact = orthogonal ? toy::two_point_gradient(theta, cfg.lambda, cfg.noise)
-                                       : toy::smoothed_gradient(theta, cfg.lambda, cfg.noise);
+      const VectorX exact = orthogonal ? toy::two_point_gradient(theta, lambda, cfg.noise)
+                                       : toy::smoothed_gradient(theta, lambda, cfg.noise);
       for (int i = 0; i < 2; ++i)
         CHECK_MSG(std::abs(mean(i) - exact(i)) < 4 * se(i) + 2e-3 * std::abs(exact(i)),
                   (orthogonal ? "orthogonal" : "gaussian") << " component " << i << ": estimate " << mean(i) << " +- "
@@ -57,11 +58,14 @@ int main() {
     const auto states = region.sample(erng, 500);
     PolicyGradientConfig cfg;
     cfg.quad_states = 4000;
-    PolicyGradient pg(policy, plant, clf, region, cfg, rng);
+    const double lambda = 10;
+    const auto problem = make_penalty_problem(policy, plant, clf, region, lambda);
+    PolicyGradient pg(problem, cfg, rng);
+    static_assert(LinearLearner<decltype(pg)>);
     const VectorX zero = VectorX::Zero(policy.num_params());
-    const double loss0 = data_loss(policy, zero, plant, clf, states, cfg.lambda);
+    const double loss0 = data_loss(policy, zero, plant, clf, states, lambda);
     for (int e = 0; e < 60; ++e) pg.epoch(rng);
-    const double loss1 = data_loss(policy, pg.theta(), plant, clf, states, cfg.lambda);
+    const double loss1 = data_loss(policy, pg.theta(), plant, clf, states, lambda);
     const auto delta = [&](const Vector<4>& x, const Vector<2>& u) { return u_star.delta(x, u); };
     const double v0 = violation_fraction([&](const Vector<4>& x) { return policy.act(x, zero); }, delta, states);
     const double v1 = violation_fraction([&](const Vector<4>& x) { return policy.act(x, pg.theta()); }, delta, states);
@@ -69,9 +73,12 @@ int main() {
     CHECK_MSG(v1 < 0.8 * v0, "violations " << v0 << " -> " << v1);
     // Determinism: the same seed gives the same numbers.
     Rng rng2(5);
-    PolicyGradient pg2(policy, plant, clf, region, cfg, rng2);
+    PolicyGradient pg2(problem, cfg, rng2);
     for (int e = 0; e < 60; ++e) pg2.epoch(rng2);
     CHECK((pg2.theta() - pg.theta()).norm() == 0.0);
+    // Its controller is the policy at the answer's theta.
+    const auto ctrl = pg.controller();
+    CHECK(ctrl(states[0]) == policy.act(states[0], pg.theta()));
   }
   return minnorm_test::report();
 }

@@ -33,6 +33,10 @@ class MinNormController {
   MinNormResult<S::nu> solve(const State& x) const {
     double a;
     Matrix<1, S::nu> b;
+    return solve(x, a, b);
+  }
+  // The same, also returning the constraint a + b u <= 0 it solved (one evaluation of f and g for both).
+  MinNormResult<S::nu> solve(const State& x, double& a, Matrix<1, S::nu>& b) const {
     constraint(x, a, b);
     return lo_ ? min_norm_bounded<S::nu>(a, b, *lo_, *hi_) : min_norm_solve<S::nu>(a, b);
   }

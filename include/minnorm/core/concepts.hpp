@@ -32,6 +32,13 @@ concept Clf = requires(const C& c, const Vector<N>& x) {
   { c.sigma(x) } -> std::convertible_to<double>;
 };
 
+// A quadratic CLF, V = x' P x: the exact penalty solver (learn/penalty_solver.hpp) needs P to write Delta~ as a
+// quadratic in u from a linearized one-step map.
+template <class C, int N>
+concept QuadraticClfLike = Clf<C, N> && requires(const C& c) {
+  { c.P() } -> std::convertible_to<Matrix<N, N>>;
+};
+
 // A state-feedback controller: u = act(x).
 template <class P, class State>
 concept Policy = requires(const P& p, const State& x) {

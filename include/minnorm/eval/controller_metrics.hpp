@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -58,21 +59,48 @@ std::vector<std::pair<double, typename System::State>> simulate_closed_loop(cons
   return traj;
 }
 
+// V(x(t_k)) / V(x0) at each of the times t_k (ascending) from each start, one simulation per start (NaN once the
+// state is no longer finite). threads > 1 needs a ctrl that is safe to call concurrently.
+template <class System, class Ctrl, class C>
+std::vector<std::vector<double>> closed_loop_ratios(const System& sys, const Ctrl& ctrl, const C& clf,
+                                                    const std::vector<typename System::State>& starts,
+                                                    const std::vector<double>& times, double control_dt,
+                                                    int threads = 1) {
+  MINNORM_REQUIRE(!times.empty() && std::is_sorted(times.begin(), times.end()) && times.front() >= 0,
+                  "closed_loop_ratios: times must be ascending and >= 0");
+  MINNORM_REQUIRE(control_dt > 0, "closed_loop_ratios: control_dt is ", control_dt, ", expected > 0");
+  std::vector<std::vector<double>> out(starts.size(), std::vector<double>(times.size(), std::nan("")));
+  parallel_for_blocks(static_cast<int>(starts.size()), threads, [&](int i) {
+    typename System::State x = starts[i];
+    const double V0 = clf.value(x);
+    long k = 0;
+    for (size_t j = 0; j < times.size(); ++j) {
+      const long until = std::lround(times[j] / control_dt);
+      for (; k < until && x.allFinite(); ++k) {
+        const typename System::Input u = ctrl(x);
+        x = rk4_step([&](const typename System::State& s) -> typename System::State { return sys.dynamics(s, u); }, x,
+                     control_dt);
+      }
+      if (x.allFinite()) out[i][j] = clf.value(x) / V0;
+    }
+  });
+  return out;
+}
+
+// Share of the ratios in column j below `threshold` (NaN counts as not below).
+inline double share_below(const std::vector<std::vector<double>>& ratios, size_t j, double threshold) {
+  if (ratios.empty()) return 0.0;
+  long n = 0;
+  for (const auto& r : ratios) n += r.at(j) < threshold;
+  return static_cast<double>(n) / static_cast<double>(ratios.size());
+}
+
 // Share of initial states from which V(x(T)) < ratio * V(x0) under the controller.
 template <class System, class Ctrl, class C>
 double stabilized_fraction(const System& sys, const Ctrl& ctrl, const C& clf,
                            const std::vector<typename System::State>& starts, double T, double control_dt,
                            double ratio = 0.1, int threads = 1) {
-  // One simulation per block; threads > 1 needs a ctrl that is safe to call concurrently.
-  std::vector<char> ok(starts.size(), 0);
-  parallel_for_blocks(static_cast<int>(starts.size()), threads, [&](int i) {
-    const auto& x0 = starts[i];
-    const auto traj = simulate_closed_loop(sys, ctrl, x0, T, control_dt, 1 << 30);
-    const auto& xT = traj.back().second;
-    ok[i] = xT.allFinite() && clf.value(xT) < ratio * clf.value(x0);
-  });
-  const long count = std::count(ok.begin(), ok.end(), 1);
-  return starts.empty() ? 0.0 : static_cast<double>(count) / static_cast<double>(starts.size());
+  return share_below(closed_loop_ratios(sys, ctrl, clf, starts, {T}, control_dt, threads), 0, ratio);
 }
 
 }  // namespace minnorm

@@ -21,7 +21,7 @@ namespace minnorm {
 struct LearnerComparisonConfig {
   // Everything but learner, basis, seed and basis_seed (set per run); its threads and progress are not used.
   PendulumExperimentConfig run{};
-  std::vector<std::string> learners{"fit", "pg", "ars", "sac"};
+  std::vector<std::string> learners = pendulum_learner_names();
   std::vector<std::string> bases{"rbf", "structured"};
   int seeds = 3;                // training seeds 1 .. seeds
   std::uint64_t basis_seed = 1; // the centres of train_pendulum --seed 1 (so its oracle)

@@ -23,7 +23,7 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
   io::Json j;
   j.set("seeds", cfg.seeds).set("basis_seed", static_cast<unsigned long long>(cfg.basis_seed));
   j.set("epochs", r.epochs).set("rollouts", r.rollouts).set("dt", r.dt).set("data_seconds", r.epochs * r.rollouts * r.dt);
-  j.set("rbf", r.rbf).set("lambda", r.lambda).set("curve_points", r.curve_points);
+  j.set("rbf", r.centres).set("centres", r.centres).set("dt", r.dt).set("lambda", r.lambda).set("curve_points", r.curve_points);
   j.set("test_states", r.test_states).set("oracle_states", r.oracle_states).set("eval_states", r.eval_states);
   j.set("threads", cfg.threads).set("wall_seconds", c.wall_seconds).set("cpu_seconds", c.cpu_seconds);
   j.set("paper_R", kPaperR).set("paper_data_seconds", kPaperDataSeconds);

@@ -1,60 +1,103 @@
-// The paper's first example end to end: learn u = u_m + delta_u(x, theta) for the true double pendulum
-// (masses and lengths 1) from transitions only, where u_m is the min-norm controller of the half-size
-// model; then compare with the true min-norm controller u*, the model-only u_m and the oracle.
+// The paper's first example end to end: learn u = u_m + delta_u(x, theta) for the true double pendulum (masses and
+// lengths 1) from transitions only, where u_m is the min-norm controller of the half-size model; then compare with
+// the true min-norm controller u*, the model-only u_m and the oracle, in open loop (R, R_total, CLF violations) and
+// in closed loop from many starts (stabilized: V(4 s) < 0.1 V(x0); converged: V(10 s) < 1e-3 V(x0); control
+// updated every 0.1 ms). Compiled once in minnorm::experiments (src/experiments).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "minnorm/core/types.hpp"
+#include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/local_model_fit.hpp"
+#include "minnorm/learn/policy_gradient.hpp"
+#include "minnorm/learn/sac_learner.hpp"
+#include "minnorm/systems/double_pendulum.hpp"
 
 namespace minnorm {
 
-struct PendulumExperimentConfig {
-  std::string learner = "fit";    // fit | pg (the paper's) | ars | sac
-  std::string basis = "rbf";      // rbf | structured
-  double dt = 0.05;               // control period of the data (s)
-  int epochs = 200;
-  int rollouts = 50;              // one-step rollouts per epoch
-  int rbf = 500;                  // RBF centres (structured: rbf / 4 centres, same parameter count)
-  double width = 1.5;             // RBF width in centre spacings
-  double lambda = 10;             // see README: the gradient noise grows with lambda^2
-  double noise = 0.3;             // probing noise std (N m)
-  std::uint64_t seed = 1;
-  // The RBF centres are drawn as for this training seed (default: seed itself), so runs with several
-  // training seeds can share one basis, and with it one oracle (apps/compare_learners).
-  std::optional<std::uint64_t> basis_seed;
-  int substeps = 10;              // RK4 substeps per control period in the simulated plant
-  int eval_states = 1000;         // for R, R_total, violation_fraction (fixed evaluation seed)
-  int stabilize_states = 100;     // for stabilized_fraction
-  int oracle_states = 10000;      // the oracle's fixed batch
-  int test_states = 50000;        // independent batch on which losses and loss_gap are measured
-  int curve_points = 20;          // learning-curve evaluations
-  double eval_control_dt = 1e-4;  // closed-loop evaluation: controller updated every 0.1 ms
-  double stabilize_T = 4.0;
-  double pg_step = 0.03;
-  double ars_step = 0.02, ars_nu = 0.02;
-  double fit_probe = 0.5;         // fit: length of the probing steps (N m)
-  double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit (N m): plant saturates, controllers clipped
-  double sac_scale = 10;          // SAC residual range (N m): u = u_m + scale * a, a in [-1, 1]^2
-  int threads = 1;                // rollouts, solves and evaluations in parallel (results do not depend on it)
-  bool progress = true;
-  bool evaluate = true;           // false: train only (for benchmarks)
-  bool final_evaluation = true;   // false: the learning curve only (no oracle, no closed-loop evaluation)
+// The learners the pendulum experiment (and compare_learners) can run, by name: adding one is its header and an
+// entry here. Each is a template over the learning problem.
+template <template <class> class... Ls>
+struct LearnerList {};
+using PendulumLearners = LearnerList<LocalModelFit, PolicyGradient, Ars, SacLearner>;
+// One configuration per listed learner.
+using PendulumLearnerConfigs = std::tuple<LocalModelFitConfig, PolicyGradientConfig, ArsConfig, SacLearnerConfig>;
+std::vector<std::string> pendulum_learner_names();
+// Whether the learner's answer depends on the basis (SAC's MLP residual does not).
+bool pendulum_learner_uses_basis(const std::string& learner);
+
+enum class PendulumEvaluation {
+  full,   // learning curve, oracle, open- and closed-loop metrics, trajectories
+  curve,  // the learning curve only
+  none,   // train only (benchmarks)
 };
 
+struct PendulumExperimentConfig {
+  // Defaults chosen from measurements (README "Why these defaults"): the structured basis (RBFs times the
+  // components of u_m and b_m' / ||b_m||^2) at dt 1 ms and lambda 1e4 stabilizes; plain RBFs at dt 0.05 and
+  // lambda 10 (the paper's setup, preset "paper") do not.
+  std::string learner = "fit";       // a name of PendulumLearners
+  std::string basis = "structured";  // rbf | structured
+  double dt = 0.001;                 // control period of the data (s)
+  int epochs = 1200;                 // 1200 x 50 one-step transitions = 60 s of data at dt 1 ms
+  int rollouts = 50;                 // one-step rollouts per epoch
+  int centres = 64;                  // RBF centres (parameters: 2 per centre for rbf, 8 for structured)
+  double width = 1.5;                // RBF width in centre spacings
+  double lambda = 1e4;
+  // Ridge on theta in the fit learner's objective and the oracle's (relative to mean diag E[Phi' Phi]): with
+  // hundreds of parameters and a large lambda the exact minimizer overfits its states; 1e-5 cut the test loss 10%.
+  double theta_ridge = 1e-5;
+  std::uint64_t seed = 1;
+  // The RBF centres are drawn as for this training seed (default: seed itself), so runs with several training
+  // seeds can share one basis, and with it one oracle (apps/compare_learners).
+  std::optional<std::uint64_t> basis_seed;
+  int substeps = 10;                 // RK4 substeps per control period in the simulated plant
+  int eval_states = 1000;            // for R, R_total, violation_fraction (fixed evaluation seed)
+  int stabilize_states = 200;        // closed-loop starts
+  int oracle_states = 20000;         // the oracle's fixed batch (as many states as the fit learner probes)
+  int test_states = 50000;           // independent batch on which losses and loss_gap are measured
+  int curve_points = 20;             // learning-curve evaluations (the fit learner: a few, by doubling)
+  double eval_control_dt = 1e-4;     // closed loop: controller updated every 0.1 ms
+  double stabilize_T = 4.0, stabilize_ratio = 0.1;
+  double converge_T = 10.0, converge_ratio = 1e-3;
+  double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit: plant saturates, controllers clipped
+  int threads = 2;                   // rollouts, solves and evaluations (results do not depend on it)
+  bool progress = true;
+  PendulumEvaluation evaluation = PendulumEvaluation::full;
+  PendulumLearnerConfigs learners{};  // per-learner settings (rollouts and threads are set from above)
+};
+
+// The paper's setup (section IV-A as we read it): 500 plain RBFs, dt 0.05, lambda 10, policy gradient, 500 s of data.
+PendulumExperimentConfig pendulum_paper_preset();
+
 struct ControllerReport {
-  double R = 0, R_total = 0, violation_fraction = 0, stabilized_fraction = 0;
+  double R = 0, R_total = 0, violation_fraction = 0, stabilized_fraction = 0, converged_fraction = 0;
 };
 
 struct CurvePoint {
   int epoch;
   double data_seconds, loss, R, R_total;
 };
+
+struct PendulumTrajectory {
+  std::string controller;
+  int start;
+  std::vector<std::pair<double, Vector<4>>> xs;
+};
+
+// The four starts of the paper's Fig. 2b (near the boundary of W^c), for trajectories.
+std::array<Vector<4>, 4> pendulum_figure_starts();
+
+struct PendulumControllerFile;
 
 struct PendulumResult {
   ControllerReport learned, model_only, oracle, true_min_norm;
@@ -66,23 +109,24 @@ struct PendulumResult {
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double data_seconds = 0, wall_seconds = 0, eval_seconds = 0;
+  // Where the evaluation's time went (s).
+  double oracle_seconds = 0, closed_loop_seconds = 0;
   long env_steps = 0;
   std::vector<CurvePoint> curve;
-  VectorX theta;
+  VectorX theta;  // linear learners (empty for SAC)
+  // Largest |q_learned(t) - q_u*(t)| over t <= 5 s and both joints, from each figure start (rad).
+  std::array<double, 4> figure_max_q_deviation{};
+  // The learned controller as a file's contents (linear learners; the metrics filled by the evaluation).
+  std::shared_ptr<PendulumControllerFile> controller;
   // For the CSV outputs.
   std::vector<Vector<4>> eval_states;
   std::vector<Vector<2>> u_hat, u_star, u_model;
-  struct Trajectory {
-    std::string controller;
-    int start;
-    std::vector<std::pair<double, Vector<4>>> xs;
-  };
-  std::vector<Trajectory> trajectories;
+  std::vector<PendulumTrajectory> trajectories;
 };
 
-// What depends on the basis only (not on the learner or its training seed): the oracle, the exact
-// minimizer of the data loss over the basis on its fixed batch, and the model-only u_m (theta = 0).
-// Losses are on the same test batch as PendulumResult's (the same cfg gives the same batches).
+// What depends on the basis only (not on the learner or its training seed): the oracle, the exact minimizer of the
+// data loss over the basis on its fixed batch, and the model-only u_m (theta = 0). Losses are on the same test batch
+// as PendulumResult's (the same cfg gives the same batches).
 struct PendulumOracleReport {
   double oracle_loss = 0, model_only_loss = 0;  // on the test batch
   double oracle_loss_oracle_batch = 0;
@@ -95,8 +139,40 @@ struct PendulumOracleReport {
 // The oracle for cfg.basis (and cfg.basis_seed, or cfg.seed); cfg.learner is not used.
 PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg);
 
-// Trains with cfg.learner from transitions of the true pendulum, then (unless cfg.evaluate is false)
-// evaluates against u*, u_m and the oracle. Compiled once in minnorm::experiments (src/experiments).
+// Trains with cfg.learner from transitions of the true pendulum, then evaluates as cfg.evaluation says.
 PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg);
+
+// A learned linear controller: everything needed to rebuild u = u_m + delta_u(x, theta) exactly (basis kind, RBF
+// centres and width, the whitening of W^c, the structured multipliers' floor, theta, the CLF, the model's and the
+// plant's parameters) and the problem it was learned for (dt, lambda, torque limit, substeps), plus the saved run's
+// metrics, so a reload can show that it reproduces them. Saved and loaded by experiments/pendulum_controller_file.hpp.
+struct PendulumControllerFile {
+  static constexpr const char* format = "minnorm pendulum controller";
+  static constexpr int version = 1;
+
+  std::string basis;                 // rbf | structured
+  Eigen::Matrix<double, Eigen::Dynamic, 4> centres;  // whitened coordinates, one per row
+  double width = 0;                  // in whitened units
+  double width_spacings = 0;         // as configured
+  Matrix<4, 4> whitening = Matrix<4, 4>::Zero();
+  double structure_floor = 0;        // structured basis: b' / (||b||^2 + floor)
+  VectorX theta;
+  Matrix<4, 4> P = Matrix<4, 4>::Zero(), S = Matrix<4, 4>::Zero();
+  double level = 0;                  // c of W^c
+  DoublePendulumParams model, plant;
+  double dt = 0, lambda = 0, torque_limit = 0;  // torque_limit: +inf for none
+  double theta_ridge = 0;
+  int substeps = 0;
+  // Provenance and the saved run's metrics.
+  std::string learner;
+  std::uint64_t seed = 0;
+  long env_steps = 0;
+  ControllerReport metrics;
+  int eval_states = 0, stabilize_states = 0;
+};
+
+// Re-evaluates a saved controller exactly as the run that saved it (cfg: the evaluation settings, which must
+// match the file's problem: basis, centres, width, dt, lambda, torque limit; the learner is not run).
+PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, const PendulumExperimentConfig& cfg);
 
 }  // namespace minnorm

@@ -1,5 +1,6 @@
-// Writes a pendulum experiment's results: summary.json, controller_eval.csv, learning_curve.csv/.svg
-// and trajectories.csv/.svg (q1, q2 over time for learned, true min-norm and model-only controllers).
+// Writes a pendulum experiment's results: summary.json, controller_eval.csv, learning_curve.csv/.svg,
+// trajectories.csv (q, qdot over time for learned, true min-norm and model-only controllers) and trajectories.svg
+// (the paper's Fig. 2b: q1 and q2 from four starts, u* solid, learned dashed, one colour per start).
 #pragma once
 
 #include <cmath>
@@ -12,13 +13,23 @@
 
 namespace minnorm {
 
-inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const PendulumResult& r) {
+// policy_file: where the learned controller was written ("" if none: SAC's is not saved).
+inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const PendulumResult& r,
+                                 const std::string& policy_file = "") {
   io::Json j;
   j.set("learner", cfg.learner).set("basis", cfg.basis).set("seed", static_cast<unsigned long long>(cfg.seed));
-  j.set("rbf", cfg.rbf).set("num_params", r.num_params).set("lambda", cfg.lambda).set("dt", cfg.dt);
-  j.set("noise", cfg.noise).set("epochs", cfg.epochs).set("rollouts", cfg.rollouts);
+  j.set("rbf", cfg.centres).set("centres", cfg.centres).set("width", cfg.width).set("num_params", r.num_params).set("lambda", cfg.lambda);
+  j.set("noise", std::get<PolicyGradientConfig>(cfg.learners).noise).set("theta_ridge", cfg.theta_ridge);
+  j.set("dt", cfg.dt).set("epochs", cfg.epochs).set("rollouts", cfg.rollouts).set("threads", cfg.threads);
   j.set("R", r.learned.R).set("R_total", r.learned.R_total);
   j.set("violation_fraction", r.learned.violation_fraction).set("stabilized_fraction", r.learned.stabilized_fraction);
+  j.set("converged_fraction", r.learned.converged_fraction);
+  j.set("stabilize_states", cfg.stabilize_states);
+  j.set("figure_max_q_deviation", std::vector<double>(r.figure_max_q_deviation.begin(), r.figure_max_q_deviation.end()));
+  if (policy_file.empty())
+    j.set_null("policy_file");
+  else
+    j.set("policy_file", policy_file);
   j.set("loss", r.loss).set("oracle_loss", r.oracle_loss).set("loss_gap", r.loss_gap);
   j.set("model_only_loss", r.model_only_loss);
   j.set("loss_oracle_batch", r.loss_oracle_batch).set("oracle_loss_oracle_batch", r.oracle_loss_oracle_batch);
@@ -32,18 +43,21 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("R_oracle", r.oracle.R).set("R_total_oracle", r.oracle.R_total);
   j.set("violation_fraction_oracle", r.oracle.violation_fraction);
   j.set("stabilized_fraction_oracle", r.oracle.stabilized_fraction);
+  j.set("converged_fraction_oracle", r.oracle.converged_fraction);
   j.set("stabilized_fraction_true_min_norm", r.true_min_norm.stabilized_fraction);
+  j.set("converged_fraction_true_min_norm", r.true_min_norm.converged_fraction);
   j.set("violation_fraction_true_min_norm", r.true_min_norm.violation_fraction);
   j.set("oracle_kkt_violation", r.oracle_kkt_violation).set("oracle_iterations", r.oracle_iterations);
   j.set("data_seconds", r.data_seconds).set("env_steps", static_cast<long long>(r.env_steps));
   j.set("wall_seconds", r.wall_seconds).set("eval_seconds", r.eval_seconds);
+  j.set("oracle_seconds", r.oracle_seconds).set("closed_loop_seconds", r.closed_loop_seconds);
   j.set("paper_R", 0.044);
   return j;
 }
 
 inline void write_pendulum_report(const std::filesystem::path& out, const PendulumExperimentConfig& cfg,
-                                  const PendulumResult& r) {
-  pendulum_summary(cfg, r).write((out / "summary.json").string());
+                                  const PendulumResult& r, const std::string& policy_file = "") {
+  pendulum_summary(cfg, r, policy_file).write((out / "summary.json").string());
   {
     io::CsvWriter csv((out / "controller_eval.csv").string(),
                       {"x1", "x2", "x3", "x4", "u_hat1", "u_hat2", "u_star1", "u_star2", "u_model1", "u_model2"});
@@ -71,32 +85,31 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
     }
     io::Figure fig;
     fig.title = "train_pendulum: " + cfg.learner + ", " + cfg.basis + " basis";
-    fig.panels.push_back({"data loss on the oracle's batch", "seconds of data", "loss", {loss, oracle}});
+    fig.panels.push_back({"data loss on the test states", "seconds of data", "loss", {loss, oracle}});
     fig.panels.push_back({"R_total against u*", "seconds of data", "R_total", {rt, rto, rtm}});
     io::write_svg((out / "learning_curve.svg").string(), fig);
   }
   {
+    // Rows for every controller; the figure shows u* (solid) and learned (dashed), one colour per start.
     io::CsvWriter csv((out / "trajectories.csv").string(), {"start", "controller", "t", "q1", "q2", "q1dot", "q2dot"});
     io::Figure fig;
-    fig.title = "double pendulum on the true plant (controller updated every 0.1 ms)";
-    fig.panel_height = 220;
+    fig.title = "true plant from four starts: u* solid, learned dashed (control updated every 0.1 ms)";
+    fig.panel_height = 260;
     const char* names[] = {"learned", "true_min_norm", "model_only"};
-    for (int s = 0; s < 4; ++s) {
-      io::Panel p{"start " + std::to_string(s), "t (s)", "q (rad)", {}};
-      for (const auto& tr : r.trajectories) {
-        if (tr.start != s) continue;
-        const int c = tr.controller == names[0] ? 0 : tr.controller == names[1] ? 1 : 2;
-        io::Series q1{tr.controller + " q1", {}, {}, io::palette(c)}, q2{tr.controller + " q2", {}, {}, io::palette(c)};
-        q2.dashed = true;
-        for (const auto& [t, x] : tr.xs) {
-          csv.row({static_cast<double>(s), static_cast<double>(c), t, x(0), x(1), x(2), x(3)});
-          q1.x.push_back(t), q1.y.push_back(x(0)), q2.x.push_back(t), q2.y.push_back(x(1));
-        }
-        p.series.push_back(q1), p.series.push_back(q2);
-      }
-      p.y_min = -1.5, p.y_max = 1.5;
-      fig.panels.push_back(p);
+    io::Panel p1{"q1 (link 1 from upright)", "t (s)", "q1 (rad)", {}}, p2{"q2 (link 2 relative to link 1)", "t (s)", "q2 (rad)", {}};
+    for (const auto& tr : r.trajectories) {
+      const int c = tr.controller == names[0] ? 0 : tr.controller == names[1] ? 1 : 2;
+      for (const auto& [t, x] : tr.xs)
+        csv.row({static_cast<double>(tr.start), static_cast<double>(c), t, x(0), x(1), x(2), x(3)});
+      if (c == 2) continue;
+      const std::string label = "start " + std::to_string(tr.start) + (c == 1 ? " u*" : " learned");
+      io::Series q1{label, {}, {}, io::palette(static_cast<size_t>(tr.start))}, q2 = q1;
+      q1.dashed = q2.dashed = c == 0;
+      for (const auto& [t, x] : tr.xs) q1.x.push_back(t), q1.y.push_back(x(0)), q2.x.push_back(t), q2.y.push_back(x(1));
+      p1.series.push_back(q1), p2.series.push_back(q2);
     }
+    p1.y_min = p2.y_min = -1.0, p1.y_max = p2.y_max = 1.0;
+    fig.panels = {p1, p2};
     io::write_svg((out / "trajectories.svg").string(), fig);
   }
 }

@@ -31,6 +31,7 @@ class Json {
   Json& set(const std::string& key, const char* v) { return put(key, quote(v)); }
   Json& set(const std::string& key, const std::string& v) { return put(key, quote(v)); }
   Json& set(const std::string& key, const Json& v) { return put(key, v.dump(1)); }
+  Json& set_null(const std::string& key) { return put(key, "null"); }
   Json& set(const std::string& key, const std::vector<double>& v) {
     std::string s = "[";
     for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);

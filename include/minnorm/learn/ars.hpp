@@ -8,8 +8,8 @@
 #include <numeric>
 #include <vector>
 
-#include "minnorm/core/ellipsoid_sampling.hpp"
 #include "minnorm/core/parallel.hpp"
+#include "minnorm/learn/learner.hpp"
 #include "minnorm/loss/penalty_loss.hpp"
 
 namespace minnorm {
@@ -20,29 +20,33 @@ struct ArsConfig {
   double top_fraction = 0.5;  // b = top_fraction * directions
   double nu = 0.02;           // exploration std in parameter space
   double step = 0.02;         // alpha
-  double lambda = 10;
   int threads = 1;            // rollouts of an epoch in parallel (results do not depend on it)
 };
 
-template <class Policy, TransitionPlant Plant, class C>
+template <class ProblemT>
+  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
 class Ars {
  public:
-  using State = typename Plant::State;
-  using Input = typename Plant::Input;
-  static constexpr int N = State::RowsAtCompileTime;
+  using Problem = ProblemT;
+  using Config = ArsConfig;
+  using State = typename Problem::State;
+  using Input = typename Problem::Input;
+  static constexpr int N = Problem::N;
+  static constexpr std::string_view name = "ars";
 
-  Ars(const Policy& policy, const Plant& plant, const C& clf, const EllipsoidSampler<N>& region, ArsConfig cfg)
-      : policy_(policy), plant_(plant), clf_(clf), region_(region), cfg_(cfg), theta_(policy.theta()) {
+  // rng is not needed to start (the directions are drawn per epoch); taken for the common learner shape.
+  Ars(ProblemT problem, Config cfg, Rng& /*rng*/)
+      : p_(std::make_shared<const Problem>(std::move(problem))), cfg_(cfg), theta_(p_->policy.theta()) {
     MINNORM_REQUIRE(cfg.states_per_direction >= 1, "Ars: states_per_direction is ", cfg.states_per_direction);
     MINNORM_REQUIRE(cfg.rollouts >= 2 * cfg.states_per_direction && cfg.rollouts % (2 * cfg.states_per_direction) == 0,
                     "Ars: rollouts (", cfg.rollouts, ") must be a multiple of 2 * states_per_direction (",
                     2 * cfg.states_per_direction, ")");
     MINNORM_REQUIRE(cfg.top_fraction > 0 && cfg.top_fraction <= 1, "Ars: top_fraction is ", cfg.top_fraction);
-    MINNORM_REQUIRE(cfg.nu > 0 && cfg.step > 0 && cfg.lambda > 0, "Ars: nu, step and lambda must be > 0");
+    MINNORM_REQUIRE(cfg.nu > 0 && cfg.step > 0 && p_->lambda > 0, "Ars: nu, step and lambda must be > 0");
   }
 
   void epoch(Rng& rng) {
-    const int dirs = cfg_.rollouts / (2 * cfg_.states_per_direction), P = policy_.num_params();
+    const int dirs = cfg_.rollouts / (2 * cfg_.states_per_direction), P = p_->policy.num_params();
     std::vector<VectorX> delta(dirs);
     std::vector<double> rp(dirs), rm(dirs);
     double loss_sum = 0;
@@ -52,7 +56,7 @@ class Ars {
     for (int i = 0; i < dirs; ++i) {
       delta[i].resize(P);
       fill_normal(delta[i], rng);
-      for (int s = 0; s < S; ++s) xs[i * S + s] = region_.sample(rng);
+      for (int s = 0; s < S; ++s) xs[i * S + s] = p_->region.sample(rng);
     }
     std::vector<double> lsum(dirs, 0.0);
     parallel_for_blocks(dirs, cfg_.threads, [&](int i) {
@@ -85,21 +89,19 @@ class Ars {
   }
 
   VectorX theta() const { return theta_; }
+  PolicyController<Problem> controller() const { return {p_, theta_}; }
   long env_steps() const { return env_steps_; }
   int epochs() const { return epochs_; }
   double loss_estimate() const { return loss_estimate_; }
 
  private:
   double loss(const State& x, const VectorX& theta) const {
-    const Input u = policy_.act(x, theta);
-    return penalty_loss(u, delta_tilde<N>(clf_, x, plant_.transition(x, u), plant_.dt()), cfg_.lambda);
+    const Input u = p_->policy.act(x, theta);
+    return penalty_loss(u, delta_tilde<N>(p_->clf, x, p_->plant.transition(x, u), p_->plant.dt()), p_->lambda);
   }
 
-  const Policy& policy_;
-  const Plant& plant_;
-  const C& clf_;
-  const EllipsoidSampler<N>& region_;
-  ArsConfig cfg_;
+  std::shared_ptr<const Problem> p_;
+  Config cfg_;
   VectorX theta_;
   int epochs_ = 0;
   long env_steps_ = 0;

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "minnorm/core/ellipsoid_sampling.hpp"
+#include "minnorm/learn/learner.hpp"
 #include "minnorm/learn/quadratic_part.hpp"
 #include "minnorm/loss/penalty_loss.hpp"
 
@@ -22,7 +22,6 @@ struct PolicyGradientConfig {
   int rollouts = 50;           // per epoch, in antithetic pairs (must be even)
   double noise = 0.3;          // s, std of the probing noise w (orthogonal: its length)
   bool orthogonal = true;      // nu antithetic pairs per state along a random orthonormal frame
-  double lambda = 10;          // penalty weight
   double step = 0.03;          // eta at t = 0 (larger steps amplify the penalty-gradient noise)
   double step_t0 = 20;         // epochs before the step starts to decay
   double step_power = 0.75;    // kappa in (0.5, 1]
@@ -32,30 +31,33 @@ struct PolicyGradientConfig {
   int threads = 1;             // for E[Phi' Phi] (results do not depend on it)
 };
 
-template <class Policy, TransitionPlant Plant, class C>
+template <class ProblemT>
+  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
 class PolicyGradient {
  public:
-  using State = typename Plant::State;
-  using Input = typename Plant::Input;
-  static constexpr int N = State::RowsAtCompileTime;
+  using Problem = ProblemT;
+  using Config = PolicyGradientConfig;
+  using State = typename Problem::State;
+  using Input = typename Problem::Input;
+  static constexpr int N = Problem::N;
+  static constexpr std::string_view name = "pg";
 
-  PolicyGradient(const Policy& policy, const Plant& plant, const C& clf, const EllipsoidSampler<N>& region,
-                 PolicyGradientConfig cfg, Rng& rng)
-      : policy_(policy), plant_(plant), clf_(clf), region_(region), cfg_(cfg) {
+  PolicyGradient(ProblemT problem, Config cfg, Rng& rng)
+      : p_(std::make_shared<const Problem>(std::move(problem))), cfg_(cfg) {
     MINNORM_REQUIRE(cfg.rollouts >= 2 && cfg.rollouts % 2 == 0, "PolicyGradient: rollouts is ", cfg.rollouts,
                     ", expected an even number >= 2");
     MINNORM_REQUIRE(cfg.noise > 0, "PolicyGradient: noise is ", cfg.noise, ", expected > 0");
-    MINNORM_REQUIRE(cfg.lambda > 0, "PolicyGradient: lambda is ", cfg.lambda, ", expected > 0");
+    MINNORM_REQUIRE(p_->lambda > 0, "PolicyGradient: lambda is ", p_->lambda, ", expected > 0");
     MINNORM_REQUIRE(cfg.step > 0 && cfg.step <= 1, "PolicyGradient: step is ", cfg.step, ", expected in (0, 1]");
     MINNORM_REQUIRE(cfg.step_power > 0.5 && cfg.step_power <= 1, "PolicyGradient: step_power is ", cfg.step_power);
-    q_ = quadratic_part(policy, region.sample(rng, cfg.quad_states), cfg.ridge, true, cfg.threads);
-    theta_ = policy.theta();
+    q_ = quadratic_part(p_->policy, p_->region.sample(rng, cfg.quad_states), cfg.ridge, true, cfg.threads);
+    theta_ = p_->policy.theta();
   }
 
   // Estimate of grad_theta E_x E_w [ ||u + w||^2 + lambda max(0, Delta~(x, u + w)) ] at the current
   // theta from cfg.rollouts fresh one-step rollouts (counted in env_steps).
   VectorX gradient_estimate(Rng& rng) {
-    const int pairs = cfg_.rollouts / 2, P = policy_.num_params();
+    const int pairs = cfg_.rollouts / 2, P = p_->policy.num_params();
     VectorX g_pen = VectorX::Zero(P);
     double loss_sum = 0;
     const double s2 = cfg_.noise * cfg_.noise;
@@ -66,8 +68,8 @@ class PolicyGradient {
       // The last state of an epoch may get fewer than nu directions: a random subset of an
       // orthonormal frame, scaled by nu / k, is still unbiased.
       const int k_dirs = std::min(per_state, pairs - p);
-      const State x = region_.sample(rng);
-      const Input u = policy_.act(x, theta_);
+      const State x = p_->region.sample(rng);
+      const Input u = p_->policy.act(x, theta_);
       Matrix<NU, NU> frame;
       if (cfg_.orthogonal) {
         // A random orthonormal frame: QR of a Gaussian matrix, signs fixed so it is Haar distributed.
@@ -88,7 +90,7 @@ class PolicyGradient {
         g_u += ((hp - hm) / (2 * s2)) * w;
         loss_sum += (u + w).squaredNorm() + hp + (u - w).squaredNorm() + hm;
       }
-      g_pen.noalias() += (static_cast<double>(per_state) / k_dirs) * (policy_.features(x).transpose() * g_u);
+      g_pen.noalias() += (static_cast<double>(per_state) / k_dirs) * (p_->policy.features(x).transpose() * g_u);
       ++states;
     }
     loss_estimate_ = loss_sum / cfg_.rollouts;
@@ -114,6 +116,7 @@ class PolicyGradient {
     for (size_t i = start; i < history_.size(); ++i) avg += history_[i];
     return avg / static_cast<double>(history_.size() - start);
   }
+  PolicyController<Problem> controller() const { return {p_, theta()}; }
   const VectorX& last_iterate() const { return theta_; }
   void set_theta(const VectorX& theta) {
     MINNORM_REQUIRE(theta.size() == theta_.size(), "PolicyGradient: theta has ", theta.size(), " entries, expected ",
@@ -126,14 +129,11 @@ class PolicyGradient {
 
  private:
   double penalty(const State& x, const Input& u) const {
-    return cfg_.lambda * std::max(0.0, delta_tilde<N>(clf_, x, plant_.transition(x, u), plant_.dt()));
+    return p_->lambda * std::max(0.0, delta_tilde<N>(p_->clf, x, p_->plant.transition(x, u), p_->plant.dt()));
   }
 
-  const Policy& policy_;
-  const Plant& plant_;
-  const C& clf_;
-  const EllipsoidSampler<N>& region_;
-  PolicyGradientConfig cfg_;
+  std::shared_ptr<const Problem> p_;
+  Config cfg_;
   QuadraticPart q_;
   VectorX theta_;
   std::vector<VectorX> history_;

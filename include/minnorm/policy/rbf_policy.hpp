@@ -29,6 +29,7 @@ class RbfPolicy {
   int num_params() const { return NU * M * basis_.size(); }
   int num_centres() const { return basis_.size(); }
   const RbfBasis<N>& basis() const { return basis_; }
+  const Multipliers& multipliers() const { return m_; }
   const VectorX& theta() const { return theta_; }
   void set_theta(const VectorX& theta) {
     MINNORM_REQUIRE(theta.size() == num_params(), "RbfPolicy: theta has ", theta.size(), " entries, expected ",
@@ -50,14 +51,22 @@ class RbfPolicy {
   Input offset(const State&) const { return Input::Zero(); }
 
   Input act(const State& x, const VectorX& theta) const {
+    MINNORM_REQUIRE(theta.size() == num_params(), "RbfPolicy: theta has ", theta.size(), " entries, expected ",
+                    num_params());
     const int K = basis_.size();
-    const VectorX phi = basis_.evaluate(x);
+    // phi on the stack for bases up to kStack centres (the usual case: act runs every control period).
+    constexpr int kStack = 1024;
+    double buffer[kStack];
+    VectorX heap;
+    if (K > kStack) heap.resize(K);
+    Eigen::Map<VectorX> phi(K > kStack ? heap.data() : buffer, K);
+    basis_.evaluate(x, phi);
     const Vector<M> m = m_(x);
     // theta as a K x (NU M) matrix: column (j, i) holds theta_{j,i,.}.
-    const Eigen::Map<const MatrixX> Theta(theta.data(), K, NU * M);
-    const VectorX s = Theta.transpose() * phi;
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, NU * M>> Theta(theta.data(), K, NU * M);
+    const Eigen::Matrix<double, NU * M, 1> s = Theta.transpose() * phi;
     Input u;
-    for (int j = 0; j < NU; ++j) u(j) = s.segment(j * M, M).dot(m);
+    for (int j = 0; j < NU; ++j) u(j) = s.template segment<M>(j * M).dot(m);
     return u;
   }
   Input act(const State& x) const { return act(x, theta_); }

@@ -21,9 +21,8 @@ struct MinNormStructure {
   Vector<size> operator()(const State& x) const {
     double a;
     Matrix<1, nu> b;
-    model.constraint(x, a, b);
     Vector<size> m;
-    m.template head<nu>() = model.solve(x).u;
+    m.template head<nu>() = model.solve(x, a, b).u;
     m.template tail<nu>() = b.transpose() / (b.squaredNorm() + floor);
     return m;
   }

@@ -1,0 +1,82 @@
+// Soft Actor-Critic as a learner of the penalty loss (learner.hpp): one-step episodes from x ~ U(W^c), action
+// a in [-1, 1]^NU, input u = u_m(x) + scale a (u_m = the problem policy's base), reward -(||u||^2 + lambda
+// max(0, Delta~)) * reward_scale (one_step_env.hpp). Its controller is the deterministic residual
+// u_m(x) + scale tanh(mu(x)); it copies the actor, so it stays valid while training goes on.
+#pragma once
+
+#include <memory>
+
+#include "minnorm/learn/learner.hpp"
+#include "minnorm/learn/one_step_env.hpp"
+#include "minnorm/learn/sac.hpp"
+#include "minnorm/learn/sac_train.hpp"
+
+namespace minnorm {
+
+struct SacLearnerConfig {
+  learn::SacConfig sac;      // obs_dim and act_dim are set from the problem
+  int rollouts = 50;         // env steps (one-step episodes) per epoch
+  double scale = 10;         // residual range per input (N m)
+  double reward_scale = 0.1;
+};
+
+// u = base(x) + scale tanh(mu(x)) from a copy of the actor. Each thread evaluates the network in its own workspace.
+template <class Base, int N, int NU>
+class SacResidualController {
+ public:
+  SacResidualController(std::shared_ptr<const policy::SquashedGaussianPolicy<float>> actor, Base base, double scale)
+      : actor_(std::move(actor)), base_(std::move(base)), scale_(scale) {}
+  Vector<NU> operator()(const Vector<N>& x) const {
+    // One workspace per thread and template instance: a call overwrites all it reads, so sharing it between
+    // controllers on one thread is safe, and threads never share one.
+    thread_local nn::MlpWorkspace<float> ws;
+    thread_local nn::Mat<float> obs(N, 1), a;
+    obs.col(0) = x.template cast<float>();
+    actor_->mean_action(obs, ws, a);
+    return base_.act(x) + scale_ * a.col(0).template cast<double>();
+  }
+
+ private:
+  std::shared_ptr<const policy::SquashedGaussianPolicy<float>> actor_;
+  Base base_;
+  double scale_;
+};
+
+template <class ProblemT>
+class SacLearner {
+ public:
+  using Problem = ProblemT;
+  using Config = SacLearnerConfig;
+  using State = typename Problem::State;
+  using Input = typename Problem::Input;
+  static constexpr int N = Problem::N, NU = Problem::NU;
+  static constexpr std::string_view name = "sac";
+  static constexpr bool uses_basis = false;  // an MLP residual: the problem's basis is not used
+  using Base = std::remove_cvref_t<decltype(std::declval<const typename Problem::Policy&>().base())>;
+
+  SacLearner(ProblemT problem, Config cfg, Rng& /*rng: SAC's networks are seeded by cfg.sac.seed*/)
+      : p_(std::make_shared<const Problem>(std::move(problem))), cfg_(with_dims(cfg)),
+        sac_(std::make_unique<learn::Sac<float>>(cfg_.sac)),
+        env_(p_->policy.base(), p_->plant, p_->clf, p_->region, p_->lambda, cfg_.scale, cfg_.reward_scale) {
+    MINNORM_REQUIRE(cfg.rollouts >= 1, "SacLearner: rollouts is ", cfg.rollouts, ", expected >= 1");
+  }
+
+  void epoch(Rng& rng) { learn::train(*sac_, env_, cfg_.rollouts, rng); }
+  long env_steps() const { return static_cast<long>(sac_->env_steps()); }
+  SacResidualController<Base, N, NU> controller() const {
+    return {std::make_shared<const policy::SquashedGaussianPolicy<float>>(sac_->actor()), p_->policy.base(), cfg_.scale};
+  }
+  const learn::Sac<float>& sac() const { return *sac_; }
+
+ private:
+  static Config with_dims(Config c) {
+    c.sac.obs_dim = N, c.sac.act_dim = NU;
+    return c;
+  }
+  std::shared_ptr<const Problem> p_;
+  Config cfg_;
+  std::unique_ptr<learn::Sac<float>> sac_;
+  OneStepResidualEnv<Base, typename Problem::Plant, typename Problem::ClfType> env_;
+};
+
+}  // namespace minnorm

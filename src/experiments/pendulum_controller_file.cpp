@@ -1,0 +1,140 @@
+// Saving and loading a learned pendulum controller (include/minnorm/experiments/pendulum_controller_file.hpp). One
+// description of the records (describe) serves both directions, so save and load cannot disagree.
+#include "minnorm/experiments/pendulum_controller_file.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "minnorm/io/checkpoint.hpp"
+
+namespace minnorm {
+
+namespace {
+
+struct Writer {
+  io::CheckpointWriter& w;
+  void field(const char* name, std::string& s) { w.text(name, s); }
+  void field(const char* name, double& v) { w.matrix(name, Matrix<1, 1>::Constant(v)); }
+  void field(const char* name, int& v) { w.integer(name, v); }
+  void field(const char* name, long& v) { w.integer(name, v); }
+  void field(const char* name, std::uint64_t& v) { w.integer(name, static_cast<std::int64_t>(v)); }
+  template <class D>
+  void field(const char* name, Eigen::PlainObjectBase<D>& m) { w.matrix(name, m); }
+};
+
+struct Reader {
+  io::CheckpointReader& r;
+  void field(const char* name, std::string& s) { s = r.text(name); }
+  void field(const char* name, double& v) {
+    Matrix<1, 1> m;
+    r.matrix(name, m);
+    v = m(0, 0);
+  }
+  void field(const char* name, int& v) {
+    const std::int64_t x = r.integer(name);
+    if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+      r.fail("record '", name, "' = ", x, " does not fit an int");
+    v = static_cast<int>(x);
+  }
+  void field(const char* name, long& v) { v = static_cast<long>(r.integer(name)); }
+  void field(const char* name, std::uint64_t& v) { v = static_cast<std::uint64_t>(r.integer(name)); }
+  template <class D>
+  void field(const char* name, Eigen::PlainObjectBase<D>& m) {
+    // Dynamic sizes are resized only within bounds the checksum-verified header already fixed.
+    r.matrix(name, m, D::SizeAtCompileTime == Eigen::Dynamic);
+  }
+};
+
+template <class A>
+void describe(A& a, PendulumControllerFile& f) {
+  a.field("basis", f.basis);
+  a.field("centres", f.centres);
+  a.field("width", f.width);
+  a.field("width_spacings", f.width_spacings);
+  a.field("whitening", f.whitening);
+  a.field("structure_floor", f.structure_floor);
+  a.field("theta", f.theta);
+  a.field("clf_P", f.P);
+  a.field("clf_S", f.S);
+  a.field("clf_level", f.level);
+  a.field("model_m1", f.model.m1), a.field("model_m2", f.model.m2), a.field("model_l1", f.model.l1);
+  a.field("model_l2", f.model.l2), a.field("model_g", f.model.g);
+  a.field("plant_m1", f.plant.m1), a.field("plant_m2", f.plant.m2), a.field("plant_l1", f.plant.l1);
+  a.field("plant_l2", f.plant.l2), a.field("plant_g", f.plant.g);
+  a.field("dt", f.dt);
+  a.field("lambda", f.lambda);
+  a.field("torque_limit", f.torque_limit);
+  a.field("theta_ridge", f.theta_ridge);
+  a.field("substeps", f.substeps);
+  a.field("learner", f.learner);
+  a.field("seed", f.seed);
+  a.field("env_steps", f.env_steps);
+  a.field("R", f.metrics.R);
+  a.field("R_total", f.metrics.R_total);
+  a.field("violation_fraction", f.metrics.violation_fraction);
+  a.field("stabilized_fraction", f.metrics.stabilized_fraction);
+  a.field("converged_fraction", f.metrics.converged_fraction);
+  a.field("eval_states", f.eval_states);
+  a.field("stabilize_states", f.stabilize_states);
+}
+
+// Refuses what no saved controller can contain, naming the record and its value.
+void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
+  if (f.basis != "rbf" && f.basis != "structured") r.fail("basis '", f.basis.substr(0, 40), "', expected rbf or structured");
+  const int K = static_cast<int>(f.centres.rows());
+  if (K < 1 || K > 100000) r.fail("has ", K, " centres, expected 1 to 100000");
+  const int P = (f.basis == "rbf" ? 2 : 8) * K;
+  if (f.theta.size() != P) r.fail("theta has ", f.theta.size(), " entries, expected ", P, " for ", K, " ", f.basis, " centres");
+  const auto finite = [&](const char* what, const auto& m) {
+    if (!m.allFinite()) r.fail("record '", what, "' holds a non-finite value");
+  };
+  finite("centres", f.centres), finite("whitening", f.whitening), finite("theta", f.theta);
+  finite("clf_P", f.P), finite("clf_S", f.S);
+  if (f.centres.cwiseAbs().maxCoeff() > 10) r.fail("a centre lies outside the unit ball's neighbourhood (|z| > 10)");
+  const auto positive = [&](const char* what, double v, double hi) {
+    if (!(v > 0 && v <= hi)) r.fail("record '", what, "' = ", v, ", expected in (0, ", hi, "]");
+  };
+  positive("width", f.width, 100), positive("width_spacings", f.width_spacings, 100), positive("clf_level", f.level, 1e6);
+  positive("dt", f.dt, 10), positive("lambda", f.lambda, 1e12);
+  if (!(f.structure_floor >= 0 && f.structure_floor < 1e6)) r.fail("record 'structure_floor' = ", f.structure_floor);
+  if (!(f.theta_ridge >= 0 && f.theta_ridge <= 1)) r.fail("record 'theta_ridge' = ", f.theta_ridge, ", expected in [0, 1]");
+  if (!(f.torque_limit > 0)) r.fail("record 'torque_limit' = ", f.torque_limit, ", expected > 0 (inf for none)");
+  if (f.substeps < 1 || f.substeps > 100000) r.fail("record 'substeps' = ", f.substeps, ", expected 1 to 100000");
+  for (const auto* p : {&f.model, &f.plant})
+    for (double v : {p->m1, p->m2, p->l1, p->l2, p->g})
+      if (!(v > 1e-6 && v < 1e6)) r.fail("a mass, length or gravity of the model or plant is ", v, ", expected in (1e-6, 1e6)");
+}
+
+}  // namespace
+
+void save_pendulum_controller(const std::string& path, const PendulumControllerFile& file) {
+  io::CheckpointWriter w;
+  std::string format = PendulumControllerFile::format;
+  int version = PendulumControllerFile::version;
+  Writer a{w};
+  a.field("format", format);
+  a.field("format_version", version);
+  PendulumControllerFile f = file;
+  describe(a, f);
+  w.save(path);
+}
+
+PendulumControllerFile load_pendulum_controller(const std::string& path) {
+  io::CheckpointReader r(path);
+  Reader a{r};
+  std::string format;
+  int version = 0;
+  a.field("format", format);
+  if (format != PendulumControllerFile::format)
+    r.fail("is a '", format.substr(0, 40), "', not a ", PendulumControllerFile::format);
+  a.field("format_version", version);
+  if (version != PendulumControllerFile::version)
+    r.fail("pendulum controller version ", version, ", this build reads version ", PendulumControllerFile::version);
+  PendulumControllerFile f;
+  describe(a, f);
+  if (!r.at_end()) r.fail("has records after the last expected one");
+  check(r, f);
+  return f;
+}
+
+}  // namespace minnorm

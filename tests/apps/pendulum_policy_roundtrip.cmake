@@ -1,0 +1,40 @@
+# train_pendulum (small budget) writes policy.ckpt; train_pendulum --evaluate on it must reproduce the saved run's R,
+# R_total, violation, stabilized and converged shares exactly; bad files are refused with one line and exit 2.
+file(REMOVE_RECURSE ${OUT})
+set(small --epochs 60 --centres 8 --oracle-states 300 --test-states 2000 --stabilize-states 4 --quiet)
+execute_process(COMMAND ${TRAIN} ${small} --out ${OUT}/train RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "train_pendulum failed (${rc})\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${TRAIN} --evaluate ${OUT}/train/policy.ckpt --oracle-states 300 --test-states 2000 --quiet
+                        --out ${OUT}/eval
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "train_pendulum --evaluate failed (${rc})\n${out}\n${err}")
+endif()
+if(NOT out MATCHES "reproduced exactly")
+  message(FATAL_ERROR "the re-evaluation does not say it reproduced the saved run:\n${out}")
+endif()
+file(READ ${OUT}/train/summary.json train)
+file(READ ${OUT}/eval/summary.json eval)
+foreach(k R R_total violation_fraction stabilized_fraction converged_fraction loss)
+  string(JSON a GET "${train}" ${k})
+  string(JSON b GET "${eval}" ${k})
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${k}: the training run says ${a}, its re-evaluation ${b}")
+  endif()
+  message(STATUS "${k}: ${a} == ${b}")
+endforeach()
+# Bad files: a directory, a text file, a missing file: one line on stderr, exit 2 (truncated and corrupt copies: the
+# unit test tests/experiments/pendulum_controller_file_test.cpp).
+file(WRITE ${OUT}/garbage.ckpt "not a controller\n")
+foreach(bad ${OUT}/train ${OUT}/garbage.ckpt ${OUT}/missing.ckpt)
+  execute_process(COMMAND ${TRAIN} --evaluate ${bad} --quiet --out ${OUT}/bad RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" nl)
+  if(NOT rc EQUAL 2 OR NOT nl EQUAL -1 OR NOT err MATCHES "--evaluate")
+    message(FATAL_ERROR "--evaluate ${bad}: exit ${rc}, stderr:\n${err}")
+  endif()
+  message(STATUS "--evaluate ${bad}: exit 2: ${err}")
+endforeach()

@@ -1,0 +1,113 @@
+// The learned pendulum controller as a file: a save/load round trip keeps every record bit for bit; a truncated,
+// corrupt, foreign, wrong-version or inconsistent file (valid checksum, but a NaN weight, an absurd mass, a theta of
+// the wrong length) is refused with a message saying what is wrong.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+#include "check.hpp"
+#include "minnorm/experiments/pendulum_controller_file.hpp"
+#include "minnorm/io/checkpoint.hpp"
+
+using namespace minnorm;
+namespace fs = std::filesystem;
+
+static std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::CheckpointError& e) {
+    return e.what();
+  }
+  return "";
+}
+static std::string slurp(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+static void dump(const std::string& p, const std::string& s) {
+  std::ofstream f(p, std::ios::binary);
+  f << s;
+}
+static bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+static PendulumControllerFile sample() {
+  PendulumControllerFile f;
+  f.basis = "structured";
+  f.centres = Eigen::Matrix<double, Eigen::Dynamic, 4>::Random(5, 4) * 0.5;
+  f.width = 0.7, f.width_spacings = 1.5;
+  f.whitening = Matrix<4, 4>::Identity() * 0.3;
+  f.structure_floor = 1e-3;
+  f.theta = VectorX::Random(40);
+  f.P = Matrix<4, 4>::Identity(), f.S = Matrix<4, 4>::Identity(), f.level = 2;
+  f.model = {0.5, 0.5, 0.5, 0.5, 9.81}, f.plant = {1, 1, 1, 1, 9.81};
+  f.dt = 0.001, f.lambda = 1e4, f.torque_limit = std::numeric_limits<double>::infinity(), f.theta_ridge = 1e-5;
+  f.substeps = 10;
+  f.learner = "fit", f.seed = 7, f.env_steps = 60000;
+  f.metrics = {1.5, 0.8, 0.007, 1.0, 0.99};
+  f.eval_states = 1000, f.stabilize_states = 200;
+  return f;
+}
+
+int main() {
+  const fs::path dir = fs::temp_directory_path() / ("minnorm_pcf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "policy.ckpt").string();
+  const PendulumControllerFile f = sample();
+  save_pendulum_controller(path, f);
+  {
+    const PendulumControllerFile g = load_pendulum_controller(path);
+    CHECK(g.basis == f.basis && g.centres == f.centres && g.theta == f.theta && g.whitening == f.whitening);
+    CHECK(g.width == f.width && g.structure_floor == f.structure_floor && g.P == f.P && g.level == f.level);
+    CHECK(g.model.m1 == 0.5 && g.plant.l2 == 1 && g.dt == f.dt && g.lambda == f.lambda);
+    CHECK(g.torque_limit == f.torque_limit && g.theta_ridge == f.theta_ridge && g.substeps == 10);
+    CHECK(g.learner == "fit" && g.seed == 7 && g.env_steps == 60000);
+    CHECK(g.metrics.R_total == 0.8 && g.metrics.converged_fraction == 0.99 && g.stabilize_states == 200);
+  }
+  const std::string good = slurp(path);
+  dump(path, good.substr(0, good.size() / 2));
+  CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "checksum"));
+  std::string bad = good;
+  bad[good.size() / 3] ^= 0x01;
+  dump(path, bad);
+  CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "corrupt"));
+  CHECK(!error_of([&] { load_pendulum_controller(dir.string()); }).empty());  // a directory
+  CHECK(contains(error_of([&] { load_pendulum_controller((dir / "missing").string()); }), "cannot open"));
+  {
+    // Another file in the same container: refused by its format name.
+    io::CheckpointWriter w;
+    w.text("format", "minnorm sac checkpoint");
+    w.save(path);
+    CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "not a minnorm pendulum controller"));
+  }
+  {
+    io::CheckpointWriter w;
+    w.text("format", PendulumControllerFile::format);
+    w.integer("format_version", 99);
+    w.save(path);
+    CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "version 99"));
+  }
+  // Valid checksums, contents no controller can have.
+  const auto refused = [&](PendulumControllerFile g, const std::string& what) {
+    save_pendulum_controller(path, g);
+    const std::string e = error_of([&] { load_pendulum_controller(path); });
+    CHECK_MSG(contains(e, what), "expected '" << what << "' in: " << e);
+  };
+  PendulumControllerFile g = sample();
+  g.theta(3) = std::nan("");
+  refused(g, "'theta' holds a non-finite value");
+  g = sample();
+  g.theta.resize(39);
+  refused(g, "theta has 39 entries, expected 40");
+  g = sample();
+  g.plant.m1 = 1e300;
+  refused(g, "is 1e+300, expected in (1e-6, 1e6)");
+  g = sample();
+  g.basis = "wavelets";
+  refused(g, "basis 'wavelets'");
+  g = sample();
+  g.dt = -1;
+  refused(g, "'dt' = -1");
+  fs::remove_all(dir);
+  return minnorm_test::report();
+}
