@@ -48,7 +48,8 @@ int main() {
               learner << ": losses " << one.loss << " vs " << two.loss);
     CHECK(one.learned.R_total == two.learned.R_total && one.learned.stabilized_fraction == two.learned.stabilized_fraction);
     CHECK(one.oracle.stabilized_fraction == two.oracle.stabilized_fraction);
-    CHECK(one.curve.size() == two.curve.size() && one.curve.back().loss == two.curve.back().loss);
+    CHECK_MSG(one.curve.size() == two.curve.size() && one.curve.back().loss == two.curve.back().loss,
+              learner << ": learning curve differs between 1 and 2 threads");
   }
   CHECK_THROWS(run_pendulum_experiment(small("fit", -1.0)));
   CHECK_THROWS(run_pendulum_experiment(small("sgd", INFINITY)));

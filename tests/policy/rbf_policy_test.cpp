@@ -10,6 +10,19 @@
 
 using namespace minnorm;
 
+// act(x) called below `bytes` more of stack, so its stack buffer sits at another address, as it does on another
+// thread's stack.
+template <class P>
+[[gnu::noinline]] Vector<2> act_here(const P& policy, const Vector<4>& x) {
+  return policy.act(x);
+}
+template <class P>
+[[gnu::noinline]] Vector<2> act_shifted(const P& policy, const Vector<4>& x, int bytes) {
+  volatile char* pad = static_cast<char*>(__builtin_alloca(static_cast<size_t>(bytes)));
+  pad[0] = 1;
+  return act_here(policy, x);
+}
+
 int main() {
   const QuadraticClf<4> clf = double_pendulum_clf();
   const EllipsoidSampler<4> region(clf.P(), clf.level());
@@ -30,6 +43,18 @@ int main() {
     CHECK_MATRIX_NEAR(res.act(x, th), u_m.act(x) + plain.act(x, th), 1e-12);
     CHECK_MATRIX_NEAR(res.act(x, VectorX::Zero(60)), u_m.act(x), 0.0);
     CHECK_MATRIX_NEAR(res.offset(x) + res.features(x) * th, res.act(x, th), 1e-12);
+  }
+  // The same bits wherever the call's stack frame lies (what makes 1 and 2 threads agree exactly).
+  {
+    RbfPolicy<4, 2> p = plain;
+    VectorX th(60);
+    fill_normal(th, rng);
+    p.set_theta(th);
+    for (int t = 0; t < 20; ++t) {
+      const Vector<4> x = region.sample(rng);
+      const Vector<2> u = p.act(x);
+      for (int bytes = 16; bytes <= 64; bytes += 16) CHECK_MSG(act_shifted(p, x, bytes) == u, "stack shifted by " << bytes);
+    }
   }
   // Structured multipliers carry u_m itself: m = [u_m; b / (||b||^2 + floor)].
   const Vector<4> x(0.3, -0.2, 0.1, 0.4);

@@ -54,9 +54,11 @@ class RbfPolicy {
     MINNORM_REQUIRE(theta.size() == num_params(), "RbfPolicy: theta has ", theta.size(), " entries, expected ",
                     num_params());
     const int K = basis_.size();
-    // phi on the stack for bases up to kStack centres (the usual case: act runs every control period).
+    // phi on the stack for bases up to kStack centres (the usual case: act runs every control period),
+    // aligned as Eigen's heap is: Eigen computes the first unaligned entries with scalar exp and the rest with
+    // packet exp, so an unaligned buffer would give different last bits on different thread stacks.
     constexpr int kStack = 1024;
-    double buffer[kStack];
+    alignas(EIGEN_MAX_ALIGN_BYTES) double buffer[kStack];
     VectorX heap;
     if (K > kStack) heap.resize(K);
     Eigen::Map<VectorX> phi(K > kStack ? heap.data() : buffer, K);
