@@ -1,7 +1,10 @@
 // URDF subset reader: models/rabbit.urdf gives exactly the FACTS 2 model (and the toe radius);
 // broken files are refused with "file:line:" and the element in the message: missing attribute,
 // unknown element, bad number, unterminated tag, missing <axis>, mismatched tags, unsupported joint
-// type, asymmetric legs; the gait reader refuses bad gait files the same way.
+// type, asymmetric legs; the gait reader refuses bad gait files the same way. Parsing is linear: files of
+// 100,000 links or 100,000 attributes are refused in well under a second (they took 27 s and 13 s), and a
+// 1 MB token is cut to 60 characters in the message.
+#include <chrono>
 #include <string>
 
 #include "check.hpp"
@@ -123,6 +126,41 @@ int main() {
   CHECK(urdf_error(good).empty());
   // A file that does not exist.
   CHECK_THROWS(read_rabbit_urdf("/nonexistent/rabbit.urdf"));
+
+  // Linear time: 100,000 links (2.1 MB) and 100,000 attributes (1.1 MB) are refused quickly, naming line
+  // and element. Measured here: 0.3 s and 0.2 s (before: 34 s and 15 s); the bound leaves room for a
+  // sanitizer build on a busy machine.
+  {
+    std::string links = "<robot name='r'>\n", attrs = "<robot name='r'";
+    for (int i = 0; i < 100000; ++i) links += "<link name='l" + std::to_string(i) + "'/>\n";
+    for (int i = 0; i < 100000; ++i) attrs += " a" + std::to_string(i) + "='1'";
+    links += "</robot>\n", attrs += "/>\n";
+    for (const auto& [text, part] : {std::pair{links, "broken.urdf:2: link 'l0': not part of the RABBIT model"},
+                                     std::pair{attrs, "broken.urdf:1: robot: <robot>: unsupported attribute 'a0'"}}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::string e = urdf_error(text);
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cout << "  " << text.size() << " bytes refused in " << dt << " s\n";
+      CHECK_ERROR(e, part);
+      CHECK_MSG(dt < 3.0, dt << " s");
+    }
+    // Duplicates among many are still found.
+    CHECK_ERROR(urdf_error(replace_once(links, "<link name='l99999'/>", "<link name='l5'/>")),
+                "link 'l5': defined twice (first on line 7)");
+    CHECK_ERROR(urdf_error(replace_once(attrs, " a99999='1'", " a7='2'")), "duplicate attribute 'a7'");
+  }
+  // A 1 MB token is cut in the message (60 characters and its size).
+  {
+    const std::string huge(1'000'000, '9');
+    for (const std::string& t :
+         {replace_once(good, "<mass value=\"12.0\"/>", "<mass value=\"" + huge + "x\"/>"),
+          replace_once(good, "<link name=\"torso\">", "<link name=\"torso\"><" + huge + "/>"),
+          replace_once(good, "<child link=\"femur_right\"/>", "<child link=\"" + huge + "\"/>"),
+          replace_once(good, "<mass value=\"12.0\"/>", "<mass value=\"12.0\" " + huge + "=\"1\"/>")}) {
+      const std::string e = urdf_error(t);
+      CHECK_MSG(e.size() < 200 && has(e, std::string(60, '9') + "... (100000"), e.substr(0, 300));
+    }
+  }
 
   // The gait reader.
   const std::string gpath = std::string(MINNORM_MODELS_DIR) + "/rabbit_gait.txt";

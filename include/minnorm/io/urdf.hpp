@@ -1,7 +1,8 @@
 // Reader for the subset of URDF (ROS Unified Robot Description Format) our models use: links with
 // <inertial>, <visual>/<collision> (cylinder, sphere, box), revolute/continuous joints with <origin>,
 // <axis>, <limit>, and <transmission> with <mechanicalReduction> plus our <rotorInertia>. Anything else
-// is refused, not ignored; errors read "file:line: joint 'q1_right': missing <axis>".
+// is refused, not ignored; errors read "file:line: joint 'q1_right': missing <axis>" (names and values cut to 60
+// characters). Linear in the input: names are looked up by hash.
 // rabbit_from_urdf() then checks the planar RABBIT layout and produces a rabbit::Model.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "minnorm/io/xml.hpp"
@@ -62,14 +64,22 @@ struct UrdfRobot {
   std::vector<UrdfLink> links;
   std::vector<UrdfJoint> joints;
   std::vector<UrdfTransmission> transmissions;
-  const UrdfLink* link(std::string_view n) const {
-    for (const auto& l : links)
-      if (l.name == n) return &l;
-    return nullptr;
-  }
-  const UrdfJoint* joint(std::string_view n) const {
-    for (const auto& j : joints)
-      if (j.name == n) return &j;
+  // Name -> position in links / joints, filled by parse_urdf: a scan per look-up made parsing quadratic
+  // (100,000 links: 27 s). A robot built by hand without them (sizes differ) is searched linearly.
+  std::unordered_map<std::string, std::size_t> link_index, joint_index;
+  const UrdfLink* link(std::string_view n) const { return find(links, link_index, n); }
+  const UrdfJoint* joint(std::string_view n) const { return find(joints, joint_index, n); }
+
+ private:
+  template <class T>
+  static const T* find(const std::vector<T>& v, const std::unordered_map<std::string, std::size_t>& index,
+                       std::string_view n) {
+    if (index.size() == v.size()) {
+      const auto it = index.find(std::string(n));
+      return it == index.end() ? nullptr : &v[it->second];
+    }
+    for (const T& x : v)
+      if (x.name == n) return &x;
     return nullptr;
   }
 };
@@ -86,11 +96,13 @@ inline void only_attributes(const UrdfCtx& c, const XmlElement& e, std::initiali
   for (const XmlAttribute& a : e.attributes) {
     bool ok = false;
     for (auto n : allowed) ok = ok || a.name == n;
-    if (!ok) c.fail(e.line, "<" + e.name + ">: unsupported attribute '" + a.name + "'");
+    if (!ok) c.fail(e.line, "<" + shorten(e.name) + ">: unsupported attribute '" + shorten(a.name) + "'");
   }
 }
 inline void no_children(const UrdfCtx& c, const XmlElement& e) {
-  if (!e.children.empty()) c.fail(e.children[0]->line, "<" + e.name + ">: unexpected child <" + e.children[0]->name + ">");
+  if (!e.children.empty())
+    c.fail(e.children[0]->line,
+           "<" + shorten(e.name) + ">: unexpected child <" + shorten(e.children[0]->name) + ">");
 }
 inline bool blank(const std::string& s) {
   for (char ch : s)
@@ -98,11 +110,11 @@ inline bool blank(const std::string& s) {
   return true;
 }
 inline void no_text(const UrdfCtx& c, const XmlElement& e) {
-  if (!blank(e.text)) c.fail(e.line, "<" + e.name + ">: unexpected text");
+  if (!blank(e.text)) c.fail(e.line, "<" + shorten(e.name) + ">: unexpected text");
 }
 inline const std::string& required(const UrdfCtx& c, const XmlElement& e, std::string_view attr) {
   const std::string* v = e.attribute(attr);
-  if (!v) c.fail(e.line, "<" + e.name + ">: missing attribute '" + std::string(attr) + "'");
+  if (!v) c.fail(e.line, "<" + shorten(e.name) + ">: missing attribute '" + std::string(attr) + "'");
   return *v;
 }
 inline double number(const UrdfCtx& c, const XmlElement& e, std::string_view attr, const std::string& s) {
@@ -112,7 +124,7 @@ inline double number(const UrdfCtx& c, const XmlElement& e, std::string_view att
   std::size_t b = 0;
   while (b < t.size() && xml_space(t[b])) ++b;
   if (!parse_double(std::string_view(t).substr(b), v))
-    c.fail(e.line, "<" + e.name + "> " + std::string(attr) + ": bad number '" + s + "'");
+    c.fail(e.line, "<" + shorten(e.name) + "> " + std::string(attr) + ": bad number '" + shorten(s) + "'");
   return v;
 }
 inline double number_attr(const UrdfCtx& c, const XmlElement& e, std::string_view attr) {
@@ -129,12 +141,16 @@ inline Vec3 vec3_attr(const UrdfCtx& c, const XmlElement& e, std::string_view at
     const std::size_t j = i;
     while (i < s->size() && !xml_space((*s)[i])) ++i;
     if (i == j) break;
-    if (n == 3) c.fail(e.line, "<" + e.name + "> " + std::string(attr) + ": expected 3 numbers, got more: '" + *s + "'");
+    if (n == 3)
+      c.fail(e.line, "<" + shorten(e.name) + "> " + std::string(attr) + ": expected 3 numbers, got more: '" +
+                         shorten(*s) + "'");
     if (!parse_double(std::string_view(*s).substr(j, i - j), v[static_cast<std::size_t>(n)]))
-      c.fail(e.line, "<" + e.name + "> " + std::string(attr) + ": bad number in '" + *s + "'");
+      c.fail(e.line, "<" + shorten(e.name) + "> " + std::string(attr) + ": bad number in '" + shorten(*s) + "'");
     ++n;
   }
-  if (n != 3) c.fail(e.line, "<" + e.name + "> " + std::string(attr) + ": expected 3 numbers, got " + std::to_string(n));
+  if (n != 3)
+    c.fail(e.line,
+           "<" + shorten(e.name) + "> " + std::string(attr) + ": expected 3 numbers, got " + std::to_string(n));
   return v;
 }
 inline UrdfOrigin origin(const UrdfCtx& c, const XmlElement& e) {
@@ -148,7 +164,7 @@ inline const XmlElement* single(const UrdfCtx& c, const XmlElement& parent, std:
   const XmlElement* found = nullptr;
   for (const auto& ch : parent.children)
     if (ch->name == n) {
-      if (found) c.fail(ch->line, "<" + parent.name + ">: more than one <" + std::string(n) + "> (first on line " +
+      if (found) c.fail(ch->line, "<" + shorten(parent.name) + ">: more than one <" + std::string(n) + "> (first on line " +
                                       std::to_string(found->line) + ")");
       found = ch.get();
     }
@@ -158,7 +174,7 @@ inline void only_children(const UrdfCtx& c, const XmlElement& e, std::initialize
   for (const auto& ch : e.children) {
     bool ok = false;
     for (auto n : allowed) ok = ok || ch->name == n;
-    if (!ok) c.fail(ch->line, "<" + e.name + ">: unsupported element <" + ch->name + ">");
+    if (!ok) c.fail(ch->line, "<" + shorten(e.name) + ">: unsupported element <" + shorten(ch->name) + ">");
   }
   no_text(c, e);
 }
@@ -176,7 +192,7 @@ inline UrdfShape shape(const UrdfCtx& c, const XmlElement& e) {
   if (const std::string* n = e.attribute("name")) s.name = *n;
   if (const XmlElement* o = single(c, e, "origin")) s.origin = origin(c, *o);
   const XmlElement* g = single(c, e, "geometry");
-  if (!g) c.fail(e.line, "<" + e.name + ">: missing <geometry>");
+  if (!g) c.fail(e.line, "<" + shorten(e.name) + ">: missing <geometry>");
   only_attributes(c, *g, {});
   only_children(c, *g, {"cylinder", "sphere", "box"});
   if (g->children.size() != 1) c.fail(g->line, "<geometry>: expected exactly one shape, got " + std::to_string(g->children.size()));
@@ -200,7 +216,7 @@ inline UrdfShape shape(const UrdfCtx& c, const XmlElement& e) {
   }
   if (s.geometry.radius < 0 || s.geometry.length < 0 || s.geometry.size[0] < 0 || s.geometry.size[1] < 0 ||
       s.geometry.size[2] < 0)
-    c.fail(k.line, "<" + k.name + ">: negative size");
+    c.fail(k.line, "<" + shorten(k.name) + ">: negative size");
   return s;
 }
 
@@ -209,7 +225,7 @@ inline UrdfLink link(std::string_view source, const XmlElement& e) {
   UrdfLink l;
   l.line = e.line;
   l.name = required(c, e, "name");
-  c.what = "link '" + l.name + "'";
+  c.what = "link '" + shorten(l.name) + "'";
   only_attributes(c, e, {"name"});
   only_children(c, e, {"inertial", "visual", "collision"});
   if (const XmlElement* in = single(c, e, "inertial")) {
@@ -247,11 +263,11 @@ inline UrdfJoint joint(std::string_view source, const XmlElement& e) {
   UrdfJoint j;
   j.line = e.line;
   j.name = required(c, e, "name");
-  c.what = "joint '" + j.name + "'";
+  c.what = "joint '" + shorten(j.name) + "'";
   only_attributes(c, e, {"name", "type"});
   j.type = required(c, e, "type");
   if (j.type != "revolute" && j.type != "continuous")
-    c.fail(e.line, "type '" + j.type + "' not supported (only revolute, continuous)");
+    c.fail(e.line, "type '" + shorten(j.type) + "' not supported (only revolute, continuous)");
   only_children(c, e, {"parent", "child", "origin", "axis", "limit"});
   for (const char* pc : {"parent", "child"}) {
     const XmlElement* p = single(c, e, pc);
@@ -286,7 +302,7 @@ inline UrdfTransmission transmission(std::string_view source, const XmlElement& 
   UrdfTransmission t;
   t.line = e.line;
   t.name = required(c, e, "name");
-  c.what = "transmission '" + t.name + "'";
+  c.what = "transmission '" + shorten(t.name) + "'";
   only_attributes(c, e, {"name"});
   only_children(c, e, {"type", "joint", "actuator"});
   const XmlElement* ty = single(c, e, "type");
@@ -295,7 +311,7 @@ inline UrdfTransmission transmission(std::string_view source, const XmlElement& 
   no_children(c, *ty);
   t.type = ty->text;
   if (t.type != "transmission_interface/SimpleTransmission")
-    c.fail(ty->line, "<type> '" + t.type + "' not supported (only transmission_interface/SimpleTransmission)");
+    c.fail(ty->line, "<type> '" + shorten(t.type) + "' not supported (only transmission_interface/SimpleTransmission)");
   const XmlElement* j = single(c, e, "joint");
   if (!j) c.fail(e.line, "missing <joint>");
   only_attributes(c, *j, {"name"});
@@ -303,7 +319,7 @@ inline UrdfTransmission transmission(std::string_view source, const XmlElement& 
   t.joint = required(c, *j, "name");
   if (const XmlElement* hw = single(c, *j, "hardwareInterface"))
     if (hw->text != "EffortJointInterface" && hw->text != "hardware_interface/EffortJointInterface")
-      c.fail(hw->line, "<hardwareInterface> '" + hw->text + "' not supported (only EffortJointInterface)");
+      c.fail(hw->line, "<hardwareInterface> '" + shorten(hw->text) + "' not supported (only EffortJointInterface)");
   const XmlElement* a = single(c, e, "actuator");
   if (!a) c.fail(e.line, "missing <actuator>");
   only_attributes(c, *a, {"name"});
@@ -320,22 +336,30 @@ inline UrdfRobot parse_urdf(std::string_view text, std::string_view source = "<u
   const XmlDocument doc = parse_xml(text, source);
   const XmlElement& root = *doc.root;
   detail::UrdfCtx c{source, "robot"};
-  if (root.name != "robot") c.fail(root.line, "root element is <" + root.name + ">, expected <robot>");
+  if (root.name != "robot") c.fail(root.line, "root element is <" + shorten(root.name) + ">, expected <robot>");
   detail::only_attributes(c, root, {"name"});
   detail::only_children(c, root, {"link", "joint", "transmission"});
   UrdfRobot r;
   r.source = std::string(source);
   r.name = detail::required(c, root, "name");
+  std::size_t n_links = 0, n_joints = 0;
+  for (const auto& ch : root.children) n_links += ch->name == "link", n_joints += ch->name == "joint";
+  r.links.reserve(n_links), r.link_index.reserve(n_links);
+  r.joints.reserve(n_joints), r.joint_index.reserve(n_joints);
   for (const auto& ch : root.children) {
     if (ch->name == "link") {
       UrdfLink l = detail::link(source, *ch);
       if (const UrdfLink* o = r.link(l.name))
-        parse_fail(source, l.line, "link '" + l.name + "': defined twice (first on line " + std::to_string(o->line) + ")");
+        parse_fail(source, l.line,
+                   "link '" + shorten(l.name) + "': defined twice (first on line " + std::to_string(o->line) + ")");
+      r.link_index.emplace(l.name, r.links.size());
       r.links.push_back(std::move(l));
     } else if (ch->name == "joint") {
       UrdfJoint j = detail::joint(source, *ch);
       if (const UrdfJoint* o = r.joint(j.name))
-        parse_fail(source, j.line, "joint '" + j.name + "': defined twice (first on line " + std::to_string(o->line) + ")");
+        parse_fail(source, j.line,
+                   "joint '" + shorten(j.name) + "': defined twice (first on line " + std::to_string(o->line) + ")");
+      r.joint_index.emplace(j.name, r.joints.size());
       r.joints.push_back(std::move(j));
     } else {
       r.transmissions.push_back(detail::transmission(source, *ch));
@@ -343,10 +367,10 @@ inline UrdfRobot parse_urdf(std::string_view text, std::string_view source = "<u
   }
   for (const UrdfJoint& j : r.joints)
     for (const std::string* n : {&j.parent, &j.child})
-      if (!r.link(*n)) parse_fail(source, j.line, "joint '" + j.name + "': unknown link '" + *n + "'");
+      if (!r.link(*n)) parse_fail(source, j.line, "joint '" + shorten(j.name) + "': unknown link '" + shorten(*n) + "'");
   for (const UrdfTransmission& t : r.transmissions)
     if (!r.joint(t.joint))
-      parse_fail(source, t.line, "transmission '" + t.name + "': unknown joint '" + t.joint + "'");
+      parse_fail(source, t.line, "transmission '" + shorten(t.name) + "': unknown joint '" + shorten(t.joint) + "'");
   return r;
 }
 

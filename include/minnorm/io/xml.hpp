@@ -1,12 +1,14 @@
 // A small XML tokenizer for our model files (the URDF subset of io/urdf.hpp): elements, attributes in
 // single or double quotes, text, comments, the <?xml?> declaration and the five predefined entities.
 // It refuses what it does not support (DOCTYPE, CDATA, other processing instructions, numeric entities)
-// and reports every error as "file:line: ...". Iterative, with a depth limit, so any input is safe.
+// and reports every error as "file:line: ...", quoting at most 60 characters of any name. Iterative, with a
+// depth limit, and linear in the input (duplicate attributes found by a hash set), so any input is safe.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -63,7 +65,8 @@ class XmlCursor {
   std::string name() {
     const std::size_t b = i_;
     while (!done() && xml_name_char(peek())) advance();
-    if (b == i_) fail(done() ? "unexpected end of file, expected a name" : std::string("expected a name, found '") + peek() + "'");
+    if (b == i_)
+      fail(done() ? "unexpected end of file, expected a name" : std::string("expected a name, found '") + peek() + "'");
     return std::string(s_.substr(b, i_ - b));
   }
   // Character data up to (not including) `stop`, with entities decoded.
@@ -153,11 +156,11 @@ inline XmlDocument parse_xml(std::string_view text, std::string_view source = "<
       c.advance(2);
       const std::string n = c.name();
       c.skip_space();
-      if (c.peek() != '>') c.fail("unterminated closing tag </" + n);
+      if (c.peek() != '>') c.fail("unterminated closing tag </" + shorten(n));
       c.advance();
-      if (stack.empty()) c.fail("closing tag </" + n + "> without an opening tag");
+      if (stack.empty()) c.fail("closing tag </" + shorten(n) + "> without an opening tag");
       if (stack.back()->name != n)
-        c.fail("closing tag </" + n + "> does not match <" + stack.back()->name + "> opened on line " +
+        c.fail("closing tag </" + shorten(n) + "> does not match <" + shorten(stack.back()->name) + "> opened on line " +
                std::to_string(stack.back()->line));
       stack.pop_back();
       continue;
@@ -168,10 +171,12 @@ inline XmlDocument parse_xml(std::string_view text, std::string_view source = "<
     el->line = line;
     el->name = c.name();
     bool self_closing = false;
+    // Names seen in this tag: a linear scan of the earlier attributes made a 100,000-attribute tag take 13 s.
+    std::unordered_set<std::string> names;
     while (true) {
       const bool had_space = !c.done() && detail::xml_space(c.peek());
       c.skip_space();
-      if (c.done()) c.fail_at(line, "unterminated tag <" + el->name);
+      if (c.done()) c.fail_at(line, "unterminated tag <" + shorten(el->name));
       if (c.peek() == '>') {
         c.advance();
         break;
@@ -181,23 +186,25 @@ inline XmlDocument parse_xml(std::string_view text, std::string_view source = "<
         self_closing = true;
         break;
       }
-      if (!had_space) c.fail("tag <" + el->name + ">: expected a space before the next attribute");
+      if (!had_space) c.fail("tag <" + shorten(el->name) + ">: expected a space before the next attribute");
       XmlAttribute a;
       a.name = c.name();
       c.skip_space();
-      c.expect("=", "after attribute '" + a.name + "' of <" + el->name + ">");
+      c.expect("=", "after attribute '" + shorten(a.name) + "' of <" + shorten(el->name) + ">");
       c.skip_space();
       const char q = c.peek();
-      if (q != '"' && q != '\'') c.fail("attribute '" + a.name + "' of <" + el->name + ">: value must be quoted");
+      if (q != '"' && q != '\'')
+        c.fail("attribute '" + shorten(a.name) + "' of <" + shorten(el->name) + ">: value must be quoted");
       c.advance();
-      a.value = c.chars_until(q, ("attribute '" + a.name + "' of <" + el->name + ">").c_str());
+      a.value = c.chars_until(q, ("attribute '" + shorten(a.name) + "' of <" + shorten(el->name) + ">").c_str());
       c.advance();
-      if (el->attribute(a.name)) c.fail("<" + el->name + ">: duplicate attribute '" + a.name + "'");
+      if (!names.insert(a.name).second)
+        c.fail("<" + shorten(el->name) + ">: duplicate attribute '" + shorten(a.name) + "'");
       el->attributes.push_back(std::move(a));
     }
     XmlElement* raw = el.get();
     if (stack.empty()) {
-      if (doc.root) c.fail_at(line, "a second root element <" + el->name + ">");
+      if (doc.root) c.fail_at(line, "a second root element <" + shorten(el->name) + ">");
       doc.root = std::move(el);
     } else {
       stack.back()->children.push_back(std::move(el));
@@ -209,8 +216,8 @@ inline XmlDocument parse_xml(std::string_view text, std::string_view source = "<
     }
   }
   if (!stack.empty())
-    c.fail("unexpected end of file: <" + stack.back()->name + "> opened on line " + std::to_string(stack.back()->line) +
-           " is not closed");
+    c.fail("unexpected end of file: <" + shorten(stack.back()->name) + "> opened on line " +
+           std::to_string(stack.back()->line) + " is not closed");
   if (!doc.root) c.fail("no root element");
   return doc;
 }
