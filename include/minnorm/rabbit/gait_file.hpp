@@ -1,17 +1,35 @@
 // Reader of the gait text file (models/rabbit_gait.txt): one "key values..." per line, '#' starts a
 // comment; keys theta_minus, theta_plus (1 value), alpha_q1R alpha_q2R alpha_q1L alpha_q2L (6 Bezier
-// coefficients each), q0 dq0 q_minus dq_minus (7 each); every key exactly once. Errors name file:line.
+// coefficients each), q0 dq0 q_minus dq_minus (7 each); every key exactly once. Errors name file:line
+// and quote at most 60 characters of a token. Every value must be physical for a walking gait:
+//   angles (theta_minus, theta_plus, alpha_*, q entries 3 to 7)   within +-4 pi rad (two turns)
+//   hip position (q entries 1, 2: x, z)                            within +-10 m
+//   velocities (dq0, dq_minus)                                     within +-100 rad/s (m/s for x, z)
+// so a typo such as 1e300 is refused with the value and its range instead of reaching the controller.
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "minnorm/io/parse_error.hpp"
 #include "minnorm/rabbit/gait.hpp"
 
 namespace minnorm::rabbit {
+
+namespace detail {
+// The physical bound of entry k of a key (see the header comment) and its unit.
+inline std::pair<double, const char*> gait_bound(std::string_view key, int k) {
+  constexpr double kAngle = 4 * 3.14159265358979323846;
+  if (key == "dq0" || key == "dq_minus") return {100.0, k < 2 ? "m/s" : "rad/s"};
+  if ((key == "q0" || key == "q_minus") && k < 2) return {10.0, "m"};
+  return {kAngle, "rad"};
+}
+}  // namespace detail
 
 inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>") {
   struct Key {
@@ -57,17 +75,25 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
     Key* key = nullptr;
     for (Key& k : keys)
       if (tok[0] == k.name) key = &k;
-    if (!key) io::parse_fail(source, line_no, "unknown key '" + std::string(tok[0]) + "'");
+    if (!key) io::parse_fail(source, line_no, "unknown key '" + io::shorten(tok[0]) + "'");
     if (key->line)
       io::parse_fail(source, line_no, "key '" + std::string(key->name) + "' repeated (first on line " +
                                           std::to_string(key->line) + ")");
     if (static_cast<int>(tok.size()) - 1 != key->count)
       io::parse_fail(source, line_no, "key '" + std::string(key->name) + "' has " + std::to_string(tok.size() - 1) +
                                           " values, expected " + std::to_string(key->count));
-    for (int k = 0; k < key->count; ++k)
-      if (!io::parse_double(tok[static_cast<std::size_t>(k + 1)], key->dst[k]))
-        io::parse_fail(source, line_no, "key '" + std::string(key->name) + "': bad number '" +
-                                            std::string(tok[static_cast<std::size_t>(k + 1)]) + "'");
+    for (int k = 0; k < key->count; ++k) {
+      const std::string_view t = tok[static_cast<std::size_t>(k + 1)];
+      if (!io::parse_double(t, key->dst[k]))
+        io::parse_fail(source, line_no, "key '" + std::string(key->name) + "': bad number '" + io::shorten(t) + "'");
+      const auto [bound, unit] = detail::gait_bound(key->name, k);
+      if (std::abs(key->dst[k]) > bound) {
+        char msg[200];
+        std::snprintf(msg, sizeof msg, "key '%s' value %d is %.6g: outside the physical range [%.4g, %.4g] %s",
+                      key->name, k + 1, key->dst[k], -bound, bound, unit);
+        io::parse_fail(source, line_no, msg);
+      }
+    }
     key->line = line_no;
     if (end == text.size()) break;
   }
@@ -82,5 +108,10 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
 }
 
 inline Gait read_gait_file(const std::string& path) { return parse_gait(io::read_text_file(path), path); }
+
+#ifdef MINNORM_MODELS_DIR
+// The default gait file, models/rabbit_gait.txt (MINNORM_MODELS_DIR comes with the minnorm::minnorm target).
+inline std::string default_rabbit_gait_path() { return std::string(MINNORM_MODELS_DIR) + "/rabbit_gait.txt"; }
+#endif
 
 }  // namespace minnorm::rabbit
