@@ -136,6 +136,7 @@ int main(int argc, char** argv) {
         mean[k][static_cast<size_t>(w.noise_index)][static_cast<size_t>(w.mass_index)] +=
             walks[i + k].steps_walked / static_cast<double>(rc.seeds);
     }
+    csv.close();
 
     io::Heatmap hm;
     hm.title = "RABBIT on Bullet: steps walked (mean of " + std::to_string(seeds) + " seeds, cap " +

@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
         ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
                 static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())),
                 e.kept ? 1.0 : 0.0});
+      csv.close(), ev.close();
       io::Series r{"mean reward per step (episode)", {}, {}}, w{"evaluation walk (min over starts)", {}, {}};
       for (const auto& p : tr.curve) r.x.push_back(static_cast<double>(p.env_step)), r.y.push_back(p.mean_reward);
       for (const auto& e : tr.evals)
@@ -179,6 +180,7 @@ int main(int argc, char** argv) {
         }
         csv.row(row);
       }
+      csv.close();
       fig.panels.push_back(py), fig.panels.push_back(pu);
       io::write_svg((dir / "comparison.svg").string(), fig);
     }

@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
       }
     });
     bar.finish();
+    csv.close();
 
     // Final evaluation: 10 (or --eval-episodes) deterministic episodes from fresh seeded starts.
     Rng final_rng(derive_seed(static_cast<std::uint64_t>(seed), 999));

@@ -66,6 +66,7 @@ void write_walk_log(const std::string& path, const WalkResult& r, int every) {
     for (double v : {s.V, s.tau, s.stance_fx, s.stance_fz, static_cast<double>(s.step)}) row.push_back(v);
     csv.row(row);
   }
+  csv.close();
 }
 
 void write_walk_plots(const std::string& path, const WalkResult& r, const std::string& title, int every) {

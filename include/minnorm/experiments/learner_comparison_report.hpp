@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "minnorm/experiments/learner_comparison.hpp"
+#include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
 
@@ -53,8 +54,8 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
 }
 
 inline void write_comparison_csv(const std::string& path, const LearnerComparison& c) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  io::AtomicFile file(path);
+  std::ostream& f = file.stream();
   f << "learner,basis,seed,epoch,data_seconds,loss,oracle_loss,loss_gap,R,R_total,train_seconds\n";
   for (const auto& r : c.runs) {
     double oracle_loss = 0;
@@ -68,6 +69,7 @@ inline void write_comparison_csv(const std::string& path, const LearnerCompariso
       f << row;
     }
   }
+  file.commit();
 }
 
 inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const LearnerComparison& c) {

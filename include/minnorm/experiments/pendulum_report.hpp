@@ -52,6 +52,7 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
       csv.row({x(0), x(1), x(2), x(3), r.u_hat[i](0), r.u_hat[i](1), r.u_star[i](0), r.u_star[i](1), r.u_model[i](0),
                r.u_model[i](1)});
     }
+    csv.close();
   }
   {
     io::CsvWriter csv((out / "learning_curve.csv").string(), {"epoch", "data_seconds", "loss", "R", "R_total"});
@@ -63,6 +64,7 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
       loss.x.push_back(p.data_seconds), loss.y.push_back(p.loss);
       rt.x.push_back(p.data_seconds), rt.y.push_back(p.R_total);
     }
+    csv.close();
     if (!r.curve.empty()) {
       const double x0 = 0, x1 = r.curve.back().data_seconds;
       oracle.x = {x0, x1}, oracle.y = {r.oracle_loss, r.oracle_loss};
@@ -97,6 +99,7 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
       p.y_min = -1.5, p.y_max = 1.5;
       fig.panels.push_back(p);
     }
+    csv.close();
     io::write_svg((out / "trajectories.svg").string(), fig);
   }
 }

@@ -1,21 +1,23 @@
-// CSV output for results a person wants to look at or plot elsewhere: a header, then rows.
+// CSV output for results a person wants to look at or plot elsewhere: a header, then rows. The file is
+// written atomically (io/atomic_file.hpp): it appears, complete, only at close(); without close() (an
+// error on the way) nothing is left behind.
 #pragma once
 
 #include <cstdio>
-#include <fstream>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "minnorm/io/atomic_file.hpp"
 
 namespace minnorm::io {
 
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& header) : f_(path), columns_(header.size()) {
-    if (!f_) throw std::runtime_error("cannot write '" + path + "'");
-    for (size_t i = 0; i < header.size(); ++i) f_ << (i ? "," : "") << header[i];
-    f_ << "\n";
+    for (size_t i = 0; i < header.size(); ++i) f_.stream() << (i ? "," : "") << header[i];
+    f_.stream() << "\n";
   }
 
   void row(const std::vector<double>& values) {
@@ -25,13 +27,16 @@ class CsvWriter {
     char buf[32];
     for (size_t i = 0; i < values.size(); ++i) {
       std::snprintf(buf, sizeof buf, "%.9g", values[i]);
-      f_ << (i ? "," : "") << buf;
+      f_.stream() << (i ? "," : "") << buf;
     }
-    f_ << "\n";
+    f_.stream() << "\n";
   }
 
+  // Checks every row was written and puts the file in place; WriteError (naming the path) otherwise.
+  void close() { f_.commit(); }
+
  private:
-  std::ofstream f_;
+  AtomicFile f_;
   size_t columns_;
 };
 

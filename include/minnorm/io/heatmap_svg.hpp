@@ -118,9 +118,7 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
 }
 
 inline void write_heatmap_svg(const std::string& path, const Heatmap& h) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << render_heatmap_svg(h);
+  write_file_atomic(path, render_heatmap_svg(h));
 }
 
 }  // namespace minnorm::io

@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/parse_error.hpp"  // read_text_file
 
 namespace minnorm::io {
@@ -45,11 +46,8 @@ class Json {
     return s + end_pad + "}";
   }
 
-  void write(const std::string& path) const {
-    std::ofstream f(path);
-    if (!f) throw std::runtime_error("cannot write '" + path + "'");
-    f << dump() << "\n";
-  }
+  // Atomically (io/atomic_file.hpp): a WriteError naming the path on any error.
+  void write(const std::string& path) const { write_file_atomic(path, dump() + "\n"); }
 
   static std::string num(double v) {
     if (!std::isfinite(v)) return "null";

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "minnorm/io/atomic_file.hpp"
+
 namespace minnorm::io {
 
 inline const char* palette(size_t i) {
@@ -58,11 +60,7 @@ class SvgCanvas {
       << os_.str() << "</svg>\n";
     return o.str();
   }
-  void write(const std::string& path) const {
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-    out << str();
-  }
+  void write(const std::string& path) const { write_file_atomic(path, str()); }
 
  private:
   static std::string f(double v) {
@@ -188,10 +186,6 @@ inline std::string render_svg(const Figure& fig) {
   return c.str();
 }
 
-inline void write_svg(const std::string& path, const Figure& fig) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << render_svg(fig);
-}
+inline void write_svg(const std::string& path, const Figure& fig) { write_file_atomic(path, render_svg(fig)); }
 
 }  // namespace minnorm::io
