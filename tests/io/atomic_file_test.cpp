@@ -1,7 +1,7 @@
 // Atomic output files (io/atomic_file.hpp) and the writers on them: a file appears complete or not at all,
 // an old file survives a failed or abandoned write, no temporary file is left, write errors (/dev/full)
 // throw WriteError naming the path and leave the device in place; OutputSet publishes a run's files
-// together and clears the staging folders of killed runs. JSON, CSV and SVG all go this way.
+// together and clears the staging folders of killed runs. JSON, CSV, SVG and checkpoints all go this way.
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include "check.hpp"
 #include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/checkpoint.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
@@ -85,6 +86,12 @@ int main() {
     Heatmap h;
     h.row_labels = {"r"}, h.col_labels = {"c"}, h.panels = {{"p", {{0.5}}}};
     CHECK(has(write_error([&] { write_heatmap_svg(full, h); }), "cannot write '/dev/full'"));
+    CHECK(has(write_error([&] {
+                CheckpointWriter w;
+                w.integer("n", 1);
+                w.save(full);
+              }),
+              "cannot write '/dev/full'"));
     CHECK(fs::is_character_file("/dev/full"));
     // Other devices are written in place too.
     write_file_atomic("/dev/null", "x");

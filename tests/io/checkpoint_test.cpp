@@ -1,8 +1,12 @@
 // Checkpoints: records round-trip bit for bit; truncated, corrupt, foreign and mismatched files fail
-// with a message naming the problem; SAC training resumed from a checkpoint (learner, replay, and
-// generator) continues exactly as the uninterrupted run.
+// with a message naming the problem; the reader reads no more than the header's size (a directory,
+// /dev/zero, a huge size are refused at once); NaN, Inf and absurd (3e38) entries behind a valid checksum
+// are refused naming record and entry; version 1 files still load; SAC training resumed from a checkpoint
+// (learner, replay, and generator) continues exactly as the uninterrupted run.
 #include <filesystem>
 #include <fstream>
+#include <cmath>
+#include <cstring>
 #include <functional>
 #include <unistd.h>
 
@@ -30,6 +34,17 @@ static void dump(const std::string& p, const std::string& s) {
   f << s;
 }
 static bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+static std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+// A file with a valid checksum over `body` (magic, version, ... without the checksum).
+static std::string with_checksum(std::string body) {
+  const std::uint64_t h = fnv1a(body);
+  body.append(reinterpret_cast<const char*>(&h), 8);
+  return body;
+}
 
 static learn::SacConfig config() {
   learn::SacConfig c;
@@ -66,7 +81,9 @@ int main() {
   const std::string good = slurp(path);
   // Truncated, corrupt, foreign, missing.
   dump(path, good.substr(0, good.size() - 9));
-  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "checksum"));
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "truncated"));
+  dump(path, good + "x");
+  CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "longer than"));
   dump(path, good.substr(0, 10));
   CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "too short"));
   std::string bad = good;
@@ -76,6 +93,66 @@ int main() {
   dump(path, "PK\x03\x04 this is a zip file, not a checkpoint at all");
   CHECK(contains(error_of([&] { io::CheckpointReader r(path); }), "bad magic"));
   CHECK(contains(error_of([&] { io::CheckpointReader r((dir / "missing").string()); }), "cannot open"));
+  // Bounded reads: a directory, an endless device, a header claiming 1 EB; each fails at once.
+  CHECK_MSG(contains(error_of([&] { io::CheckpointReader r(dir.string()); }), "is a directory"),
+            error_of([&] { io::CheckpointReader r(dir.string()); }));
+  if (fs::exists("/dev/zero")) CHECK(contains(error_of([&] { io::CheckpointReader r("/dev/zero"); }), "bad magic"));
+  {
+    std::string huge = good;
+    const std::uint64_t eb = std::uint64_t{1} << 60;
+    std::memcpy(huge.data() + 12, &eb, 8);
+    dump(path, huge);
+    const std::string e = error_of([&] { io::CheckpointReader r(path); });
+    CHECK_MSG(contains(e, "header gives a size of 1152921504606846976 bytes"), e);
+  }
+  // NaN, Inf and 3e38 (float) or 1e300 (double) entries with a valid checksum: refused, naming record and entry.
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL, 3e38, 1e300}) {
+    io::CheckpointWriter w;
+    Eigen::MatrixXf f = Eigen::MatrixXf::Ones(3, 2);
+    Eigen::MatrixXd d = Eigen::MatrixXd::Ones(2, 2);
+    if (bad == 1e300) d(1, 0) = bad;
+    else f(2, 1) = static_cast<float>(bad);
+    w.matrix("weights", f);
+    w.matrix("moments", d);
+    w.save(path);
+    io::CheckpointReader r(path);  // the checksum is fine
+    Eigen::MatrixXf f2(3, 2);
+    Eigen::MatrixXd d2(2, 2);
+    const std::string e = error_of([&] {
+      r.matrix("weights", f2);
+      r.matrix("moments", d2);
+    });
+    CHECK_MSG(contains(e, bad == 1e300 ? "record 'moments' entry (1, 0) is 1e+300" : "record 'weights' entry (2, 1) is") &&
+                  contains(e, "finite and within +-1e+18"),
+              bad << ": '" << e << "'");
+  }
+  // A shape in a record's header larger than the file is refused before any allocation.
+  {
+    std::string body(good.substr(0, 20));
+    const std::string name = "m";
+    const std::uint32_t len = 1;
+    const std::uint8_t kind = 1;
+    const std::uint64_t rows = std::uint64_t{1} << 40, cols = std::uint64_t{1} << 20;
+    body.append(reinterpret_cast<const char*>(&len), 4).append(name).append(reinterpret_cast<const char*>(&kind), 1);
+    body.append(reinterpret_cast<const char*>(&rows), 8).append(reinterpret_cast<const char*>(&cols), 8);
+    const std::uint64_t total = body.size() + 8;
+    std::memcpy(body.data() + 12, &total, 8);
+    dump(path, with_checksum(body));
+    io::CheckpointReader r(path);
+    Eigen::MatrixXf x;
+    CHECK(contains(error_of([&] { r.matrix("m", x, true); }), "ends inside record 'm'"));
+  }
+  // Version 1 (no size in the header) still loads.
+  {
+    std::string v1 = good.substr(0, 8);
+    const std::uint32_t one = 1;
+    v1.append(reinterpret_cast<const char*>(&one), 4).append(good.substr(20, good.size() - 28));
+    dump(path, with_checksum(v1));
+    io::CheckpointReader r(path);
+    Eigen::MatrixXf m2(3, 4);
+    r.matrix("m", m2);
+    CHECK(m2 == m);
+  }
   // Wrong shape, wrong name, wrong scalar type: each says what it expected.
   dump(path, good);
   {
@@ -156,7 +233,7 @@ int main() {
   dump(ck, sac_bytes.substr(0, sac_bytes.size() / 2));
   {
     learn::Sac<float> s(config());
-    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); }), "checksum"));
+    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); }), "truncated"));
   }
   fs::remove_all(dir);
   return minnorm_test::report();

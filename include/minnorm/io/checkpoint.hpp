@@ -1,13 +1,19 @@
 // Binary checkpoints of a learner's whole state, readable back bit for bit.
-// Format (version 1, host byte order = little endian on every platform we build for):
-//   "MNCKPT01" (8 bytes) | u32 version | records... | u64 FNV-1a checksum of all bytes before it.
+// Format (version 2, host byte order = little endian on every platform we build for):
+//   "MNCKPT01" (8 bytes) | u32 version | u64 total file size in bytes | records...
+//   | u64 FNV-1a checksum of all bytes before it.
 //   record: u32 name length | name | u8 kind (1 float32, 2 float64 matrix, 3 int64, 4 text)
 //           | u64 rows | u64 cols | payload (column-major for matrices; rows = bytes for text).
-// Records are read back in the order written, each by name and (for matrices) expected shape, so a
-// truncated, corrupt, or differently configured file fails with a message saying what and where.
+// The reader reads the 20-byte header first and then exactly the size it states (at most 1 GiB), so
+// /dev/zero, a directory or a huge foreign file fails at once; version 1 files (no size field) are read
+// if they are regular files within the same bound. Records are read back in the order written, each by
+// name and (for matrices) expected shape, and every matrix entry must be finite and within +-1e18 (see
+// kCheckpointMaxAbs), so a truncated, corrupt, differently configured or numerically broken file fails
+// with a message saying what and where.
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +22,9 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+
+#include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/parse_error.hpp"  // shorten
 
 namespace minnorm::io {
 
@@ -30,15 +39,24 @@ inline std::uint64_t fnv1a(const char* data, size_t n) {
   return h;
 }
 inline constexpr char kMagic[9] = "MNCKPT01";
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::size_t kHeaderBytes = 8 + 4 + 8;  // magic, version, total size
 enum Kind : std::uint8_t { kFloat32 = 1, kFloat64 = 2, kInt64 = 3, kText = 4 };
 }  // namespace detail
+
+// Largest checkpoint the reader accepts: ours are at most tens of MB (a full 100,000-transition replay).
+inline constexpr std::uint64_t kCheckpointMaxBytes = std::uint64_t{1} << 30;
+// Largest |entry| of a matrix record. Trained weights, Adam moments and replay contents of our learners are
+// many orders of magnitude below; beyond 1e18 a product or square overflows float (3.4e38), so such a value
+// (e.g. 3e38) is a broken learner, not a trained one.
+inline constexpr double kCheckpointMaxAbs = 1e18;
 
 class CheckpointWriter {
  public:
   CheckpointWriter() {
     buf_.append(detail::kMagic, 8);
     put(detail::kVersion);
+    put(std::uint64_t{0});  // total size, filled in by save()
   }
 
   template <class D>
@@ -58,20 +76,14 @@ class CheckpointWriter {
     buf_ += s;
   }
 
-  // Writes to path + ".tmp" then renames, so a crash never leaves a half-written checkpoint.
+  // Atomically (io/atomic_file.hpp): a crash never leaves a half-written checkpoint; WriteError on failure.
   void save(const std::string& path) const {
     std::string out = buf_;
+    const std::uint64_t total = out.size() + 8;
+    std::memcpy(out.data() + 12, &total, sizeof total);
     const std::uint64_t h = detail::fnv1a(out.data(), out.size());
     out.append(reinterpret_cast<const char*>(&h), sizeof h);
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary);
-      if (!f || !f.write(out.data(), static_cast<std::streamsize>(out.size())) || !f.flush())
-        throw CheckpointError("checkpoint '" + path + "': cannot write");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw CheckpointError("checkpoint '" + path + "': cannot rename: " + ec.message());
+    write_file_atomic(path, out);
   }
   size_t bytes() const { return buf_.size() + 8; }
 
@@ -93,16 +105,38 @@ class CheckpointWriter {
 class CheckpointReader {
  public:
   explicit CheckpointReader(const std::string& path) : path_(path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st)) fail("is a directory, not a checkpoint file");
     std::ifstream f(path, std::ios::binary);
     if (!f) fail("cannot open");
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    buf_ = ss.str();
-    if (buf_.size() < 8 + 4 + 8) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
+    buf_ = read_up_to(f, 12);
+    if (buf_.size() < 12) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
     if (std::memcmp(buf_.data(), detail::kMagic, 8) != 0) fail("not a minnorm checkpoint (bad magic)");
     pos_ = 8;
     const auto version = get<std::uint32_t>();
-    if (version != detail::kVersion) fail("version ", version, ", this build reads version ", detail::kVersion);
+    std::uint64_t total = 0;
+    if (version == 2) {
+      buf_ += read_up_to(f, 8);
+      if (buf_.size() < detail::kHeaderBytes) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
+      total = get<std::uint64_t>();
+      if (total < detail::kHeaderBytes + 8 || total > kCheckpointMaxBytes)
+        fail("header gives a size of ", total, " bytes, outside [", detail::kHeaderBytes + 8, ", ", kCheckpointMaxBytes,
+             "] (corrupt)");
+    } else if (version == 1) {
+      // No size in the header: the file's own size, which only a regular file has.
+      if (!fs::is_regular_file(st)) fail("not a regular file");
+      total = fs::file_size(path, ec);
+      if (ec || total > kCheckpointMaxBytes) fail("file is larger than ", kCheckpointMaxBytes, " bytes");
+    } else {
+      fail("version ", version, ", this build reads versions 1 and 2");
+    }
+    if (total < buf_.size()) fail("file is too short (", total, " bytes) to be a checkpoint");
+    buf_ += read_up_to(f, static_cast<std::size_t>(total) - buf_.size());
+    if (buf_.size() < total) fail("file truncated: the header gives ", total, " bytes, the file has ", buf_.size());
+    if (f.peek() != std::char_traits<char>::eof()) fail("file is longer than the ", total, " bytes its header gives");
+    if (buf_.size() < pos_ + 8) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
     std::uint64_t stored;
     std::memcpy(&stored, buf_.data() + buf_.size() - 8, 8);
     end_ = buf_.size() - 8;
@@ -114,6 +148,10 @@ class CheckpointReader {
   void matrix(const std::string& name, Eigen::PlainObjectBase<D>& m, bool resize = false) {
     using S = typename D::Scalar;
     const auto [rows, cols] = header(name, std::is_same_v<S, float> ? detail::kFloat32 : detail::kFloat64);
+    // Bound the shape by the bytes left before allocating (resize), so no header can ask for more.
+    const std::uint64_t room = (end_ - pos_) / sizeof(S);
+    if (rows < 0 || cols < 0 || (cols > 0 && static_cast<std::uint64_t>(rows) > room / static_cast<std::uint64_t>(cols)))
+      fail("ends inside record '", name, "' (", rows, "x", cols, ")");
     if (resize) m.resize(rows, cols);
     if (rows != m.rows() || cols != m.cols())
       fail("record '", name, "' is ", rows, "x", cols, ", expected ", m.rows(), "x", m.cols(),
@@ -122,6 +160,12 @@ class CheckpointReader {
     need(n, name);
     std::memcpy(m.data(), buf_.data() + pos_, n);
     pos_ += n;
+    for (Eigen::Index i = 0; i < m.size(); ++i) {
+      const double x = static_cast<double>(m.data()[i]);
+      if (!(std::abs(x) <= kCheckpointMaxAbs))  // also NaN
+        fail("record '", name, "' entry (", i % m.rows(), ", ", i / m.rows(), ") is ", x,
+             ": matrix values must be finite and within +-", kCheckpointMaxAbs);
+    }
   }
   std::int64_t integer(const std::string& name) {
     header(name, detail::kInt64);
@@ -147,8 +191,15 @@ class CheckpointReader {
   }
 
  private:
+  // At most n bytes from f (fewer at its end): never more than the caller's bound.
+  static std::string read_up_to(std::ifstream& f, std::size_t n) {
+    std::string s(n, '\0');
+    f.read(s.data(), static_cast<std::streamsize>(n));
+    s.resize(static_cast<std::size_t>(f.gcount()));
+    return s;
+  }
   void need(size_t n, const std::string& what) const {
-    if (pos_ + n > end_) fail("ends inside record '", what, "'");
+    if (n > end_ - pos_) fail("ends inside record '", what, "'");
   }
   template <class T>
   T get() {
@@ -164,7 +215,7 @@ class CheckpointReader {
     need(len, name);
     const std::string got = buf_.substr(pos_, len);
     pos_ += len;
-    if (got != name) fail("expected record '", name, "', found '", got, "'");
+    if (got != name) fail("expected record '", name, "', found '", shorten(got), "'");
     const auto k = get<std::uint8_t>();
     if (k != kind) fail("record '", name, "' has kind ", int(k), ", expected ", int(kind), " (float vs double?)");
     const auto rows = static_cast<std::int64_t>(get<std::uint64_t>());
