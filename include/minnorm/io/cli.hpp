@@ -1,6 +1,8 @@
-// A small command-line parser for the apps: every flag has a default and a help line, values are
-// range-checked, and bad input ends the program with a one-line error and exit code 2.
-// run_app() maps errors to exit codes: usage 2, non-finite numbers 3, anything else 1.
+// A small command-line parser for the apps: every flag has a default and a help line, values (single or
+// comma-separated lists) are parsed strictly and range-checked, each flag may be given once, and bad input
+// ends the program with a one-line error and exit code 2 before any work.
+// run_app() maps errors to exit codes: usage and bad input files 2, non-finite numbers 3, a file that
+// cannot be written 1 (naming it), anything else 1.
 #pragma once
 
 #include <algorithm>
@@ -12,18 +14,53 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "minnorm/core/require.hpp"
+#include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/parse_error.hpp"
 
 namespace minnorm::io {
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The whole of v as a T in [lo, hi] (finite, no leading '+' or space, no hex), or a UsageError naming the flag.
+template <class T>
+T parse_flag_number(const std::string& name, const std::string& v, T lo, T hi) {
+  T parsed{};
+  const char* end = v.data() + v.size();
+  auto [ptr, ec] = std::from_chars(v.data(), end, parsed);
+  if (ec != std::errc() || ptr != end || v.empty())
+    throw UsageError("--" + name + ": '" + shorten(v) + "' is not a valid number");
+  if constexpr (std::is_floating_point_v<T>)
+    if (!std::isfinite(parsed)) throw UsageError("--" + name + ": '" + shorten(v) + "' is not finite");
+  if (parsed < lo || parsed > hi) {
+    std::ostringstream os;
+    os << "--" << name << ": " << shorten(v) << " is out of range [" << lo << ", " << hi << "]";
+    throw UsageError(os.str());
+  }
+  return parsed;
+}
+
+// "a,b,c" -> {"a", "b", "c"}; "" -> {}; an empty entry ("a,,b", "a,") is refused.
+inline std::vector<std::string> split_flag_list(const std::string& name, const std::string& v) {
+  std::vector<std::string> items;
+  if (v.empty()) return items;
+  std::size_t b = 0;
+  while (true) {
+    const std::size_t e = std::min(v.find(',', b), v.size());
+    if (e == b) throw UsageError("--" + name + ": empty entry in '" + shorten(v) + "'");
+    items.push_back(v.substr(b, e - b));
+    if (e == v.size()) return items;
+    b = e + 1;
+  }
+}
 
 class Cli {
  public:
@@ -43,20 +80,49 @@ class Cli {
       r << " [" << lo << ", " << hi << "]";
       range = r.str();
     }
-    flags_.push_back({name, help + range, def.str(), false, [name, &target, lo, hi](const std::string& v) {
-                        T parsed{};
-                        const char* end = v.data() + v.size();
-                        auto [ptr, ec] = std::from_chars(v.data(), end, parsed);
-                        if (ec != std::errc() || ptr != end || v.empty())
-                          throw UsageError("--" + name + ": '" + v + "' is not a valid number");
-                        if constexpr (std::is_floating_point_v<T>)
-                          if (!std::isfinite(parsed)) throw UsageError("--" + name + ": '" + v + "' is not finite");
-                        if (parsed < lo || parsed > hi) {
-                          std::ostringstream os;
-                          os << "--" << name << ": " << v << " is out of range [" << lo << ", " << hi << "]";
-                          throw UsageError(os.str());
+    flags_.push_back({name, help + range, def.str(), false,
+                      [name, &target, lo, hi](const std::string& v) { target = parse_flag_number(name, v, lo, hi); }});
+    return *this;
+  }
+
+  // List flag "x1,x2,...": every entry a number in [lo, hi] (parsed as a single flag's), no entry twice;
+  // an empty value is the empty list.
+  template <class T>
+    requires std::is_arithmetic_v<T> && (!std::same_as<T, bool>)
+  Cli& add_list(const std::string& name, std::vector<T>& target, const std::string& help, T lo, T hi) {
+    std::ostringstream def, r;
+    for (std::size_t i = 0; i < target.size(); ++i) def << (i ? "," : "") << target[i];
+    r << " [" << lo << ", " << hi << "] each";
+    flags_.push_back({name, help + r.str(), def.str(), false, [name, &target, lo, hi](const std::string& v) {
+                        std::vector<T> parsed;
+                        for (const std::string& item : split_flag_list(name, v)) {
+                          const T x = parse_flag_number(name, item, lo, hi);
+                          if (std::find(parsed.begin(), parsed.end(), x) != parsed.end())
+                            throw UsageError("--" + name + ": " + shorten(item) + " is listed twice");
+                          parsed.push_back(x);
                         }
-                        target = parsed;
+                        target = std::move(parsed);
+                      }});
+    return *this;
+  }
+
+  // List flag "a,b": one or more of `choices`, no entry twice.
+  Cli& add_list(const std::string& name, std::vector<std::string>& target, const std::string& help,
+                std::vector<std::string> choices) {
+    std::string def, h = help + " {";
+    for (std::size_t i = 0; i < target.size(); ++i) def += (i ? "," : "") + target[i];
+    for (std::size_t i = 0; i < choices.size(); ++i) h += (i ? "|" : "") + choices[i];
+    flags_.push_back({name, h + "}", def, false, [name, &target, choices](const std::string& v) {
+                        std::vector<std::string> parsed;
+                        for (const std::string& item : split_flag_list(name, v)) {
+                          if (std::find(choices.begin(), choices.end(), item) == choices.end())
+                            throw UsageError("--" + name + ": '" + shorten(item) + "' is not one of the allowed values");
+                          if (std::find(parsed.begin(), parsed.end(), item) != parsed.end())
+                            throw UsageError("--" + name + ": '" + item + "' is listed twice");
+                          parsed.push_back(item);
+                        }
+                        if (parsed.empty()) throw UsageError("--" + name + ": empty list");
+                        target = std::move(parsed);
                       }});
     return *this;
   }
@@ -72,7 +138,7 @@ class Cli {
     }
     flags_.push_back({name, h, target, false, [name, &target, choices](const std::string& v) {
                         if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
-                          throw UsageError("--" + name + ": '" + v + "' is not one of the allowed values");
+                          throw UsageError("--" + name + ": '" + shorten(v) + "' is not one of the allowed values");
                         target = v;
                       }});
     return *this;
@@ -86,13 +152,14 @@ class Cli {
 
   // Returns false when --help was printed (the caller should exit 0). Throws UsageError otherwise.
   bool parse(int argc, char** argv) {
+    std::set<std::string> seen;
     for (int i = 1; i < argc; ++i) {
       std::string arg = argv[i];
       if (arg == "--help" || arg == "-h") {
         print_help(std::cout);
         return false;
       }
-      if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (see --help)");
+      if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + shorten(arg) + "' (see --help)");
       std::string name = arg.substr(2), value;
       bool has_value = false;
       if (auto eq = name.find('='); eq != std::string::npos) {
@@ -101,12 +168,17 @@ class Cli {
         has_value = true;
       }
       auto it = std::find_if(flags_.begin(), flags_.end(), [&](const Flag& f) { return f.name == name; });
-      if (it == flags_.end()) throw UsageError("unknown flag '--" + name + "' (see --help)");
+      if (it == flags_.end()) throw UsageError("unknown flag '--" + shorten(name) + "' (see --help)");
+      // A repeated flag is a mistake (which one was meant?), not "the last wins".
+      if (!seen.insert(name).second) throw UsageError("--" + name + " is given more than once");
       if (it->is_switch) {
         if (has_value) throw UsageError("--" + name + " takes no value");
       } else if (!has_value) {
         if (i + 1 >= argc) throw UsageError("--" + name + " needs a value");
         value = argv[++i];
+        // "--out --quiet": the value is missing, not "--quiet" (write --out=--x for such a value).
+        if (value.rfind("--", 0) == 0)
+          throw UsageError("--" + name + " needs a value, got the flag '" + shorten(value) + "'");
       }
       it->set(value);
     }
@@ -150,13 +222,42 @@ inline std::filesystem::path prepare_out_dir(const std::string& dir, const std::
   return fs::path(dir);
 }
 
+// For an output file flag (--json FILE): creates its folder and checks a file can be written there, so a
+// bad path fails before any work. A device or pipe (/dev/stdout, /dev/full) is checked by opening it; its
+// write errors come at the end, as WriteError (exit 1).
+inline void prepare_out_file(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (path.empty() || fs::is_directory(st)) throw UsageError("--" + flag + ": '" + shorten(path) + "' is a directory");
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    if (!std::ofstream(path, std::ios::app)) throw UsageError("--" + flag + ": cannot write '" + path + "'");
+    return;
+  }
+  const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent))
+    throw UsageError("--" + flag + ": cannot create directory '" + parent.string() + "'");
+  const std::string probe = temp_path_for(path);
+  const bool ok = static_cast<bool>(std::ofstream(probe) << "x");
+  fs::remove(probe, ec);
+  if (!ok) throw UsageError("--" + flag + ": cannot write '" + path + "' (folder not writable)");
+}
+
 // Runs an app's body and maps failures to one-line errors and exit codes.
-inline int run_app(const char* program, const std::function<int()>& body) {
+inline int run_app(const char* program_path, const std::function<int()>& body) {
+  const std::string program = std::filesystem::path(program_path).filename().string();  // not argv[0]'s folder
   try {
     return body();
   } catch (const UsageError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
+  } catch (const ParseError& e) {  // a bad input file (--model, --gait): its message names file and line
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const WriteError& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return 1;
   } catch (const std::invalid_argument& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
