@@ -34,6 +34,9 @@ struct RabbitEnvConfig {
   double published_start_prob = 0.2;
   double start_sq = 0.0125, start_sv = 0.05;
   RabbitPlantConfig plant{};
+  // The x1 model (default: the built-in one; the apps' --model reads a URDF): the nominal controller's
+  // model, and the plant's scaled by plant_mass_scale.
+  rabbit::Model base_model{};
 };
 
 // Observation, 19 entries: q (7; x from the stance toe), qdot (7), u_m / S (4) and the phase tau.
@@ -103,7 +106,8 @@ template <class Scalar>
 class LearnedRabbitController {
  public:
   LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
-                          double residual_limit, double torque_limit = 150);
+                          double residual_limit, double torque_limit = 150,
+                          const rabbit::Model& nominal_model = rabbit::default_model());
   U act(const Q& q, const Q& qdot);
 
  private:

@@ -19,8 +19,8 @@ Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, doub
 }
 
 RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
-    : config_(config), gait_(config.plant.gait), plant_model_(rabbit::default_model(config.plant_mass_scale)),
-      nominal_(rabbit::default_model(1.0), gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
+    : config_(config), gait_(config.plant.gait), plant_model_(config.base_model.scaled(config.plant_mass_scale)),
+      nominal_(config.base_model, gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
   MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
                       config.max_episode_time > 0 && config.published_start_prob >= 0 &&
                       config.published_start_prob <= 1,
@@ -106,8 +106,8 @@ rabbit::ControllerConfig learned_nominal_config(double torque_limit) {
 template <class Scalar>
 LearnedRabbitController<Scalar>::LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor,
                                                          const rabbit::Gait& gait, double residual_limit,
-                                                         double torque_limit)
-    : actor_(std::move(actor)), nominal_(rabbit::default_model(1.0), gait, learned_nominal_config(torque_limit)),
+                                                         double torque_limit, const rabbit::Model& nominal_model)
+    : actor_(std::move(actor)), nominal_(nominal_model, gait, learned_nominal_config(torque_limit)),
       limit_(residual_limit), torque_limit_(torque_limit) {
   MINNORM_REQUIRE(actor_.obs_dim() == rabbit_obs_dim && actor_.act_dim() == 4, "LearnedRabbitController: actor has obs ",
                   actor_.obs_dim(), ", act ", actor_.act_dim(), "; expected ", rabbit_obs_dim, ", 4");

@@ -28,14 +28,14 @@ learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
 
 WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const Q& q0, const Q& qdot0, int max_steps,
                        bool record) {
-  RabbitPlant plant(rabbit::default_model(ec.plant_mass_scale), ec.plant);
+  RabbitPlant plant(ec.base_model.scaled(ec.plant_mass_scale), ec.plant);
   plant.set_state(q0, qdot0);
   WalkConfig wc;
   wc.max_steps = max_steps;
   wc.torque_limit = ec.torque_limit;
   wc.record = record;
   const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
-  const rabbit::RabbitController meter(rabbit::default_model(1.0), ec.plant.gait, cc);
+  const rabbit::RabbitController meter(ec.base_model, ec.plant.gait, cc);
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
 }
 
@@ -49,7 +49,7 @@ void load_policy_flag(const std::string& flag, const std::string& path, learn::S
 
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
   auto ctrl = std::make_shared<LearnedRabbitController<float>>(sac.actor(), ec.plant.gait, ec.residual_limit,
-                                                               ec.torque_limit);
+                                                               ec.torque_limit, ec.base_model);
   return [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
 }
 
@@ -60,7 +60,7 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   RabbitTrainResult res;
   RabbitEnv env(cfg.env);
   Rng rng(cfg.seed);
-  const rabbit::Model plant_model = rabbit::default_model(cfg.env.plant_mass_scale);
+  const rabbit::Model plant_model = cfg.env.base_model.scaled(cfg.env.plant_mass_scale);
   std::vector<std::pair<Q, Q>> starts;
   for (std::uint64_t s : cfg.eval_start_seeds) {
     Q q, v;
