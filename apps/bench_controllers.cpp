@@ -22,6 +22,7 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_report.hpp"
 
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
     long seed = 1;
     double slack_weight = 1e10, torque_limit = 150, residual_limit = 40;
     std::string policy_file, out = "out/bench_controllers";
+    rabbit::RabbitModelFiles files;
     io::Cli cli("bench_controllers",
                 "Per-call time of the learned RABBIT controller, the true-model CLF controller in closed form and\n"
                 "the online torque-bounded CLF-QP with a slack (dense_qp.hpp), over states recorded from a walk of\n"
@@ -114,13 +116,19 @@ int main(int argc, char** argv) {
         .add("slack-weight", slack_weight, "p in min ||u||^2 + p delta^2 of the CLF-QP", 1e-6, 1e15)
         .add("torque-limit", torque_limit, "per-joint torque bound of the bounded controllers, N m", 1.0, 1e4)
         .add("out", out, "output directory (summary.json)");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
     if (batch > states) throw io::UsageError("--batch " + std::to_string(batch) + " exceeds --states " +
                                              std::to_string(states));
+    files.load();
+    // The learned controller: a train_rabbit checkpoint (checked before any work), or an untrained network
+    // of the same shape.
+    learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
+    if (!policy_file.empty()) bullet::load_policy_flag("--policy", policy_file, sac);
     const auto dir = io::prepare_out_dir(out);
 
-    const rabbit::Gait gait = rabbit::published_gait();
-    const rabbit::Model truth = rabbit::default_model(2.0);
+    const rabbit::Gait gait = files.gait;
+    const rabbit::Model truth = files.model(2.0);
     rabbit::ControllerConfig free_cc, bounded_cc;
     bounded_cc.torque_limit = torque_limit;
     const rabbit::RabbitController true_closed(truth, gait, free_cc), true_bounded(truth, gait, bounded_cc);
@@ -129,6 +137,9 @@ int main(int argc, char** argv) {
     // published start; should a walk end early, more walks from perturbed starts (seeded) fill the rest.
     bullet::RabbitEnvConfig ec;
     ec.plant_mass_scale = 2.0;
+    ec.base_model = files.model();
+    ec.plant.gait = gait;
+    ec.plant.toe_radius = files.description.toe_radius;
     ec.torque_limit = torque_limit;
     std::vector<Q> qs, vs;
     qs.reserve(static_cast<size_t>(states)), vs.reserve(static_cast<size_t>(states));
@@ -152,12 +163,7 @@ int main(int argc, char** argv) {
     }
     const double record_seconds = std::chrono::duration<double>(Clock::now() - rec0).count();
 
-    // The learned controller: a train_rabbit checkpoint, or an untrained network of the same shape.
-    learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
-    if (!policy_file.empty()) {
-      bullet::load_policy_flag("--policy", policy_file, sac);
-    }
-    bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit);
+    bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit, files.model());
     ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);
 
     // Agreement of the CLF-QP with the exact bounded min-norm solution (huge p: they should agree where the
@@ -170,7 +176,7 @@ int main(int argc, char** argv) {
     nn::MlpWorkspace<float> ws;
     actor.net().make_workspace(ws, 1);
     nn::Mat<float> obs(bullet::rabbit_obs_dim, static_cast<Eigen::Index>(qs.size())), act;
-    const rabbit::RabbitController nominal(rabbit::default_model(1.0), gait, bounded_cc);
+    const rabbit::RabbitController nominal(files.model(), gait, bounded_cc);
     for (size_t k = 0; k < qs.size(); ++k) {
       lie[k] = true_bounded.evaluate(qs[k], vs[k]);
       const rabbit::ControlOutput o = nominal.evaluate(qs[k], vs[k]);

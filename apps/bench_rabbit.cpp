@@ -8,6 +8,7 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/walk.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
         substeps = bullet::RabbitPlantConfig{}.substeps;
     double torque_limit = 150;
     std::string out = "out/bench_rabbit";
+    rabbit::RabbitModelFiles files;
     io::Cli cli("bench_rabbit", "Speed of the Bullet RABBIT plant with the nominal min-norm controller in the loop.");
     cli.add("periods", periods, "1 ms control periods per repeat", 100, 10000000)
         .add("repeats", repeats, "repeats (medians are reported)", 1, 1000)
@@ -26,16 +28,20 @@ int main(int argc, char** argv) {
         .add("substeps", substeps, "Bullet steps per period", 1, 100)
         .add("torque-limit", torque_limit, "bound of the controller in the loop, N m (0 = closed form)", 0.0, 1e4)
         .add("out", out, "output directory");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
+    files.load();
     const auto dir = io::prepare_out_dir(out);
 
-    const rabbit::Model model = rabbit::default_model(1.0);
-    const rabbit::Gait gait = rabbit::published_gait();
+    const rabbit::Model model = files.model();
+    const rabbit::Gait gait = files.gait;
     rabbit::ControllerConfig cc_free, cc_bounded;
     cc_bounded.torque_limit = 150;
     const rabbit::RabbitController closed_form(model, gait, cc_free), bounded(model, gait, cc_bounded);
     const rabbit::RabbitController& in_loop = torque_limit > 0 ? bounded : closed_form;
     bullet::RabbitPlantConfig pc;
+    pc.gait = gait;
+    pc.toe_radius = files.description.toe_radius;
     pc.solver_iterations = iterations;
     pc.substeps = substeps;
     bullet::RabbitPlant plant(model, pc);

@@ -80,7 +80,7 @@ void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
 }
 
 int main(int argc, char** argv) {
-  return io::run_app(argv[0], [&] {
+  return io::run_app("bench_sac", [&] {
     int updates = 100, repeats = 21;
     long env_steps = 20000;
     std::string json_path, scalar = "both";
@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
         .add("scalar", scalar, "which scalar types to time", {"both", "float", "double"})
         .add("json", json_path, "also write the figures to this JSON file (empty: no file)");
     if (!cli.parse(argc, argv)) return 0;
+    if (!json_path.empty()) io::prepare_out_file(json_path, "json");  // a bad path fails now, not after the run
     std::printf("one thread, batch 256, obs 14, act 4, hidden 2x64 tanh + LayerNorm, twin Q, Adam\n");
     io::Json out;
     if (scalar != "double") bench_updates<float>("float", updates, repeats, out);

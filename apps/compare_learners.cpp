@@ -10,28 +10,14 @@
 #include "minnorm/experiments/learner_comparison_report.hpp"
 #include "minnorm/io/cli.hpp"
 
-namespace {
-// "pg,ars" -> {"pg", "ars"}; every entry one of the allowed names.
-std::vector<std::string> parse_names(const std::string& flag, const std::string& text, const std::vector<std::string>& allowed) {
-  std::vector<std::string> v;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (std::find(allowed.begin(), allowed.end(), item) == allowed.end())
-      throw minnorm::io::UsageError("--" + flag + ": '" + item + "' is not one of the allowed values");
-    v.push_back(item);
-  }
-  if (v.empty()) throw minnorm::io::UsageError("--" + flag + ": empty list");
-  return v;
-}
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace minnorm;
   return io::run_app("compare_learners", [&] {
     LearnerComparisonConfig cfg;
     cfg.run.test_states = 20000;
     cfg.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::string out = "out/compare_learners", learners = "fit,pg,ars,sac", bases = "rbf,structured";
+    std::string out = "out/compare_learners";
+    std::vector<std::string> learners = {"fit", "pg", "ars", "sac"}, bases = {"rbf", "structured"};
     double data_seconds = 500;
     bool quiet = false;
     io::Cli cli("compare_learners",
@@ -42,8 +28,8 @@ int main(int argc, char** argv) {
                 "min-max over the seeds. SAC does not use the basis: its runs are shared by both bases.\n"
                 "Defaults: 3 seeds x 4 learners x 2 bases (21 trainings) of 500 s of data each, 20 curve points\n"
                 "(fit: 7), 20,000 test states, 2 oracles: 9 minutes wall / 6.5-7 CPU-minutes on a busy 2-core machine.");
-    cli.add("learners", learners, "comma-separated: fit, pg, ars, sac")
-        .add("bases", bases, "comma-separated: rbf, structured")
+    cli.add_list("learners", learners, "comma-separated, each at most once", {"fit", "pg", "ars", "sac"})
+        .add_list("bases", bases, "comma-separated, each at most once", {"rbf", "structured"})
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
         .add("data-seconds", data_seconds, "data budget per run (s): epochs = this / (rollouts x dt)", 0.0, 1e6)
         .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", 2, 1000000)
@@ -57,9 +43,8 @@ int main(int argc, char** argv) {
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
-    const std::vector<std::string> learner_names{"fit", "pg", "ars", "sac"};
-    cfg.learners = parse_names("learners", learners, learner_names);
-    cfg.bases = parse_names("bases", bases, {"rbf", "structured"});
+    cfg.learners = learners;
+    cfg.bases = bases;
     if (cfg.run.rollouts % 2 != 0)
       throw io::UsageError("--rollouts must be even (pg's antithetic pairs), got " + std::to_string(cfg.run.rollouts));
     cfg.run.epochs = static_cast<int>(std::lround(data_seconds / (cfg.run.rollouts * cfg.run.dt)));

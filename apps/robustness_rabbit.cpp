@@ -13,25 +13,11 @@
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/progress.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/robustness.hpp"
 
 namespace {
 using namespace minnorm;
-
-// "0.01,0.02" -> {0.01, 0.02}; every entry a finite number > 0 (the zero level is always included).
-std::vector<double> parse_levels(const std::string& flag, const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(x) || x <= 0)
-      throw io::UsageError("--" + flag + ": '" + item + "' is not a positive number (expected a list like 0.01,0.02)");
-    v.push_back(x);
-  }
-  return v;
-}
 
 std::string level_label(const bullet::NoiseLevel& n) {
   char b[64];
@@ -53,11 +39,12 @@ int main(int argc, char** argv) {
     // 5e-3: 16 / 30, 2e-2: 6 / 4; u 5: 30 / 30, 10: 28 / 30, 20: 13 / 30, 40: 8 / 7. The fragile one is law (a)
     // itself: laws (b) and (c) on the same true model walked 30 of 30 at q 1e-3 and at qdot 2e-2. Noise on the
     // hip's x, z alone changes nothing (the dynamics and outputs do not depend on them).
-    std::string q_levels = "3e-4,1e-3", qdot_levels = "5e-3,2e-2", u_levels = "10,40";
+    std::vector<double> q_levels = {3e-4, 1e-3}, qdot_levels = {5e-3, 2e-2}, u_levels = {10, 40};
     double mass_min = 1.0, mass_max = 3.0, mass_step = 0.25;
     int seeds = 3, max_steps = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long seed = 1, train_seed = 0;
     bool quiet = false;
+    rabbit::RabbitModelFiles files;
     io::Cli cli("robustness_rabbit",
                 "Steps walked (cap --max-steps) by the nominal, true-model and learned RABBIT controllers on the\n"
                 "Bullet plant over mass scales and sensor (q, qdot) / actuator (u) noise, each noise varied alone.\n"
@@ -67,9 +54,13 @@ int main(int argc, char** argv) {
         .add("mass-min", mass_min, "smallest plant mass scale", 0.1, 10.0)
         .add("mass-max", mass_max, "largest plant mass scale", 0.1, 10.0)
         .add("mass-step", mass_step, "mass scale step", 0.01, 10.0)
-        .add("q-levels", q_levels, "nonzero std devs of the sensor noise on q, rad (m for x, z), comma-separated; empty: none")
-        .add("qdot-levels", qdot_levels, "nonzero std devs of the sensor noise on qdot, rad/s, comma-separated; empty: none")
-        .add("u-levels", u_levels, "nonzero std devs of the actuator noise on u, N m, comma-separated; empty: none")
+        // Ranges: a std dev beyond a radian (or 10 rad/s, 1000 N m) is no longer sensor or actuator noise.
+        .add_list("q-levels", q_levels,
+                  "nonzero std devs of the sensor noise on q, rad (m for x, z), comma-separated; empty: none", 1e-9, 1.0)
+        .add_list("qdot-levels", qdot_levels,
+                  "nonzero std devs of the sensor noise on qdot, rad/s, comma-separated; empty: none", 1e-9, 10.0)
+        .add_list("u-levels", u_levels, "nonzero std devs of the actuator noise on u, N m, comma-separated; empty: none",
+                  1e-9, 1000.0)
         .add("seeds", seeds, "walks per noisy cell (noiseless cells are deterministic: walked once)", 1, 1000)
         .add("seed", seed, "base seed of every walk's noise (each derived from its cell)", 0L,
              std::numeric_limits<long>::max())
@@ -77,27 +68,35 @@ int main(int argc, char** argv) {
         .add("threads", threads, "worker threads for the walks (results do not depend on it)", 1, 256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
+    files.load();
     if (mass_max < mass_min) throw io::UsageError("--mass-max is below --mass-min");
     bullet::RobustnessConfig rc;
     rc.mass_scales.clear();
     for (int i = 0; mass_min + i * mass_step <= mass_max + 1e-9; ++i) rc.mass_scales.push_back(mass_min + i * mass_step);
     rc.noises = {bullet::NoiseLevel{}};
-    for (double s : parse_levels("q-levels", q_levels)) rc.noises.push_back({s, 0, 0});
-    for (double s : parse_levels("qdot-levels", qdot_levels)) rc.noises.push_back({0, s, 0});
-    for (double s : parse_levels("u-levels", u_levels)) rc.noises.push_back({0, 0, s});
+    for (double s : q_levels) rc.noises.push_back({s, 0, 0});
+    for (double s : qdot_levels) rc.noises.push_back({0, s, 0});
+    for (double s : u_levels) rc.noises.push_back({0, 0, s});
     rc.seeds = seeds, rc.seed = static_cast<std::uint64_t>(seed), rc.max_steps = max_steps, rc.threads = threads;
+    bullet::RabbitTrainConfig tc;
+    tc.seed = static_cast<std::uint64_t>(train_seed);
+    tc.env.base_model = files.model();
+    tc.env.plant.gait = files.gait;
+    tc.env.plant.toe_radius = files.description.toe_radius;
+    rc.env = tc.env;
+    learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
+    if (!policy_file.empty()) bullet::load_policy_flag("--policy", policy_file, sac);  // checked before any work
     const auto dir = io::prepare_out_dir(out);
+    // All outputs (a policy trained here too) are published together at the end (io/atomic_file.hpp).
+    io::OutputSet outputs(dir);
     const auto wall0 = std::chrono::steady_clock::now();
 
     // The learned controller: loaded, or trained here (the best policy by evaluation walks, as train_rabbit).
-    bullet::RabbitTrainConfig tc;
-    tc.seed = static_cast<std::uint64_t>(train_seed);
-    rc.env = tc.env;
-    learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
     double train_seconds = 0;
     if (policy_file.empty()) {
-      tc.best_path = (dir / "policy.ckpt").string();
+      tc.best_path = outputs.path("policy.ckpt");
       learn::Sac<float> trainer(bullet::rabbit_sac_config(tc.seed));
       io::ProgressBar bar(tc.env_steps, "train", !quiet);
       const bullet::RabbitTrainResult tr = bullet::train_rabbit(trainer, tc, [&](long long k, long, double, int walk) {
@@ -106,8 +105,6 @@ int main(int argc, char** argv) {
       bar.finish();
       train_seconds = tr.wall_seconds;
       learn::load_sac_checkpoint(tc.best_path, sac, nullptr);
-    } else {
-      bullet::load_policy_flag("--policy", policy_file, sac);
     }
 
     const auto walks0 = std::chrono::steady_clock::now();
@@ -122,7 +119,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> header = {"mass_scale", "sigma_q", "sigma_qdot", "sigma_u", "seed"};
     for (RobustController k : rc.controllers) header.push_back(std::string("steps_") + bullet::robust_controller_name(k));
     for (RobustController k : rc.controllers) header.push_back(std::string("torque_rms_") + bullet::robust_controller_name(k));
-    io::CsvWriter csv((dir / "robustness.csv").string(), header);
+    io::CsvWriter csv(outputs.path("robustness.csv"), header);
     // mean[k][noise][mass]: mean steps over seeds.
     std::vector<std::vector<std::vector<double>>> mean(nk, std::vector<std::vector<double>>(nn, std::vector<double>(nm, 0)));
     for (size_t i = 0; i < walks.size(); i += nk) {
@@ -153,7 +150,7 @@ int main(int argc, char** argv) {
                 std::string("Learned: ") + (policy_file.empty() ? "trained here by train_rabbit (seed " +
                                                                       std::to_string(train_seed) + ")"
                                                                 : policy_file)};
-    io::write_heatmap_svg((dir / "robustness.svg").string(), hm);
+    io::write_heatmap_svg(outputs.path("robustness.svg"), hm);
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;
@@ -184,7 +181,9 @@ int main(int argc, char** argv) {
         std::printf("\n");
       }
     }
-    j.write((dir / "summary.json").string());
+    j.set("model", files.model_path).set("gait", files.gait_path);
+    j.write(outputs.path("summary.json"));
+    outputs.publish();
     std::printf("%ld walks (%zu results: noiseless cells are copied to every seed) on %d threads in %.1f s "
                 "(training %.1f s); wall %.1f s; wrote %s\n",
                 bullet::robustness_walk_count(rc), walks.size(), threads, walk_seconds, train_seconds, wall, out.c_str());

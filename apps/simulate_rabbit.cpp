@@ -6,6 +6,7 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_report.hpp"
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
         substeps = bullet::RabbitPlantConfig{}.substeps;
     long seed = -1;
     bool quiet = false;
+    rabbit::RabbitModelFiles files;
     io::Cli cli("simulate_rabbit",
                 "Walk RABBIT in Bullet (1 ms control period) with a RES-CLF controller of the nominal (x1) or\n"
                 "the true (x mass-scale) model; the paper's plant is --mass-scale 2.");
@@ -40,13 +42,13 @@ int main(int argc, char** argv) {
         .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
-    const auto dir = io::prepare_out_dir(out);
+    files.load();
 
-    // The published gait (as in models/rabbit_gait.txt).
-    const rabbit::Gait gait = rabbit::published_gait();
-    const rabbit::Model plant_model = rabbit::default_model(mass_scale);
-    const rabbit::Model ctrl_model = rabbit::default_model(controller == "true" ? mass_scale : 1.0);
+    const rabbit::Gait gait = files.gait;
+    const rabbit::Model plant_model = files.model(mass_scale);
+    const rabbit::Model ctrl_model = files.model(controller == "true" ? mass_scale : 1.0);
     rabbit::ControllerConfig cc;
     cc.law = rabbit::parse_law(law);
     cc.clf.eps = eps;
@@ -59,14 +61,18 @@ int main(int argc, char** argv) {
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
       learn::Sac<float> sac(bullet::rabbit_sac_config(0));
       bullet::load_policy_flag("--policy", policy_file, sac);
-      learned = std::make_shared<bullet::LearnedRabbitController<float>>(sac.actor(), gait, residual_limit,
-                                                                         torque_limit > 0 ? torque_limit : 1e9);
+      learned = std::make_shared<bullet::LearnedRabbitController<float>>(
+          sac.actor(), gait, residual_limit, torque_limit > 0 ? torque_limit : 1e9, files.model());
     } else if (!policy_file.empty()) {
       throw io::UsageError("--policy needs --controller learned");
     }
+    // Only now, with every flag and file checked: a usage error leaves no folder behind.
+    const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(dir);
 
     bullet::RabbitPlantConfig pc;
     pc.gait = gait;
+    pc.toe_radius = files.description.toe_radius;
     pc.solver_iterations = iterations;
     pc.substeps = substeps;
     bullet::RabbitPlant plant(plant_model, pc);
@@ -93,12 +99,14 @@ int main(int argc, char** argv) {
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
     j.set("torque_limit", torque_limit).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
-    j.write((dir / "summary.json").string());
+    j.set("model", files.model_path).set("gait", files.gait_path);
+    j.write(outputs.path("summary.json"));
     const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms
-    bullet::write_walk_log((dir / "log.csv").string(), r, every);
+    bullet::write_walk_log(outputs.path("log.csv"), r, every);
     const std::string title = controller + " controller (" + law + "), plant mass x" + io::detail::fmt(mass_scale);
-    bullet::write_walk_plots((dir / "tracking.svg").string(), r, title, every);
-    bullet::write_stick_strip((dir / "walk.svg").string(), plant_model, r, 0.1);
+    bullet::write_walk_plots(outputs.path("tracking.svg"), r, title, every);
+    bullet::write_stick_strip(outputs.path("walk.svg"), plant_model, r, 0.1);
+    outputs.publish();
 
     std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
                 law.c_str(), mass_scale, r.steps_walked,

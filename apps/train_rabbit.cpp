@@ -5,6 +5,7 @@
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     long eval_interval = 2000, eval_start_seed = 5;
     std::string out = "out/rabbit_train";
     bool quiet = false;
+    rabbit::RabbitModelFiles files;
     io::Cli cli("train_rabbit",
                 "Learn the residual of the nominal min-norm controller for RABBIT with every mass doubled (SAC on\n"
                 "the Bullet plant, one walking step per episode), then evaluate learned / nominal / true-model.");
@@ -38,8 +40,13 @@ int main(int argc, char** argv) {
              256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
+    files.load();
     const auto dir = io::prepare_out_dir(out);
+    // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published
+    // at the end (io/atomic_file.hpp): an interrupted run leaves the previous run's files as they were.
+    io::OutputSet outputs(dir);
     const auto wall0 = std::chrono::steady_clock::now();
 
     bullet::RabbitTrainConfig tc;
@@ -50,7 +57,10 @@ int main(int argc, char** argv) {
     tc.env.torque_limit = torque_limit;
     tc.eval_interval = eval_interval;
     tc.eval_walk_steps = eval_walk;
-    tc.best_path = (dir / "policy.ckpt").string();
+    tc.env.base_model = files.model();
+    tc.env.plant.gait = files.gait;
+    tc.env.plant.toe_radius = files.description.toe_radius;
+    tc.best_path = outputs.path("policy.ckpt");
     learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
     io::ProgressBar bar(env_steps, "train", !quiet);
     const bullet::RabbitTrainResult tr =
@@ -68,13 +78,13 @@ int main(int argc, char** argv) {
     // Final evaluation: the three controllers on the x2 plant from the same start.
     const auto eval0 = std::chrono::steady_clock::now();
     const rabbit::Gait& gait = tc.env.plant.gait;
-    const rabbit::Model plant_model = rabbit::default_model(tc.env.plant_mass_scale);
+    const rabbit::Model plant_model = files.model(tc.env.plant_mass_scale);
     Q q0 = gait.q0, v0 = gait.dq0;
     if (eval_start_seed >= 0)
       bullet::perturbed_start(plant_model, gait, static_cast<std::uint64_t>(eval_start_seed), tc.eval_sq,
                               tc.eval_sv, q0, v0);
     const rabbit::ControllerConfig cc = bullet::RabbitEnv::nominal_config(tc.env);
-    const rabbit::RabbitController nominal(rabbit::default_model(1.0), gait, cc), truth(plant_model, gait, cc);
+    const rabbit::RabbitController nominal(files.model(), gait, cc), truth(plant_model, gait, cc);
     struct Run {
       const char* name;
       bullet::WalkController c;
@@ -108,7 +118,9 @@ int main(int argc, char** argv) {
         .set("eval_start_seed", eval_start_seed)
         .set("best_policy_env_step", tr.best_at)
         .set("best_eval_score", tr.best_score)
-        .set("sac_updates", tr.updates);
+        .set("sac_updates", tr.updates)
+        .set("model", files.model_path)
+        .set("gait", files.gait_path);
     io::Json time;
     time.set("plant", tr.plant_seconds)
         .set("controller", tr.controller_seconds)
@@ -129,16 +141,16 @@ int main(int argc, char** argv) {
           .set("sim_seconds", r.r.sim_seconds);
       j.set(r.name, m);
     }
-    j.write((dir / "summary.json").string());
+    j.write(outputs.path("summary.json"));
 
     // learning_curve: one row per episode, plus the evaluation walks.
     {
-      io::CsvWriter csv((dir / "learning_curve.csv").string(),
+      io::CsvWriter csv(outputs.path("learning_curve.csv"),
                         {"env_step", "episode", "episode_return", "mean_reward", "length", "fell", "stepped"});
       for (const auto& p : tr.curve)
         csv.row({static_cast<double>(p.env_step), static_cast<double>(p.episode), p.episode_return, p.mean_reward,
                  static_cast<double>(p.length), p.fell ? 1.0 : 0.0, p.stepped ? 1.0 : 0.0});
-      io::CsvWriter ev((dir / "eval_walks.csv").string(), {"env_step", "score", "min_steps_walked", "kept"});
+      io::CsvWriter ev(outputs.path("eval_walks.csv"), {"env_step", "score", "min_steps_walked", "kept"});
       for (const auto& e : tr.evals)
         ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
                 static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())),
@@ -153,13 +165,13 @@ int main(int argc, char** argv) {
       fig.title = "train_rabbit seed " + std::to_string(seed);
       fig.panels.push_back({"reward", "env steps", "mean reward", {r}});
       fig.panels.push_back({"walk length", "env steps", "steps walked", {w}});
-      io::write_svg((dir / "learning_curve.svg").string(), fig);
+      io::write_svg(outputs.path("learning_curve.svg"), fig);
     }
     // comparison: ||y|| and ||u|| over the first 4 s (NaN after a fall).
     {
       std::vector<std::string> h = {"t"};
       for (const Run& r : runs) h.push_back(std::string("y_") + r.name), h.push_back(std::string("u_") + r.name);
-      io::CsvWriter csv((dir / "comparison.csv").string(), h);
+      io::CsvWriter csv(outputs.path("comparison.csv"), h);
       io::Figure fig;
       fig.title = "x2 plant: learned, nominal and true-model controllers";
       io::Panel py{"tracking error", "t (s)", "||y|| (rad)", {}}, pu{"control effort", "t (s)", "||u|| (N m)", {}};
@@ -182,8 +194,9 @@ int main(int argc, char** argv) {
       }
       csv.close();
       fig.panels.push_back(py), fig.panels.push_back(pu);
-      io::write_svg((dir / "comparison.svg").string(), fig);
+      io::write_svg(outputs.path("comparison.svg"), fig);
     }
+    outputs.publish();
 
     std::printf("trained %lld env steps (%.1f s of data), %lld updates; best policy at %lld (eval score %d)\n",
                 tr.env_steps, tr.env_steps * 1e-3, tr.updates, tr.best_at, tr.best_score);

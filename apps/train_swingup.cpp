@@ -22,7 +22,7 @@ static std::pair<double, double> mean_std(const std::vector<double>& v) {
 }
 
 int main(int argc, char** argv) {
-  return io::run_app(argv[0], [&] {
+  return io::run_app("train_swingup", [&] {
     long env_steps = 20000, eval_every = 1000, seed = 1;
     int eval_episodes = 10, hidden = 64, layers = 2, updates_per_step = 1;
     double lr = 1e-3;
@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
         .add_switch("quiet", quiet, "no progress bar");
     if (!cli.parse(argc, argv)) return 0;
     const auto dir = io::prepare_out_dir(out);
+    // Outputs are written into a staging folder and published together at the end (io/atomic_file.hpp): an
+    // interrupted run leaves the previous run's learning_curve.csv and summary.json as they were.
+    io::OutputSet outputs(dir);
 
     learn::SacConfig cfg;
     cfg.obs_dim = 3, cfg.act_dim = 1;
@@ -60,7 +63,7 @@ int main(int argc, char** argv) {
     Rng rng(derive_seed(static_cast<std::uint64_t>(seed), 1));
 
     std::vector<double> curve_step, curve_mean, curve_std, ep_step, ep_return;
-    io::CsvWriter csv((dir / "learning_curve.csv").string(),
+    io::CsvWriter csv(outputs.path("learning_curve.csv"),
                       {"env_step", "eval_return_mean", "eval_return_std", "alpha", "critic_loss", "entropy"});
     io::ProgressBar bar(env_steps, "train_swingup", !quiet);
     double last_eval = std::nan("");
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
     j.set("layer_norm", !no_layer_norm).set("lr", lr).set("warmup_steps", warmup);
     j.set("batch_size", cfg.batch_size).set("gamma", cfg.gamma).set("tau", cfg.tau);
     j.set("updates_per_step", updates_per_step).set("target", -200.0).set("reached_target", mean >= -200.0);
-    j.write((dir / "summary.json").string());
+    j.write(outputs.path("summary.json"));
 
     io::Figure fig;
     fig.title = "SAC on Pendulum-v1 (seed " + std::to_string(seed) + ")";
@@ -115,7 +118,8 @@ int main(int argc, char** argv) {
     p.series.push_back({"deterministic eval (mean)", curve_step, curve_mean, "", false, true});
     p.series.push_back({"target -200", {0.0, static_cast<double>(env_steps)}, {-200.0, -200.0}, "", true, false});
     fig.panels.push_back(p);
-    io::write_svg((dir / "learning_curve.svg").string(), fig);
+    io::write_svg(outputs.path("learning_curve.svg"), fig);
+    outputs.publish();
 
     std::printf("eval_return_mean %.1f +- %.1f over %d episodes after %lld env steps, %.1f s (%s)\n", mean, stdev,
                 eval_episodes, static_cast<long long>(sac.env_steps()), wall, dir.string().c_str());

@@ -73,6 +73,114 @@ if(MINNORM_BUILD_APPS)
   endforeach()
 endif()
 
+# Issue 14: bad input is refused before any work with one line (exit 2), write errors exit 1 naming the path.
+# minnorm_app_test(NAME n APP app EXPECTED code [PATTERN regex] [ABSENT paths] [EXISTS paths] [MAX_SECONDS s]
+#                  [SCRIPT s.cmake] [VARS -Dk=v...] ARGS args...): runs in a fresh work folder (relative paths
+# in ABSENT / EXISTS and in ARGS are inside it).
+function(minnorm_app_test)
+  cmake_parse_arguments(T "" "NAME;APP;EXPECTED;PATTERN;MAX_SECONDS;SCRIPT" "ABSENT;EXISTS;VARS;ARGS" ${ARGN})
+  if(NOT TARGET ${T_APP} OR ${T_APP}_SKIPPED)
+    return()
+  endif()
+  if(NOT T_SCRIPT)
+    set(T_SCRIPT expect_exit.cmake)
+  endif()
+  set(vars -DEXPECTED=${T_EXPECTED} -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/app_tests/${T_NAME})
+  if(DEFINED T_PATTERN)
+    list(APPEND vars "-DPATTERN=${T_PATTERN}")
+  endif()
+  if(T_MAX_SECONDS)
+    list(APPEND vars -DMAX_SECONDS=${T_MAX_SECONDS})
+  endif()
+  string(REPLACE ";" "\\;" absent "${T_ABSENT}")
+  string(REPLACE ";" "\\;" exists "${T_EXISTS}")
+  add_test(NAME apps/${T_NAME}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${T_APP}>;${T_ARGS}" ${vars} "-DABSENT=${absent}" "-DEXISTS=${exists}"
+            ${T_VARS} -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/${T_SCRIPT})
+endfunction()
+if(MINNORM_BUILD_APPS)
+  set(sac_tiny --updates 1 --repeats 1 --env-steps 1 --scalar float)
+  # 4: --json is checked before the run, its folders are made, the program is named without its folder.
+  minnorm_app_test(NAME bench_sac_json_unwritable APP bench_sac EXPECTED 2
+    PATTERN "^bench_sac: error: --json: cannot write '/proc/minnorm_no_such_file'" ARGS ${sac_tiny} --json /proc/minnorm_no_such_file)
+  minnorm_app_test(NAME bench_sac_json_folders APP bench_sac EXPECTED 0 EXISTS a/b/figures.json
+    ARGS ${sac_tiny} --json a/b/figures.json)
+  minnorm_app_test(NAME train_swingup_program_name APP train_swingup EXPECTED 2
+    PATTERN "^train_swingup: error: unknown flag '--bogus'" ARGS --bogus)
+  # 2: a write error is exit 1 with the path.
+  if(EXISTS /dev/full)
+    minnorm_app_test(NAME bench_sac_json_full APP bench_sac EXPECTED 1
+      PATTERN "^bench_sac: error: cannot write '/dev/full'" ARGS ${sac_tiny} --json /dev/full)
+  endif()
+  # 3: checkpoints are read with a bound.
+  minnorm_app_test(NAME simulate_rabbit_policy_directory APP simulate_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--policy: checkpoint '/': is a directory" ARGS --controller learned --policy / --out out)
+  if(EXISTS /dev/zero)
+    minnorm_app_test(NAME simulate_rabbit_policy_dev_zero APP simulate_rabbit EXPECTED 2 ABSENT out
+      PATTERN "checkpoint '/dev/zero': not a minnorm checkpoint" ARGS --controller learned --policy /dev/zero --out out)
+    minnorm_app_test(NAME simulate_rabbit_gait_dev_zero APP simulate_rabbit EXPECTED 2 ABSENT out
+      PATTERN "^simulate_rabbit: error: /dev/zero: larger than the 16 MB limit" ARGS --gait /dev/zero --out out)
+  endif()
+  # 6: list flags parse like single ones, with ranges, before any work (1e308 used to train, then exit 3).
+  set(n 0)
+  foreach(case "1e308|1e308 is out of range" "0x10|'0x10' is not a valid number" " 1e-3|' 1e-3' is not a valid number"
+               "1e-3,0.001|0.001 is listed twice")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 value)
+    list(GET case 1 pattern)
+    math(EXPR n "${n} + 1")
+    minnorm_app_test(NAME robustness_rabbit_q_levels_${n} APP robustness_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+      PATTERN "--q-levels: ${pattern}" ARGS --q-levels ${value} --out out)
+  endforeach()
+  # 7: repeated flags, a flag where a value belongs, repeated list entries.
+  minnorm_app_test(NAME compare_learners_repeated_learner APP compare_learners EXPECTED 2 ABSENT out
+    PATTERN "--learners: 'fit' is listed twice" ARGS --learners fit,fit --out out)
+  minnorm_app_test(NAME simulate_rabbit_repeated_flag APP simulate_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--steps is given more than once" ARGS --steps 1 --steps 2 --out out)
+  minnorm_app_test(NAME train_pendulum_repeated_flag APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--epochs is given more than once" ARGS --epochs 1 --epochs=2 --out out)
+  minnorm_app_test(NAME simulate_rabbit_flag_as_value APP simulate_rabbit EXPECTED 2 ABSENT --quiet
+    PATTERN "--out needs a value, got the flag '--quiet'" ARGS --steps 1 --out --quiet)
+  # 10: a usage error creates no output folder.
+  minnorm_app_test(NAME simulate_rabbit_usage_no_folder APP simulate_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--controller learned needs --policy FILE" ARGS --controller learned --out out)
+  # 1 and item 2: every RABBIT app reads --model; the issue's 100,000-element files are refused quickly
+  # (measured 0.3 to 0.6 s; the bound leaves room for a busy machine).
+  foreach(app simulate_rabbit train_rabbit robustness_rabbit bench_rabbit bench_controllers)
+    minnorm_app_test(NAME ${app}_model_missing APP ${app} EXPECTED 2 ABSENT out
+      PATTERN "^${app}: error: /nonexistent/rabbit.urdf: cannot open file" ARGS --model /nonexistent/rabbit.urdf --out out)
+    minnorm_app_test(NAME ${app}_gait_bad APP ${app} EXPECTED 2 ABSENT out
+      PATTERN "rabbit.urdf:1: unknown key '<.xml'" ARGS --gait ${PROJECT_SOURCE_DIR}/models/rabbit.urdf --out out)
+  endforeach()
+  foreach(kind links attributes)
+    set(pattern "links.urdf:2: link 'l0_0': not part of the RABBIT model")
+    if(kind STREQUAL "attributes")
+      set(pattern "attributes.urdf:1: robot: <robot>: unsupported attribute 'a0_0'")
+    endif()
+    minnorm_app_test(NAME simulate_rabbit_model_100k_${kind} APP simulate_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 3
+      SCRIPT big_model.cmake VARS -DKIND=${kind} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/big_models PATTERN "${pattern}"
+      ARGS --out out)
+  endforeach()
+endif()
+if(MINNORM_BUILD_APPS AND TARGET simulate_rabbit AND NOT simulate_rabbit_SKIPPED)
+  add_test(NAME apps/simulate_rabbit_model_flag
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DMODELS=${PROJECT_SOURCE_DIR}/models
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_model_flag -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_model_flag.cmake)
+endif()
+# 2: an interrupted run (killed) leaves the previous run's outputs as they were.
+if(MINNORM_BUILD_APPS AND TARGET train_swingup)
+  add_test(NAME apps/train_swingup_interrupted
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:train_swingup> "-DFIRST=--env-steps;1500;--quiet"
+            "-DSECOND=--env-steps;10000000;--eval-every;100;--quiet" -DTIMEOUT=4
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/interrupted_swingup -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupted_run.cmake)
+endif()
+if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND NOT train_rabbit_SKIPPED)
+  add_test(NAME apps/train_rabbit_interrupted
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:train_rabbit> "-DFIRST=--env-steps;1500;--eval-steps;2;--eval-interval;100000;--quiet"
+            "-DSECOND=--env-steps;10000000;--eval-interval;100;--quiet" -DTIMEOUT=6
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/interrupted_rabbit -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupted_run.cmake)
+endif()
+
 # Smoke runs of the apps with small budgets (examples that cannot rot).
 if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/train_pendulum_smoke
