@@ -1,12 +1,13 @@
 // simulate_rabbit: walk the Bullet RABBIT plant (any mass scale) with a model-based RES-CLF controller
 // built on the nominal (x1) or the true (x plant scale) model, one of the three laws of FACTS 2; write
-// summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip).
+// summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip, an animated walk).
 #include <cstdio>
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
+#include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/walk_report.hpp"
 
 int main(int argc, char** argv) {
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
   return io::run_app("simulate_rabbit", [&] {
     std::string controller = "nominal", law = "min-norm", out = "out/rabbit", policy_file;
     double residual_limit = 40;
-    double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07;
+    double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07, anim_start = 0, anim_seconds = 4;
     int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
         substeps = bullet::RabbitPlantConfig{}.substeps;
     long seed = -1;
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
              std::numeric_limits<long>::max())
         .add("iterations", iterations, "Bullet solver iterations", 1, 1000)
         .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)
+        .add("animation-start", anim_start, "walk_animation.svg: sim time of its first frame, s", 0.0, 1e6)
+        .add("animation-seconds", anim_seconds, "walk_animation.svg: length, s (25 frames per second)", 0.04, 60.0)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
@@ -99,6 +102,11 @@ int main(int argc, char** argv) {
     const std::string title = controller + " controller (" + law + "), plant mass x" + io::detail::fmt(mass_scale);
     bullet::write_walk_plots((dir / "tracking.svg").string(), r, title, every);
     bullet::write_stick_strip((dir / "walk.svg").string(), plant_model, r, 0.1);
+    bullet::WalkAnimation anim;
+    anim.t0 = std::min(anim_start, std::max(0.0, r.sim_seconds - 0.04));
+    anim.seconds = anim_seconds;
+    anim.title = title;
+    bullet::write_walk_animation((dir / "walk_animation.svg").string(), plant_model, r, anim);
 
     std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
                 law.c_str(), mass_scale, r.steps_walked,

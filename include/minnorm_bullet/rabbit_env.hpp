@@ -5,11 +5,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
+#include <vector>
 
 #include "minnorm/core/concepts.hpp"
+#include "minnorm/core/random.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
 #include "minnorm/rabbit/controllers.hpp"
-#include "minnorm_bullet/walk_report.hpp"
+#include "minnorm_bullet/perturbed_start.hpp"
+#include "minnorm_bullet/walk.hpp"
 
 namespace minnorm::bullet {
 
@@ -25,14 +29,25 @@ struct RabbitEnvConfig {
   double reward_floor = -5;
   double fall_penalty = 10;  // subtracted at a fall (terminated)
   double torque_limit = 150;          // the actuator box on the applied u (public code: 150 N m)
-  double max_episode_time = 0.8;      // s; the gait's step takes 0.48 s. A time limit is truncation
-  // Starts: the published post-impact state, perturbed (FACTS 6: policies trained from the single
-  // published state are brittle to about 0.025 rad / 0.1 rad/s). With probability published_start_prob
-  // the exact published state, else angles N(0, start_sq^2), velocities N(0, start_sv^2). Half the
-  // FACTS 6 size: on Bullet at x2, the true-model controller itself falls from 5 of 12 starts perturbed
-  // by 0.025 rad / 0.1 rad/s (simulate_rabbit --seed 1..12), and such starts teach nothing but falling.
+  double max_episode_time = 0.8;      // s without a touchdown (the gait's step takes 0.48 s): truncation
+  // Starts (reset). With probability chain_prob, after an episode that ended with a step, the next one goes
+  // on from the plant's state as it is (the policy's own post-impact state; FACTS 6 "chaining"). Otherwise:
+  // the published post-impact state with probability published_start_prob; a post-impact state stored from
+  // an earlier training episode (the start buffer, filled at every step switch) with probability
+  // buffer_start_prob once it holds any; else a perturbed start (perturbed_start.hpp: angles N(0, start_sq^2),
+  // velocities N(0, start_sv^2), the swing toe lifted onto the ground) with a 64-bit seed whose top bit is
+  // set, so training never draws the small seeds of model selection and evaluation (walk_study.hpp).
+  double chain_prob = 0.0;
   double published_start_prob = 0.2;
+  double buffer_start_prob = 0.0;
+  int start_buffer_capacity = 256;  // oldest states are overwritten
   double start_sq = 0.0125, start_sv = 0.05;
+  // End an episode as a fall (terminated, with the fall penalty) as soon as the stance toe has been off the
+  // ground for this many 1 ms periods in a row, outside the first 20 periods after a start or a touchdown;
+  // 0: only the plant's fall conditions. A point-foot walker whose stance toe lifts is falling (17 of 20 falls
+  // of the nominal controller begin so, walk_study), and the blow-up after it is the part of a fall whose
+  // large rewards dominate the critic (FACTS 6).
+  int end_on_stance_lift = 0;
   RabbitPlantConfig plant{};
 };
 
@@ -47,7 +62,11 @@ struct RabbitStepInfo {
   double V0 = 0, V1 = 0, rate0 = 0, delta = 0;  // delta = Delta~ (0 at a step switch: the impact jump)
   double reward = 0;
   bool stepped = false, fell = false, time_limit = false;
+  bool stance_lifted = false;  // the fall was called early: the stance toe lifted (end_on_stance_lift)
 };
+
+// Where the current episode started (for the learning curve).
+enum class RabbitStart { published, perturbed, buffer, chained, given };
 
 class RabbitEnv {
  public:
@@ -65,6 +84,8 @@ class RabbitEnv {
   // A start drawn from rng (see RabbitEnvConfig), then the episode from there.
   Observation reset(Rng& rng);
   Observation reset_to(const Q& q, const Q& qdot);
+  RabbitStart last_start() const { return start_kind_; }
+  int start_buffer_size() const { return static_cast<int>(start_buffer_.size()); }
 
   StepResult<Observation> step(const Action& a);
 
@@ -93,6 +114,11 @@ class RabbitEnv {
   RabbitStepInfo info_{};
   double t_ = 0, plant_seconds_ = 0, controller_seconds_ = 0;
   long long plant_steps_ = 0;
+  int since_reset_periods_ = 0, off_run_ = 0;  // periods since the start or the last touchdown; stance toe off
+  bool last_stepped_ = false;                  // the previous episode ended with a step (chaining)
+  RabbitStart start_kind_ = RabbitStart::given;
+  std::vector<std::pair<Q, Q>> start_buffer_;
+  size_t buffer_next_ = 0;
 };
 static_assert(Environment<RabbitEnv>);
 

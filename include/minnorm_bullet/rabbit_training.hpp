@@ -1,7 +1,7 @@
 // Training the RABBIT residual with SAC (rabbit_env.hpp): the generic loop of learn/sac_train.hpp plus
-// periodic deterministic evaluation walks that keep the best policy (training is not monotone, FACTS 6;
-// their plant steps are counted apart), and the final comparison of learned / nominal / true-model
-// controllers on the x2 plant from one start, with where the time went.
+// periodic deterministic evaluation walks from several perturbed starts that keep the best policy (training
+// is not monotone, FACTS 6; their plant steps are counted apart), optionally on a second thread, with where
+// the time went. The final evaluation and the report are in rabbit_report.hpp.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "minnorm/learn/sac.hpp"
+#include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/rabbit_env.hpp"
 
 namespace minnorm::bullet {
@@ -21,14 +22,21 @@ struct RabbitTrainConfig {
   long long env_steps = 20'000;
   std::uint64_t seed = 0;
   RabbitEnvConfig env{};
-  long long eval_interval = 2'000;  // env steps between evaluation walks (from the end of warm-up)
-  int eval_walk_steps = 20;         // cap of one evaluation walk
-  // Starts of the evaluation walks: perturbed_start seeds at the full FACTS 6 size (0.025 rad, 0.1 rad/s),
-  // ones from which the true-model controller walks 30 steps on this plant (seeds 3, 4; not 1, 2).
+  // Model selection: every eval_interval env steps (from the end of warm-up) the deterministic policy walks
+  // from each of eval_start_seeds (perturbed_start seeds, at eval_perturbation) for up to eval_walk_steps
+  // steps; the policy with the largest total is kept (ties: the later one).
+  long long eval_interval = 2'000;
+  int eval_walk_steps = 20;
   std::vector<std::uint64_t> eval_start_seeds = {3, 4};
-  double eval_sq = 0.025, eval_sv = 0.1;
+  StartPerturbation eval_perturbation{};
+  // Threads: >= 2 runs the selection walks on a second thread while SAC goes on training (a snapshot of the
+  // policy is walked, so the numbers are the same for every thread count; only the wall time changes).
+  int threads = 1;
   std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
 };
+
+// train_rabbit's defaults (the recipe of docs/rabbit_walks.md); RabbitTrainConfig{} keeps the older values.
+RabbitTrainConfig default_rabbit_train_config();
 
 // The SAC settings for RABBIT (FACTS 1, 4): 2 x 64 tanh + LayerNorm, residual mean starting near 0.
 learn::SacConfig rabbit_sac_config(std::uint64_t seed);
@@ -39,6 +47,7 @@ struct RabbitCurvePoint {
   double episode_return = 0, mean_reward = 0;  // mean reward per step of the episode
   long length = 0;
   bool fell = false, stepped = false;
+  RabbitStart start = RabbitStart::given;
 };
 struct RabbitEvalPoint {
   long long env_step = 0;
@@ -49,7 +58,10 @@ struct RabbitEvalPoint {
 
 struct RabbitTrainResult {
   long long env_steps = 0, eval_env_steps = 0;
-  double wall_seconds = 0, eval_seconds = 0, plant_seconds = 0, controller_seconds = 0, sac_seconds = 0;
+  // eval_seconds: time spent in selection walks (on whichever thread); eval_wait_seconds: of that, the time
+  // the training thread waited for them (all of it with threads = 1).
+  double wall_seconds = 0, eval_seconds = 0, eval_wait_seconds = 0, plant_seconds = 0, controller_seconds = 0,
+         sac_seconds = 0;
   long long updates = 0;
   std::vector<RabbitCurvePoint> curve;
   std::vector<RabbitEvalPoint> evals;

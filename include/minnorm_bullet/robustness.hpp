@@ -10,16 +10,14 @@
 // it is walked once and that result is given to every seed index.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "minnorm/core/parallel.hpp"
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
@@ -117,7 +115,7 @@ inline long robustness_walk_count(const RobustnessConfig& c) {
 }
 
 // Every walk of the grid, in the order (mass, noise, seed, controller); progress(done, total) is called
-// (serialized) after each walk. Runs on c.threads std::threads.
+// (serialized) after each walk. Runs on c.threads threads (core/parallel.hpp).
 inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
                                                   const policy::SquashedGaussianPolicy<float>* learned,
                                                   const std::function<void(long, long)>& progress = {}) {
@@ -144,31 +142,17 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
     for (int n = 0; n < nn; ++n)
       for (int s = 0; s < (c.noises[static_cast<size_t>(n)].noiseless() ? 1 : c.seeds); ++s)
         for (RobustController k : c.controllers) jobs.push_back({m, n, s, k});
+  // One block per walk (core/parallel.hpp): each writes its own slot, so the thread count changes nothing.
   std::vector<RobustnessWalk> done(jobs.size());
-  std::atomic<size_t> next{0};
   std::mutex mu;
   long finished = 0;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      try {
-        done[i] = robustness_walk(c, learned, jobs[i].m, jobs[i].n, jobs[i].s, jobs[i].k);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = jobs.size();  // stop handing out work
-        return;
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      ++finished;
-      if (progress) progress(finished, static_cast<long>(jobs.size()));
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < c.threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  parallel_for_blocks(static_cast<int>(jobs.size()), c.threads, [&](int b) {
+    const Job& job = jobs[static_cast<size_t>(b)];
+    done[static_cast<size_t>(b)] = robustness_walk(c, learned, job.m, job.n, job.s, job.k);
+    const std::lock_guard<std::mutex> lock(mu);
+    ++finished;
+    if (progress) progress(finished, static_cast<long>(jobs.size()));
+  });
   // Expand the noiseless cells to every seed index.
   std::vector<RobustnessWalk> out;
   out.reserve(static_cast<size_t>(nm) * nn * c.seeds * c.controllers.size());

@@ -34,7 +34,19 @@ struct WalkConfig {
   // cubic through four samples).
   double section_toe_height = 0.02;  // m
   bool record = true;        // keep one WalkSample per period (for logs and plots)
+  // Precursors of a fall (WalkResult::fall_cause). Contacts are ignored for this many periods after a
+  // touchdown and after the start (the old stance toe is still leaving the ground, the new one settling).
+  int contact_grace_periods = 20;
+  int lift_periods = 2;        // the stance toe off the ground this many periods in a row counts as lifted
+  double cause_window = 0.5;   // s before the fall in which a precursor counts (about one step)
 };
+
+// Why a walk fell, most specific first: the first precursor in the cause window (the stance toe lifted off
+// the ground: Bullet's toe cannot pull, where the pinned reference model's force goes negative, FACTS 2; or
+// the swing toe scuffed the ground without it counting as a step), else the fall condition that ended it.
+enum class FallCause { none, stance_toe_lifted, swing_toe_scuffed, torso_angle, hip_low, knee_angle, stalled, other };
+const char* fall_cause_name(FallCause c);
+inline constexpr int fall_cause_count = 8;
 
 struct WalkSample {
   double t = 0, x_world = 0;  // start of the period; hip x in the world
@@ -51,6 +63,9 @@ struct WalkResult {
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();
   std::string fall_reason;
+  FallCause fall_cause = FallCause::none;
+  // Starts of the precursor events (sim time from the walk's start), over the whole walk.
+  std::vector<double> stance_lift_times, scuff_times;
   double sim_seconds = 0, wall_seconds = 0;
   double distance = 0, mean_speed = 0;  // hip x travelled; distance / sim time
   double tracking_error_rms = 0;        // sqrt(mean ||y||^2) over periods, rad

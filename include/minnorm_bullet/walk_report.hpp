@@ -1,6 +1,6 @@
 // Files describing one walk (walk.hpp): summary.json, log.csv (decimated), the paper's figure 5 panels
-// (||y|| and ||u|| over time) as SVG, and a stick-figure strip of the walk. Also a perturbed start
-// that keeps the stance toe on the ground, for evaluating from states near the gait (FACTS 6).
+// (||y|| and ||u|| over time) as SVG, and a stick-figure strip of the walk. (Perturbed starts near the gait
+// are in minnorm_bullet/perturbed_start.hpp.)
 #pragma once
 
 #include <algorithm>
@@ -16,11 +16,6 @@
 #include "minnorm_bullet/walk.hpp"
 
 namespace minnorm::bullet {
-
-// The gait's start with joint angles perturbed by N(0, sq^2) and velocities by N(0, sv^2); then the hip
-// is moved so the stance toe is on the ground (x = 0) and the velocity is projected so it does not move.
-void perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_t seed, double sq, double sv, Q& q,
-                     Q& qdot);
 
 // summary.json fields of simulate_rabbit; callers add their own keys to the returned object.
 // Periodicity (walk.hpp), all in the norm ||(q, qdot)_k - (q, qdot)_{k-1}|| over the 14 coordinates:
@@ -41,5 +36,18 @@ void write_walk_plots(const std::string& path, const WalkResult& r, const std::s
 
 // Stick figures (torso, stance leg, swing leg) every `period` seconds, drawn at their world x.
 void write_stick_strip(const std::string& path, const rabbit::Model& m, const WalkResult& r, double period);
+
+// An animated stick figure of the walk as one self-contained SVG (SMIL: each frame a group shown for 1/fps s,
+// looping; plays in any browser, no script). The view follows the hip; the ground carries a tick every 0.25 m
+// so the forward motion shows; the physical legs keep their colours across steps. Frames at `fps` from sim
+// time t0 for `seconds` (clipped to the walk). still_frame >= 0 writes that frame alone, not animated (what
+// rsvg-convert, which does not play SMIL, can render for a look).
+struct WalkAnimation {
+  double fps = 25, t0 = 0, seconds = 4;
+  int still_frame = -1;
+  std::string title;
+};
+void write_walk_animation(const std::string& path, const rabbit::Model& m, const WalkResult& r,
+                          const WalkAnimation& a = {});
 
 }  // namespace minnorm::bullet

@@ -16,7 +16,8 @@ if(NOT MINNORM_BULLET_INCLUDE_DIR OR NOT MINNORM_BULLET_DYNAMICS OR NOT MINNORM_
     "to build without the Bullet plant.")
 endif()
 
-add_library(minnorm_bullet rabbit_plant.cpp walk.cpp walk_report.cpp rabbit_env.cpp rabbit_training.cpp)
+add_library(minnorm_bullet rabbit_plant.cpp walk.cpp walk_report.cpp perturbed_start.cpp rabbit_env.cpp
+  rabbit_training.cpp walk_study.cpp rabbit_report.cpp)
 add_library(minnorm::bullet ALIAS minnorm_bullet)
 target_include_directories(minnorm_bullet PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -21,12 +21,17 @@ Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, doub
 RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
     : config_(config), gait_(config.plant.gait), plant_model_(rabbit::default_model(config.plant_mass_scale)),
       nominal_(rabbit::default_model(1.0), gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
+  const auto prob = [](double p) { return p >= 0 && p <= 1; };
   MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
-                      config.max_episode_time > 0 && config.published_start_prob >= 0 &&
-                      config.published_start_prob <= 1,
+                      config.max_episode_time > 0 && prob(config.published_start_prob) &&
+                      prob(config.buffer_start_prob) && prob(config.chain_prob) &&
+                      config.published_start_prob + config.buffer_start_prob <= 1 &&
+                      config.start_buffer_capacity >= 1 && config.end_on_stance_lift >= 0,
                   "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
                   ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
-                  ", published_start_prob ", config.published_start_prob);
+                  ", published_start_prob ", config.published_start_prob, ", buffer_start_prob ",
+                  config.buffer_start_prob, ", chain_prob ", config.chain_prob, ", start_buffer_capacity ",
+                  config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift);
 }
 
 rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
@@ -37,15 +42,41 @@ rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
 }
 
 RabbitEnv::Observation RabbitEnv::reset(Rng& rng) {
+  // Every branch draws the same numbers from rng whatever is chosen, so the choice does not shift the
+  // generator's later draws.
+  const double u_chain = uniform(rng, 0.0, 1.0), u_start = uniform(rng, 0.0, 1.0);
+  const std::uint64_t seed = rng() | (std::uint64_t{1} << 63);
+  if (last_stepped_ && u_chain < config_.chain_prob && !plant_.fallen()) {
+    // Go on from the plant's state: only the episode clock restarts.
+    t_ = 0;
+    since_reset_periods_ = 0, off_run_ = 0;
+    last_stepped_ = false;
+    start_kind_ = RabbitStart::chained;
+    return observation();
+  }
   Q q = gait_.q0, v = gait_.dq0;
-  if (uniform(rng, 0.0, 1.0) >= config_.published_start_prob)
-    perturbed_start(plant_model_, gait_, rng(), config_.start_sq, config_.start_sv, q, v);
-  return reset_to(q, v);
+  RabbitStart kind = RabbitStart::published;
+  if (u_start >= config_.published_start_prob) {
+    if (!start_buffer_.empty() && u_start < config_.published_start_prob + config_.buffer_start_prob) {
+      const auto& s = start_buffer_[static_cast<size_t>(seed % start_buffer_.size())];
+      q = s.first, v = s.second;
+      kind = RabbitStart::buffer;
+    } else {
+      perturbed_start(plant_model_, gait_, seed, config_.start_sq, config_.start_sv, q, v);
+      kind = RabbitStart::perturbed;
+    }
+  }
+  Observation o = reset_to(q, v);
+  start_kind_ = kind;
+  return o;
 }
 
 RabbitEnv::Observation RabbitEnv::reset_to(const Q& q, const Q& qdot) {
   plant_.set_state(q, qdot);
   t_ = 0;
+  since_reset_periods_ = 0, off_run_ = 0;
+  last_stepped_ = false;
+  start_kind_ = RabbitStart::given;
   evaluate_nominal();
   return observation();
 }
@@ -69,12 +100,26 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   s.V1 = nominal_out_.V;
   s.stepped = ev.stepped;
   s.fell = ev.fell;
+  // The early fall: the stance toe off the ground for end_on_stance_lift periods in a row (outside a grace
+  // of 20 periods after the start or a touchdown, as walk.hpp's fall precursors).
+  ++since_reset_periods_;
+  if (ev.stepped) since_reset_periods_ = 0, off_run_ = 0;
+  else if (since_reset_periods_ > 20) off_run_ = plant_.stance_force().touching ? 0 : off_run_ + 1;
+  if (!s.fell && config_.end_on_stance_lift > 0 && off_run_ >= config_.end_on_stance_lift) s.fell = s.stance_lifted = true;
+  if (ev.stepped && !s.fell) {
+    // The start buffer: the post-impact state this policy reached.
+    const std::pair<Q, Q> st(plant_.q(), plant_.qdot());
+    if (static_cast<int>(start_buffer_.size()) < config_.start_buffer_capacity) start_buffer_.push_back(st);
+    else start_buffer_[buffer_next_] = st;
+    buffer_next_ = (buffer_next_ + 1) % static_cast<size_t>(config_.start_buffer_capacity);
+  }
   // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
   s.delta = ev.stepped ? 0.0 : (s.V1 - s.V0) / RabbitPlant::dt + s.rate0;
   s.reward = std::max(config_.reward_floor,
                       -config_.reward_scale * (s.u.squaredNorm() + config_.lambda * std::max(0.0, s.delta)));
   if (s.fell) s.reward -= config_.fall_penalty;
   s.time_limit = !s.fell && !s.stepped && t_ >= config_.max_episode_time - 0.5 * RabbitPlant::dt;
+  last_stepped_ = s.stepped && !s.fell;
   StepResult<Observation> r;
   r.observation = observation();
   r.reward = s.reward;

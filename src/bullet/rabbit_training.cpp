@@ -5,12 +5,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/learn/sac_train.hpp"
+#include "minnorm_bullet/walk_study.hpp"
 
 namespace minnorm::bullet {
 
@@ -23,6 +29,16 @@ learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
   c.replay_capacity = 100'000;
   c.actor_output_scale = 1e-3;
   c.seed = seed;
+  return c;
+}
+
+RabbitTrainConfig default_rabbit_train_config() {
+  RabbitTrainConfig c;
+  c.env_steps = 10'000;
+  c.eval_interval = 1'000;
+  c.eval_walk_steps = 10;
+  c.eval_start_seeds = start_seed_range(selection_start_seed, 8);
+  c.env.start_sq = 0.025, c.env.start_sv = 0.1;
   return c;
 }
 
@@ -53,44 +69,143 @@ WalkController learned_walk_controller(const learn::Sac<float>& sac, const Rabbi
   return [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
 }
 
+namespace {
+// A FIFO of jobs on one background thread, or run at submission when disabled. Jobs must not depend on
+// when they run (they get copies of what they need), so both modes give the same results.
+class BackgroundQueue {
+ public:
+  explicit BackgroundQueue(bool enabled) {
+    if (enabled) worker_ = std::thread([this] { loop(); });
+  }
+  ~BackgroundQueue() {
+    try {
+      wait();
+    } catch (...) {
+    }
+    if (worker_.joinable()) {
+      {
+        const std::lock_guard<std::mutex> lock(mu_);
+        stop_ = true;
+      }
+      cv_.notify_all();
+      worker_.join();
+    }
+  }
+  BackgroundQueue(const BackgroundQueue&) = delete;
+  BackgroundQueue& operator=(const BackgroundQueue&) = delete;
+
+  void submit(std::function<void()> job) {
+    if (!worker_.joinable()) {
+      job();
+      return;
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mu_);
+      jobs_.push_back(std::move(job));
+      ++pending_;
+    }
+    cv_.notify_all();
+  }
+  // Blocks until every submitted job has run; rethrows the first exception of a job.
+  void wait() {
+    std::unique_lock<std::mutex> lock(mu_);
+    done_cv_.wait(lock, [this] { return pending_ == 0; });
+    if (error_) {
+      std::exception_ptr e = error_;
+      error_ = nullptr;
+      std::rethrow_exception(e);
+    }
+  }
+
+ private:
+  void loop() {
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      try {
+        if (!error_) job();
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mu_);
+        if (!error_) error_ = std::current_exception();
+      }
+      {
+        const std::lock_guard<std::mutex> lock(mu_);
+        --pending_;
+      }
+      done_cv_.notify_all();
+    }
+  }
+
+  std::thread worker_;
+  std::mutex mu_;
+  std::condition_variable cv_, done_cv_;
+  std::deque<std::function<void()>> jobs_;
+  long pending_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+}  // namespace
+
 RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& cfg,
                                const RabbitTrainProgress& on_progress) {
   using clock = std::chrono::steady_clock;
+  MINNORM_REQUIRE(cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 &&
+                      !cfg.eval_start_seeds.empty(),
+                  "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
+                  cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
   const auto wall0 = clock::now();
   RabbitTrainResult res;
   RabbitEnv env(cfg.env);
   Rng rng(cfg.seed);
-  const rabbit::Model plant_model = rabbit::default_model(cfg.env.plant_mass_scale);
-  std::vector<std::pair<Q, Q>> starts;
-  for (std::uint64_t s : cfg.eval_start_seeds) {
-    Q q, v;
-    perturbed_start(plant_model, cfg.env.plant.gait, s, cfg.eval_sq, cfg.eval_sv, q, v);
-    starts.emplace_back(q, v);
-  }
   double ep_reward = 0, recent = 0;
   long ep_len = 0, recent_n = 0;
+  // Selection walks: a snapshot of the policy (its actor and the learner's checkpoint record) walks on the
+  // background thread (threads >= 2) or at once. Results land in their own slot; the best is chosen at the end.
+  struct Snapshot {
+    RabbitEvalPoint point;
+    io::CheckpointWriter record;
+    double seconds = 0;
+    long long plant_steps = 0;
+  };
+  std::deque<Snapshot> snaps;  // deque: slots stay put while more are added
+  std::mutex mu;
   int last_walk = -1;
+  WalkStudyConfig sel;
+  sel.start_seeds = cfg.eval_start_seeds;
+  sel.perturbation = cfg.eval_perturbation;
+  sel.max_steps = cfg.eval_walk_steps;
+  sel.milestones = {cfg.eval_walk_steps};
+  sel.threads = std::max(1, cfg.threads - 1);
+  sel.env = cfg.env;
+  BackgroundQueue queue(cfg.threads >= 2);
+  double wait_seconds = 0;
   auto run_eval = [&](long long step) {
+    snaps.emplace_back();
+    Snapshot& snap = snaps.back();
+    snap.point.env_step = step;
+    sac.save(snap.record, false);
+    const std::vector<StudyController> controllers = {learned_study_controller("learned", sac.actor(), cfg.env)};
     const auto t0 = clock::now();
-    RabbitEvalPoint e;
-    e.env_step = step;
-    const WalkController c = learned_walk_controller(sac, cfg.env);
-    for (const auto& [q, v] : starts) {
-      const WalkResult w = rabbit_walk(cfg.env, c, q, v, cfg.eval_walk_steps, false);
-      e.steps_walked.push_back(w.steps_walked);
-      e.score += w.steps_walked;
-      res.eval_env_steps += std::lround(w.sim_seconds / RabbitPlant::dt);
-    }
-    // Ties go to the later policy (trained on more data).
-    if (e.score >= res.best_score) {
-      e.kept = true;
-      res.best_score = e.score;
-      res.best_at = step;
-      if (!cfg.best_path.empty()) learn::save_sac_checkpoint(cfg.best_path, sac, nullptr, false);
-    }
-    last_walk = e.steps_walked.empty() ? -1 : *std::min_element(e.steps_walked.begin(), e.steps_walked.end());
-    res.evals.push_back(e);
-    res.eval_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    queue.submit([&snap, controllers, &sel, &mu, &last_walk] {
+      const auto t1 = clock::now();
+      const std::vector<StudyWalk> walks = run_walk_study(sel, controllers);
+      RabbitEvalPoint& e = snap.point;
+      for (const StudyWalk& w : walks) {
+        e.steps_walked.push_back(w.result.steps_walked);
+        e.score += w.result.steps_walked;
+        snap.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
+      }
+      snap.seconds = std::chrono::duration<double>(clock::now() - t1).count();
+      const std::lock_guard<std::mutex> lock(mu);
+      last_walk = *std::min_element(e.steps_walked.begin(), e.steps_walked.end());
+    });
+    wait_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   };
   const long long warmup = sac.config().warmup_steps;
   const auto train0 = clock::now();
@@ -103,26 +218,51 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
       RabbitCurvePoint p;
       p.env_step = info.env_step, p.episode = info.episodes, p.episode_return = info.episode_return;
       p.length = info.episode_length, p.mean_reward = info.episode_return / std::max(1L, info.episode_length);
-      p.fell = env.last_step().fell, p.stepped = env.last_step().stepped;
+      p.fell = env.last_step().fell, p.stepped = env.last_step().stepped, p.start = env.last_start();
       res.curve.push_back(p);
       ep_reward = 0, ep_len = 0;
     }
     const long long k = info.env_step;
     if (k >= warmup && (k - warmup) % cfg.eval_interval == 0 && k != cfg.env_steps) run_eval(k);
     if (k % 250 == 0) {
-      if (on_progress) on_progress(k, info.episodes, recent / std::max(1L, recent_n), last_walk);
+      int walk = -1;
+      {
+        const std::lock_guard<std::mutex> lock(mu);
+        walk = last_walk;
+      }
+      if (on_progress) on_progress(k, info.episodes, recent / std::max(1L, recent_n), walk);
       recent = 0, recent_n = 0;
     }
   });
   const double train_loop = std::chrono::duration<double>(clock::now() - train0).count();
-  const double eval_in_loop = res.eval_seconds;
+  const double wait_in_loop = wait_seconds;
   run_eval(sac.env_steps());
+  {
+    const auto t0 = clock::now();
+    queue.wait();
+    wait_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  // The kept policy: the largest score, ties to the later one (trained on more data).
+  const Snapshot* best = nullptr;
+  for (Snapshot& s : snaps) {
+    res.eval_seconds += s.seconds;
+    res.eval_env_steps += s.plant_steps;
+    if (!best || s.point.score >= best->point.score) best = &s;
+  }
+  for (Snapshot& s : snaps) {
+    s.point.kept = &s == best;
+    res.evals.push_back(s.point);
+  }
+  res.best_score = best->point.score;
+  res.best_at = best->point.env_step;
+  if (!cfg.best_path.empty()) best->record.save(cfg.best_path);
+  res.eval_wait_seconds = wait_seconds;
   res.env_steps = sac.env_steps();
   res.updates = sac.updates();
   res.plant_seconds = env.plant_seconds();
   res.controller_seconds = env.controller_seconds();
   // What is left of the training loop: SAC acting and updates (and the loop's bookkeeping).
-  res.sac_seconds = train_loop - res.plant_seconds - res.controller_seconds - eval_in_loop;
+  res.sac_seconds = train_loop - res.plant_seconds - res.controller_seconds - wait_in_loop;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
   return res;
 }

@@ -14,7 +14,41 @@ double max_of_last(const std::vector<double>& v, int n) {
   if (n < 1 || static_cast<int>(v.size()) < n) return std::numeric_limits<double>::infinity();
   return *std::max_element(v.end() - n, v.end());
 }
+FallCause condition_cause(const std::string& reason) {
+  if (reason.rfind("torso", 0) == 0) return FallCause::torso_angle;
+  if (reason.rfind("hip", 0) == 0) return FallCause::hip_low;
+  if (reason.rfind("knee", 0) == 0) return FallCause::knee_angle;
+  if (reason.rfind("stalled", 0) == 0) return FallCause::stalled;
+  return FallCause::other;
+}
+
+// The first precursor within `window` before the fall at t_fall, else the condition.
+FallCause classify_fall(const WalkResult& r, double t_fall, double window) {
+  const auto first_in = [&](const std::vector<double>& v) {
+    for (double t : v)
+      if (t >= t_fall - window) return t;
+    return std::numeric_limits<double>::infinity();
+  };
+  const double lift = first_in(r.stance_lift_times), scuff = first_in(r.scuff_times);
+  if (std::isfinite(lift) || std::isfinite(scuff))
+    return lift <= scuff ? FallCause::stance_toe_lifted : FallCause::swing_toe_scuffed;
+  return condition_cause(r.fall_reason);
+}
 }  // namespace
+
+const char* fall_cause_name(FallCause c) {
+  switch (c) {
+    case FallCause::none: return "none";
+    case FallCause::stance_toe_lifted: return "stance toe lifted";
+    case FallCause::swing_toe_scuffed: return "swing toe scuffed";
+    case FallCause::torso_angle: return "torso angle";
+    case FallCause::hip_low: return "hip low";
+    case FallCause::knee_angle: return "knee angle";
+    case FallCause::stalled: return "stalled";
+    case FallCause::other: return "other";
+  }
+  return "other";
+}
 
 double WalkResult::final_post_impact_change(int n) const { return max_of_last(post_impact_change, n); }
 double WalkResult::final_pre_impact_change(int n) const { return max_of_last(pre_impact_change, n); }
@@ -30,10 +64,12 @@ double WalkResult::pre_impact_change_quantile(double p, int skip) const {
 WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
                 const WalkConfig& cfg, const std::function<void(const WalkSample&)>& on_sample) {
   MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1 &&
-                      cfg.section_toe_height > 0,
+                      cfg.section_toe_height > 0 && cfg.contact_grace_periods >= 0 && cfg.lift_periods >= 1 &&
+                      cfg.cause_window >= 0,
                   "walk: max_steps ", cfg.max_steps, ", stall_time ", cfg.stall_time, ", torque_limit ",
                   cfg.torque_limit, ", post_impact_periods ", cfg.post_impact_periods, ", section_toe_height ",
-                  cfg.section_toe_height);
+                  cfg.section_toe_height, ", contact_grace_periods ", cfg.contact_grace_periods, ", lift_periods ",
+                  cfg.lift_periods, ", cause_window ", cfg.cause_window);
   const auto wall0 = std::chrono::steady_clock::now();
   WalkResult r;
   const double max_time = cfg.max_time > 0 ? cfg.max_time : 1.0 * std::max(cfg.max_steps, 1);
@@ -41,6 +77,9 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
   double sum_u2 = 0, sum_y2 = 0, last_step_t = t0;
   long n = 0;
   int since_step = -1;  // periods since the last touchdown (-1: none yet)
+  int since_contact_reset = 0;  // periods since the start or the last touchdown (for the fall precursors)
+  int off_run = 0;              // consecutive periods with the stance toe off the ground
+  bool swing_touching = false;  // the swing toe touched in the previous period (a scuff starts on a rising edge)
   bool have_prev = false;
   Q q_prev = Q::Zero(), v_prev = Q::Zero();
   // Pre-impact Poincare section (WalkConfig::section_toe_height): at most one crossing per step.
@@ -80,6 +119,19 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
     if (cfg.record) r.samples.push_back(s);
     if (on_sample) on_sample(s);
 
+    // Fall precursors, outside the grace periods after the start and each touchdown.
+    ++since_contact_reset;
+    if (!ev.stepped && since_contact_reset > cfg.contact_grace_periods) {
+      off_run = f.touching ? 0 : off_run + 1;
+      if (off_run == cfg.lift_periods) r.stance_lift_times.push_back(plant.time() - t0 - cfg.lift_periods * RabbitPlant::dt);
+      const bool touch = plant.swing_force().touching;
+      if (touch && !swing_touching) r.scuff_times.push_back(plant.time() - t0 - RabbitPlant::dt);
+      swing_touching = touch;
+    } else {
+      off_run = 0;
+      swing_touching = false;
+    }
+
     // The swing toe descends through the section height within this period (no touchdown in it, so
     // both ends carry the same labels): interpolate the state linearly to the crossing.
     if (!ev.stepped && !section_done && plant.tau() > 0.5) {
@@ -97,6 +149,7 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
     }
 
     if (ev.stepped) {
+      since_contact_reset = 0;
       ++r.steps_walked;
       r.step_times.push_back(plant.time());
       last_step_t = plant.time();
@@ -117,6 +170,7 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
       r.fell = true;
       r.fall_time = plant.time() - t0;
       r.fall_reason = ev.fell ? plant.fall_reason() : "stalled: no step for " + std::to_string(cfg.stall_time) + " s";
+      r.fall_cause = classify_fall(r, r.fall_time, cfg.cause_window);
       break;
     }
   }

@@ -1,28 +1,20 @@
-// Files describing one walk and perturbed starts near the gait (minnorm_bullet/walk_report.hpp).
+// Files describing one walk (minnorm_bullet/walk_report.hpp).
 #include "minnorm_bullet/walk_report.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <utility>
 #include <vector>
 
 #include "minnorm/core/random.hpp"
+#include "minnorm/core/require.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
 namespace minnorm::bullet {
-
-void perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_t seed, double sq, double sv, Q& q,
-                     Q& qdot) {
-  Rng rng(seed);
-  q = g.q0;
-  qdot = g.dq0;
-  for (int i = 2; i < 7; ++i) q(i) += sq * standard_normal(rng);
-  for (int i = 2; i < 7; ++i) qdot(i) += sv * standard_normal(rng);
-  q.head<2>() -= rabbit::toe_position(m, q, rabbit::Leg::right);
-  qdot.head<2>() -= rabbit::toe_jacobian(m, q, rabbit::Leg::right) * qdot;
-}
 
 io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
   io::Json j;
@@ -105,6 +97,90 @@ void write_stick_strip(const std::string& path, const rabbit::Model& m, const Wa
   }
   c.text(10, 16, "stance leg blue, swing leg red; one figure every " + io::detail::fmt(period) + " s", 12);
   c.write(path);
+}
+
+void write_walk_animation(const std::string& path, const rabbit::Model& m, const WalkResult& r, const WalkAnimation& a) {
+  MINNORM_REQUIRE(a.fps > 0 && a.seconds > 0 && a.t0 >= 0, "write_walk_animation: fps ", a.fps, ", seconds ", a.seconds,
+                  ", t0 ", a.t0);
+  MINNORM_REQUIRE(!r.samples.empty(), "write_walk_animation: the walk has no samples (record it)");
+  // The frames: the first sample at or after each frame time.
+  std::vector<const WalkSample*> frames;
+  size_t k = 0;
+  for (int f = 0;; ++f) {
+    const double t = a.t0 + f / a.fps;
+    if (t > a.t0 + a.seconds + 1e-9) break;
+    while (k < r.samples.size() && r.samples[k].t + 1e-9 < t) ++k;
+    if (k >= r.samples.size()) break;
+    frames.push_back(&r.samples[k]);
+  }
+  MINNORM_REQUIRE(!frames.empty(), "write_walk_animation: no samples after t0 = ", a.t0);
+  MINNORM_REQUIRE(a.still_frame < static_cast<int>(frames.size()), "write_walk_animation: still_frame ", a.still_frame,
+                  " of ", frames.size(), " frames");
+  const double scale = 200, width = 480, height = 400, ground_y = 350;
+  char b[256];
+  const auto fmt2 = [&](double v) {
+    std::snprintf(b, sizeof b, "%.1f", v);
+    return std::string(b);
+  };
+  std::string svg;
+  std::snprintf(b, sizeof b,
+                "<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' viewBox='0 0 %.0f %.0f'>\n"
+                "<rect width='100%%' height='100%%' fill='white'/>\n",
+                width, height, width, height);
+  svg += b;
+  const std::string title = a.title.empty() ? "RABBIT on the Bullet plant" : a.title;
+  std::string esc;
+  for (char c : title) esc += c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  svg += "<text x='10' y='20' font-size='14' font-family='sans-serif'>" + esc + "</text>\n";
+  svg += "<line x1='0' y1='" + fmt2(ground_y) + "' x2='" + fmt2(width) + "' y2='" + fmt2(ground_y) +
+         "' stroke='#888' stroke-width='1.5'/>\n";
+  const double dur = static_cast<double>(frames.size()) / a.fps;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    if (a.still_frame >= 0 && static_cast<int>(f) != a.still_frame) continue;
+    const WalkSample& s = *frames[f];
+    Q q = s.q;
+    q(0) = s.x_world;
+    const double cx = s.x_world;  // the view follows the hip
+    const auto X = [&](double x) { return fmt2(width / 2 + (x - cx) * scale); };
+    const auto Y = [&](double z) { return fmt2(ground_y - z * scale); };
+    if (a.still_frame >= 0) svg += "<g>\n";
+    else {
+      // Shown from f/N to (f+1)/N of the loop, hidden otherwise. Frame 0 is visible without animation, so a
+      // renderer without SMIL shows the first frame.
+      const double k0 = static_cast<double>(f) / static_cast<double>(frames.size());
+      const double k1 = static_cast<double>(f + 1) / static_cast<double>(frames.size());
+      const std::string values = f == 0 ? "1;0" : "0;1;0";
+      const std::string times = f == 0 ? "0;" + io::detail::fmt(k1) : "0;" + io::detail::fmt(k0) + ";" + io::detail::fmt(k1);
+      svg += std::string("<g opacity='") + (f == 0 ? "1" : "0") +
+             "'><animate attributeName='opacity' calcMode='discrete' repeatCount='indefinite' dur='" +
+             io::detail::fmt(dur) + "s' values='" + values + "' keyTimes='" + times + "'/>\n";
+    }
+    // Ground ticks every 0.25 m in the world.
+    for (double x = std::floor((cx - width / 2 / scale) / 0.25) * 0.25; x < cx + width / 2 / scale; x += 0.25)
+      svg += "<line x1='" + X(x) + "' y1='" + fmt2(ground_y) + "' x2='" + X(x - 0.04) + "' y2='" + fmt2(ground_y + 10) +
+             "' stroke='#aaa' stroke-width='1'/>\n";
+    const rabbit::Vec2 hip(q(0), q(1)), top = rabbit::torso_top(m, q);
+    // Physical legs keep their colours: the walk starts with the physical right leg in stance, and the
+    // labels swap at every touchdown.
+    const bool right_is_stance = s.step % 2 == 0;
+    for (auto [leg, physical_right] : {std::pair{rabbit::Leg::right, right_is_stance},
+                                       std::pair{rabbit::Leg::left, !right_is_stance}}) {
+      const rabbit::Vec2 knee = rabbit::knee_position(m, q, leg), toe = rabbit::toe_position(m, q, leg);
+      svg += "<polyline fill='none' stroke='" + std::string(physical_right ? "#1f77b4" : "#d62728") +
+             "' stroke-width='5' stroke-linecap='round' stroke-linejoin='round' points='" + X(hip(0)) + "," + Y(hip(1)) +
+             " " + X(knee(0)) + "," + Y(knee(1)) + " " + X(toe(0)) + "," + Y(toe(1)) + "'/>\n";
+    }
+    svg += "<line x1='" + X(hip(0)) + "' y1='" + Y(hip(1)) + "' x2='" + X(top(0)) + "' y2='" + Y(top(1)) +
+           "' stroke='#333' stroke-width='7' stroke-linecap='round'/>\n";
+    std::snprintf(b, sizeof b, "t = %.2f s, step %d, hip x = %.2f m", s.t, s.step, s.x_world);
+    svg += "<text x='10' y='40' font-size='12' font-family='sans-serif'>" + std::string(b) + "</text>\n</g>\n";
+  }
+  svg += "<text x='10' y='" + fmt2(height - 12) +
+         "' font-size='12' font-family='sans-serif'>legs: blue and red (each keeps its colour); ticks every 0.25 m</text>\n";
+  svg += "</svg>\n";
+  std::ofstream out(path);
+  MINNORM_REQUIRE(static_cast<bool>(out), "write_walk_animation: cannot write '", path, "'");
+  out << svg;
 }
 
 }  // namespace minnorm::bullet

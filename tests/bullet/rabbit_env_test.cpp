@@ -8,7 +8,9 @@
 #include <fstream>
 
 #include "check.hpp"
+#include "minnorm/io/svg.hpp"
 #include "minnorm/learn/sac_train.hpp"
+#include "minnorm/rabbit/planar_dynamics.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 
 using namespace minnorm;
@@ -99,9 +101,84 @@ void deterministic_and_checkpoint() {
   CHECK_THROWS(learn::load_sac_checkpoint(path + ".missing", e, nullptr));
   std::filesystem::remove(path);
 }
+// Starts: chaining goes on from the plant's state after a step; the start buffer holds the post-impact states
+// of steps and restarts from them; the early fall ends an episode when the stance toe lifts, before the
+// plant's own fall conditions; training seeds have the top bit set.
+void starts_and_early_fall() {
+  const bullet::RabbitEnv::Action zero = bullet::RabbitEnv::Action::Zero();  // u = u_m: the nominal law, falls at x2
+  const rabbit::Gait gait = rabbit::published_gait();
+  // Run one episode with zero residual; returns the number of env steps.
+  const auto episode = [&](bullet::RabbitEnv& env, bool& stepped, bool& fell) {
+    int n = 0;
+    for (;;) {
+      const auto r = env.step(zero);
+      ++n;
+      if (r.terminated || r.truncated) {
+        stepped = env.last_step().stepped, fell = r.terminated;
+        return n;
+      }
+    }
+  };
+  bullet::RabbitEnvConfig ec;
+  ec.chain_prob = 1.0, ec.published_start_prob = 1.0;
+  bullet::RabbitEnv env(ec);
+  Rng rng(5);
+  env.reset(rng);
+  CHECK(env.last_start() == bullet::RabbitStart::published);
+  bool stepped = false, fell = false;
+  episode(env, stepped, fell);
+  CHECK(stepped && !fell);
+  CHECK(env.start_buffer_size() == 1);
+  const Q q_after = env.plant().q();
+  const double t_after = env.plant().time();
+  const auto o = env.reset(rng);
+  CHECK(env.last_start() == bullet::RabbitStart::chained);
+  CHECK_MATRIX_NEAR(env.plant().q(), q_after, 0.0);
+  CHECK(env.plant().time() == t_after);
+  CHECK_MATRIX_NEAR(o.head<7>(), q_after, 0.0);
+  // The second step of the nominal law on the x2 plant fails: without the early fall the episode runs on (to a
+  // scissoring touchdown or the plant's fall conditions), with it the stance toe's lift ends it sooner, as a fall.
+  bool fell_late = false;
+  const int late = episode(env, stepped, fell_late);
+  bullet::RabbitEnvConfig early = ec;
+  early.end_on_stance_lift = 2;
+  bullet::RabbitEnv env2(early);
+  Rng rng2(5);
+  env2.reset(rng2);
+  episode(env2, stepped, fell);
+  env2.reset(rng2);
+  bool fell_early = false;
+  const int soon = episode(env2, stepped, fell_early);
+  std::printf("second step of the nominal law at x2: fall after %d env steps, %d with the early fall (%s)\n", late,
+              soon, env2.last_step().stance_lifted ? "stance toe lifted" : "plant condition");
+  CHECK(fell_early && env2.last_step().stance_lifted && !env.last_step().stance_lifted);
+  (void)fell_late;
+  CHECK(soon < late);
+  // The start buffer: restarts from the stored post-impact state.
+  bullet::RabbitEnvConfig bc;
+  bc.published_start_prob = 0.0, bc.buffer_start_prob = 1.0;
+  bullet::RabbitEnv env3(bc);
+  Rng rng3(7);
+  env3.reset_to(gait.q0, gait.dq0);
+  episode(env3, stepped, fell);
+  CHECK(stepped && env3.start_buffer_size() == 1);
+  const Q stored = env3.plant().q();
+  env3.reset(rng3);
+  CHECK(env3.last_start() == bullet::RabbitStart::buffer);
+  CHECK_MATRIX_NEAR(env3.plant().q(), stored, 1e-12);
+  // With an empty buffer, a perturbed start (the swing toe on or above the ground).
+  bullet::RabbitEnv env4(bc);
+  env4.reset(rng3);
+  CHECK(env4.last_start() == bullet::RabbitStart::perturbed);
+  CHECK(rabbit::toe_position(env4.plant_model(), env4.plant().q(), rabbit::Leg::left)(1) >= 0);
+  bullet::RabbitEnvConfig bad;
+  bad.published_start_prob = 0.7, bad.buffer_start_prob = 0.5;
+  CHECK_THROWS(bullet::RabbitEnv{bad});
+}
 }  // namespace
 
 int main() {
+  starts_and_early_fall();
   bullet::RabbitEnv::Action small, large;
   small << 0.05, -0.02, 0.03, 0.01;
   large << 0.3, -0.5, 0.9, -1.0;

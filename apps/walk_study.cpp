@@ -1,0 +1,119 @@
+// walk_study: long walks of the RABBIT controllers on the x2 Bullet plant from many perturbed starts, reported as
+// distributions (issue 15): per controller, how many starts reach 100 and 1,000 steps, the median steps and why
+// the falls happen. Controllers: learned (one per --policy file, train_rabbit's policy.ckpt), nominal (law (a) on
+// the x1 model) and true (law (a) on the exact x2 model). Starts: perturbed_start seeds first-seed ..
+// first-seed + starts - 1 (1000+ by default, disjoint from training and model selection). Writes summary.json,
+// walks.csv and walks.svg. The walks run on --threads threads; every thread count gives the same numbers.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "minnorm/io/cli.hpp"
+#include "minnorm/io/progress.hpp"
+#include "minnorm/io/svg.hpp"
+#include "minnorm_bullet/rabbit_training.hpp"
+#include "minnorm_bullet/walk_study.hpp"
+
+namespace {
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> v;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) v.push_back(item);
+  return v;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace minnorm;
+  return io::run_app("walk_study", [&] {
+    std::string policies, controllers = "learned,nominal,true", out = "out/walk_study";
+    double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
+    int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    long first_seed = static_cast<long>(bullet::evaluation_start_seed);
+    bool raw_starts = false, quiet = false;
+    io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
+                              "the distribution of steps walked per controller (with why the falls happen).");
+    cli.add("policy", policies, "train_rabbit policy.ckpt files, comma-separated (one learned controller each)")
+        .add("controllers", controllers, "comma-separated subset of learned,nominal,true")
+        .add("starts", starts, "perturbed starts", 1, 100000)
+        .add("first-seed", first_seed, "perturbed_start seed of the first start (training and selection use others)",
+             0L, std::numeric_limits<long>::max())
+        .add("steps", steps, "step cap of each walk", 1, 1000000)
+        .add("threads", threads, "worker threads (the numbers do not depend on it)", 1, 256)
+        .add("sq", sq, "start perturbation of the joint angles, rad (std)", 0.0, 1.0)
+        .add("sv", sv, "start perturbation of the joint velocities, rad/s (std)", 0.0, 10.0)
+        .add_switch("raw-starts", raw_starts, "keep draws that put the swing toe below the ground (not lifted)")
+        .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
+        .add("residual-limit", residual_limit, "residual bound S the policies were trained with, N m", 1e-3, 150.0)
+        .add("torque-limit", torque_limit, "actuator box, N m", 1.0, 1e4)
+        .add("out", out, "output directory")
+        .add_switch("quiet", quiet, "no progress output");
+    if (!cli.parse(argc, argv)) return 0;
+    const auto dir = io::prepare_out_dir(out);
+
+    bullet::WalkStudyConfig sc;
+    sc.start_seeds = bullet::start_seed_range(static_cast<std::uint64_t>(first_seed), starts);
+    sc.perturbation = {sq, sv, !raw_starts};
+    sc.max_steps = steps;
+    sc.milestones = {std::min(100, steps), steps};
+    if (sc.milestones[0] == sc.milestones[1]) sc.milestones.pop_back();
+    sc.threads = threads;
+    sc.env.plant_mass_scale = mass_scale;
+    sc.env.residual_limit = residual_limit;
+    sc.env.torque_limit = torque_limit;
+    std::vector<bullet::StudyController> cs;
+    for (const std::string& c : split(controllers)) {
+      if (c == "learned") {
+        if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
+        for (const std::string& p : split(policies)) {
+          learn::Sac<float> sac(bullet::rabbit_sac_config(0));
+          bullet::load_policy_flag("--policy", p, sac);
+          const std::string parent = std::filesystem::path(p).parent_path().filename().string();
+          cs.push_back(bullet::learned_study_controller("learned " + (parent.empty() ? p : parent), sac.actor(), sc.env));
+        }
+      } else if (c == "nominal") {
+        cs.push_back(bullet::nominal_study_controller(sc.env));
+      } else if (c == "true") {
+        cs.push_back(bullet::true_model_study_controller(sc.env));
+      } else {
+        throw io::UsageError("--controllers: '" + c + "' is not one of learned, nominal, true");
+      }
+    }
+    if (cs.empty()) throw io::UsageError("--controllers: none given");
+
+    const auto wall0 = std::chrono::steady_clock::now();
+    io::ProgressBar bar(static_cast<long>(cs.size()) * starts, "walks", !quiet);
+    const auto walks = bullet::run_walk_study(sc, cs, [&](long done, long) { bar.update(done); });
+    bar.finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const auto dist = bullet::summarize_walk_study(sc, cs, walks);
+
+    io::Json j;
+    j.set("starts", starts).set("first_seed", first_seed).set("steps", steps).set("sq", sq).set("sv", sv);
+    j.set("swing_toe_lifted", !raw_starts).set("mass_scale", mass_scale).set("residual_limit", residual_limit);
+    j.set("torque_limit", torque_limit).set("threads", threads).set("wall_seconds", wall);
+    int lifted = 0;
+    for (const auto& w : walks) lifted += w.controller == 0 && w.start_state.raw_swing_toe_z < 0;
+    j.set("starts_with_swing_toe_below_ground", lifted);
+    double sim = 0;
+    for (const auto& d : dist) sim += d.sim_seconds;
+    j.set("sim_seconds", sim);
+    io::Json per;
+    for (const auto& d : dist) per.set(d.name, bullet::distribution_json(d));
+    j.set("controllers", per);
+    j.write((dir / "summary.json").string());
+    bullet::write_study_walks_csv((dir / "walks.csv").string(), cs, walks);
+    bullet::write_study_svg((dir / "walks.svg").string(),
+                            "steps walked from " + std::to_string(starts) + " perturbed starts (x" +
+                                io::detail::fmt(mass_scale) + " plant, cap " + std::to_string(steps) + ")",
+                            dist, steps);
+    for (const auto& d : dist) std::printf("%s\n", bullet::distribution_line(d).c_str());
+    std::printf("%d of %d raw draws put the swing toe below the ground (%s); %.0f s simulated in %.1f s wall on %d "
+                "threads\nwrote %s\n",
+                lifted, starts, raw_starts ? "kept as drawn" : "lifted onto it", sim, wall, threads, out.c_str());
+    return 0;
+  });
+}

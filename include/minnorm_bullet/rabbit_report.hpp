@@ -1,0 +1,54 @@
+// train_rabbit's final evaluation and its report. The kept policy (learned: u_m + S a), the nominal controller
+// (law (a) on the x1 model) and the true-model one (law (a) on the exact plant model) walk from the same
+// perturbed starts (evaluation seeds, walk_study.hpp: disjoint from training and model selection) on the x2
+// plant, on threads, and are reported as distributions; the walks from the first start are also kept whole
+// for the comparison plot and summary.json's per-controller entries (which simulate_rabbit --seed reproduces).
+// Files: summary.json, learning_curve.csv/.svg, eval_walks.csv, final_walks.csv, comparison.csv/.svg.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "minnorm_bullet/rabbit_training.hpp"
+#include "minnorm_bullet/walk_study.hpp"
+
+namespace minnorm::bullet {
+
+struct RabbitEvaluationConfig {
+  std::uint64_t first_start_seed = evaluation_start_seed;
+  int starts = 10;
+  int max_steps = 30;
+  StartPerturbation perturbation{};
+  int threads = 1;
+};
+
+struct RabbitEvaluation {
+  WalkStudyConfig study;
+  std::vector<StudyController> controllers;  // learned, nominal, true
+  std::vector<StudyWalk> walks;
+  std::vector<WalkDistribution> distributions;
+  double seconds = 0;
+  long long plant_steps = 0;
+  const WalkResult& first_walk(int controller) const;  // from the first start, with samples
+};
+
+RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
+                                 const RabbitEvaluationConfig& cfg);
+
+// What the app knows beyond the two results (flags and its own clock).
+struct RabbitRunInfo {
+  long seed = 0;
+  int threads = 1;
+  double wall_seconds = 0;
+};
+
+// Writes every file; summary.json keeps the keys of earlier versions (the first start's walk per controller
+// under "learned", "nominal", "true") and adds the distributions, the start seeds and the selection settings.
+void write_rabbit_report(const std::filesystem::path& dir, const RabbitTrainConfig& tc, const RabbitTrainResult& tr,
+                         const RabbitEvaluation& ev, const RabbitRunInfo& info);
+
+// The console summary: training, one distribution line per controller, where the time went.
+void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info);
+
+}  // namespace minnorm::bullet

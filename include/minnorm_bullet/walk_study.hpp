@@ -1,0 +1,94 @@
+// Walks from many perturbed starts, reported as a distribution (issue 15): every controller walks from every
+// start of a list of perturbed_start seeds on the Bullet plant, up to a step cap, and each controller's walks
+// are summarized as how many reach each milestone (e.g. 100 and 1,000 steps), the median steps walked, and
+// why the falls happen (walk.hpp's FallCause). The walks are independent and run on threads with
+// core/parallel.hpp, one block per walk, each with its own plant and controller: every thread count gives
+// the same numbers, bit for bit. Used by train_rabbit's final evaluation, its model selection and
+// apps/walk_study.cpp (the long walks).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "minnorm/io/json.hpp"
+#include "minnorm_bullet/perturbed_start.hpp"
+#include "minnorm_bullet/rabbit_env.hpp"
+#include "minnorm_bullet/walk.hpp"
+
+namespace minnorm::bullet {
+
+// Seeds of the starts, kept apart (docs/rabbit_walks.md): training episodes draw 64-bit seeds with the top
+// bit set (RabbitEnv::reset); model selection during training uses selection_start_seed + i; the final
+// evaluation and the study use evaluation_start_seed + i.
+inline constexpr std::uint64_t selection_start_seed = 100;
+inline constexpr std::uint64_t evaluation_start_seed = 1000;
+std::vector<std::uint64_t> start_seed_range(std::uint64_t first, int count);
+
+// A controller of the study: its name and a factory that gives each walk its own instance.
+struct StudyController {
+  std::string name;
+  std::function<WalkController()> make;
+};
+
+// The nominal (law (a) on the x1 model) and true-model (law (a) on the plant's model) references, and a
+// learned residual policy, as study controllers on the environment's plant and torque box.
+StudyController nominal_study_controller(const RabbitEnvConfig& ec);
+StudyController true_model_study_controller(const RabbitEnvConfig& ec);
+StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
+                                         const RabbitEnvConfig& ec);
+
+struct WalkStudyConfig {
+  std::vector<std::uint64_t> start_seeds = start_seed_range(evaluation_start_seed, 20);
+  StartPerturbation perturbation{};  // FACTS 6's 0.025 rad, 0.1 rad/s; the swing toe lifted onto the ground
+  int max_steps = 1000;
+  std::vector<int> milestones = {100, 1000};  // reported: walks reaching at least this many steps
+  int threads = 1;
+  int record_starts = 0;  // keep the 1 ms samples of the walks from the first this many starts (about 0.3 kB a period)
+  RabbitEnvConfig env{};  // plant mass scale and settings, torque box
+};
+
+struct StudyWalk {
+  int controller = 0, start = 0;  // indices into the controllers and WalkStudyConfig::start_seeds
+  std::uint64_t start_seed = 0;
+  PerturbedStart start_state{};
+  WalkResult result;  // samples only for the first WalkStudyConfig::record_starts starts
+};
+
+struct WalkDistribution {
+  std::string name;
+  int walks = 0;
+  std::vector<int> milestones, reached;  // reached[i]: walks with steps_walked >= milestones[i]
+  double median_steps = 0;
+  int min_steps = 0, max_steps = 0, fell = 0;
+  std::array<int, fall_cause_count> causes{};  // falls by FallCause
+  // Torque rms and speed: medians over the walks that reached the first milestone (walking, not falling).
+  double torque_rms_median = 0, speed_median = 0, tracking_error_rms_median = 0;
+  double sim_seconds = 0;  // total simulated time
+  std::vector<int> steps;  // per start, in start order
+};
+
+// Every (controller, start) walk, in the order controller-major; progress(done, total) is called (serialized)
+// after each walk.
+std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vector<StudyController>& controllers,
+                                      const std::function<void(long done, long total)>& progress = {});
+
+std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
+                                                   const std::vector<StudyController>& controllers,
+                                                   const std::vector<StudyWalk>& walks);
+
+// JSON of one distribution: walks, reached_<m> for every milestone, median/min/max steps, falls by cause,
+// torque rms / speed / tracking medians, steps per start.
+io::Json distribution_json(const WalkDistribution& d);
+// One line: "learned: 1000 steps from 18/20 (100: 19/20), median 1000; falls: 1 torso angle, 1 stance toe lifted".
+std::string distribution_line(const WalkDistribution& d);
+// walks.csv: one row per walk (controller, start seed, start's swing toe, steps, fall cause, metrics).
+void write_study_walks_csv(const std::string& path, const std::vector<StudyController>& controllers,
+                           const std::vector<StudyWalk>& walks);
+// Steps walked from each start, one row of marks per controller (log axis), as a self-contained SVG.
+void write_study_svg(const std::string& path, const std::string& title, const std::vector<WalkDistribution>& d,
+                     int max_steps);
+
+}  // namespace minnorm::bullet

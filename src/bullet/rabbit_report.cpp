@@ -1,0 +1,189 @@
+// train_rabbit's final evaluation and report (minnorm_bullet/rabbit_report.hpp).
+#include "minnorm_bullet/rabbit_report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "minnorm/io/csv.hpp"
+#include "minnorm/io/json.hpp"
+#include "minnorm/io/svg.hpp"
+
+namespace minnorm::bullet {
+
+const WalkResult& RabbitEvaluation::first_walk(int controller) const {
+  for (const StudyWalk& w : walks)
+    if (w.controller == controller && w.start == 0) return w.result;
+  MINNORM_REQUIRE(false, "RabbitEvaluation: no walk of controller ", controller);
+  return walks.front().result;
+}
+
+RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
+                                 const RabbitEvaluationConfig& cfg) {
+  MINNORM_REQUIRE(cfg.starts >= 1 && cfg.max_steps >= 1 && cfg.threads >= 1, "evaluate_rabbit: starts ", cfg.starts,
+                  ", max_steps ", cfg.max_steps, ", threads ", cfg.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  RabbitEvaluation ev;
+  ev.study.start_seeds = start_seed_range(cfg.first_start_seed, cfg.starts);
+  ev.study.perturbation = cfg.perturbation;
+  ev.study.max_steps = cfg.max_steps;
+  ev.study.milestones.clear();
+  for (int m : {100, 1000})
+    if (m < cfg.max_steps) ev.study.milestones.push_back(m);
+  ev.study.milestones.push_back(cfg.max_steps);
+  ev.study.threads = cfg.threads;
+  ev.study.record_starts = 1;
+  ev.study.env = env;
+  ev.controllers = {learned_study_controller("learned", learned, env), nominal_study_controller(env),
+                    true_model_study_controller(env)};
+  ev.walks = run_walk_study(ev.study, ev.controllers);
+  ev.distributions = summarize_walk_study(ev.study, ev.controllers, ev.walks);
+  for (const StudyWalk& w : ev.walks) ev.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
+  ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return ev;
+}
+
+namespace {
+io::Json walk_entry(const WalkResult& r) {
+  io::Json m;
+  m.set("steps_walked", r.steps_walked)
+      .set("fell", r.fell)
+      .set("tracking_error_rms", r.tracking_error_rms)
+      .set("torque_rms", r.torque_rms)
+      .set("mean_speed", r.mean_speed)
+      .set("torque_peak", r.torque_peak)
+      .set("fall_time", r.fall_time)
+      .set("fall_reason", r.fall_reason)
+      .set("fall_cause", fall_cause_name(r.fall_cause))
+      .set("sim_seconds", r.sim_seconds);
+  return m;
+}
+
+void write_learning_curve(const std::filesystem::path& dir, const RabbitTrainResult& tr, long seed) {
+  io::CsvWriter csv((dir / "learning_curve.csv").string(),
+                    {"env_step", "episode", "episode_return", "mean_reward", "length", "fell", "stepped", "start"});
+  for (const auto& p : tr.curve)
+    csv.row({static_cast<double>(p.env_step), static_cast<double>(p.episode), p.episode_return, p.mean_reward,
+             static_cast<double>(p.length), p.fell ? 1.0 : 0.0, p.stepped ? 1.0 : 0.0, static_cast<double>(p.start)});
+  io::CsvWriter ev((dir / "eval_walks.csv").string(), {"env_step", "score", "min_steps_walked", "kept"});
+  for (const auto& e : tr.evals)
+    ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
+            static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0});
+  io::Series r{"mean reward per step (episode)", {}, {}}, w{"selection score (steps walked, all starts)", {}, {}},
+      wmin{"min over starts", {}, {}};
+  wmin.dashed = true;
+  for (const auto& p : tr.curve) r.x.push_back(static_cast<double>(p.env_step)), r.y.push_back(p.mean_reward);
+  for (const auto& e : tr.evals) {
+    w.x.push_back(static_cast<double>(e.env_step)), w.y.push_back(e.score);
+    wmin.x.push_back(static_cast<double>(e.env_step));
+    wmin.y.push_back(*std::min_element(e.steps_walked.begin(), e.steps_walked.end()));
+  }
+  io::Figure fig;
+  fig.title = "train_rabbit seed " + std::to_string(seed);
+  fig.panels.push_back({"reward", "env steps", "mean reward", {r}});
+  fig.panels.push_back({"selection walks", "env steps", "steps walked", {w, wmin}});
+  io::write_svg((dir / "learning_curve.svg").string(), fig);
+}
+
+// ||y|| and ||u|| over the first 4 s of the walks from the first start (NaN after a fall).
+void write_comparison(const std::filesystem::path& dir, const RabbitEvaluation& ev) {
+  std::vector<std::string> h = {"t"};
+  for (const auto& c : ev.controllers) h.push_back("y_" + c.name), h.push_back("u_" + c.name);
+  io::CsvWriter csv((dir / "comparison.csv").string(), h);
+  io::Figure fig;
+  fig.title = "x2 plant, first evaluation start: learned, nominal and true-model controllers";
+  io::Panel py{"tracking error", "t (s)", "||y|| (rad)", {}}, pu{"control effort", "t (s)", "||u|| (N m)", {}};
+  for (size_t k = 0; k < ev.controllers.size(); ++k) {
+    const WalkResult& r = ev.first_walk(static_cast<int>(k));
+    io::Series sy{ev.controllers[k].name, {}, {}}, su{ev.controllers[k].name, {}, {}};
+    for (size_t i = 0; i < r.samples.size() && r.samples[i].t < 4.0; ++i) {
+      sy.x.push_back(r.samples[i].t), sy.y.push_back(r.samples[i].y.norm());
+      su.x.push_back(r.samples[i].t), su.y.push_back(r.samples[i].u.norm());
+    }
+    py.series.push_back(sy), pu.series.push_back(su);
+  }
+  for (int i = 0; i < 4000; ++i) {
+    std::vector<double> row = {i * RabbitPlant::dt};
+    for (size_t k = 0; k < ev.controllers.size(); ++k) {
+      const WalkResult& r = ev.first_walk(static_cast<int>(k));
+      const bool have = i < static_cast<int>(r.samples.size());
+      row.push_back(have ? r.samples[static_cast<size_t>(i)].y.norm() : std::nan(""));
+      row.push_back(have ? r.samples[static_cast<size_t>(i)].u.norm() : std::nan(""));
+    }
+    csv.row(row);
+  }
+  fig.panels.push_back(py), fig.panels.push_back(pu);
+  io::write_svg((dir / "comparison.svg").string(), fig);
+}
+}  // namespace
+
+void write_rabbit_report(const std::filesystem::path& dir, const RabbitTrainConfig& tc, const RabbitTrainResult& tr,
+                         const RabbitEvaluation& ev, const RabbitRunInfo& info) {
+  const RabbitEnvConfig& ec = tc.env;
+  io::Json j;
+  j.set("env_steps", tr.env_steps)
+      .set("eval_env_steps", tr.eval_env_steps + ev.plant_steps)
+      .set("training_eval_env_steps", tr.eval_env_steps)
+      .set("final_eval_env_steps", ev.plant_steps)
+      .set("data_seconds", static_cast<double>(tr.env_steps) * RabbitPlant::dt)
+      .set("wall_seconds", info.wall_seconds)
+      .set("lambda", ec.lambda)
+      .set("residual_limit", ec.residual_limit)
+      .set("torque_limit", ec.torque_limit)
+      .set("seed", info.seed)
+      .set("threads", info.threads)
+      .set("eval_steps", ev.study.max_steps)
+      .set("eval_start_seed", static_cast<unsigned long long>(ev.study.start_seeds.front()))
+      .set("eval_starts", static_cast<int>(ev.study.start_seeds.size()))
+      .set("eval_sq", ev.study.perturbation.sq)
+      .set("eval_sv", ev.study.perturbation.sv)
+      .set("best_policy_env_step", tr.best_at)
+      .set("best_eval_score", tr.best_score)
+      .set("sac_updates", tr.updates);
+  io::Json sel;
+  std::vector<double> seeds(tc.eval_start_seeds.begin(), tc.eval_start_seeds.end());
+  sel.set("start_seeds", seeds).set("walk_steps", tc.eval_walk_steps).set("interval", tc.eval_interval);
+  sel.set("max_score", tc.eval_walk_steps * static_cast<int>(tc.eval_start_seeds.size()));
+  j.set("selection", sel);
+  io::Json starts;
+  starts.set("published_start_prob", ec.published_start_prob).set("buffer_start_prob", ec.buffer_start_prob);
+  starts.set("chain_prob", ec.chain_prob).set("start_sq", ec.start_sq).set("start_sv", ec.start_sv);
+  starts.set("end_on_stance_lift", ec.end_on_stance_lift);
+  j.set("training_starts", starts);
+  io::Json time;
+  time.set("plant", tr.plant_seconds)
+      .set("controller", tr.controller_seconds)
+      .set("sac", tr.sac_seconds)
+      .set("training_evaluation_walks", tr.eval_seconds)
+      .set("training_evaluation_wait", tr.eval_wait_seconds)
+      .set("training", tr.wall_seconds)
+      .set("final_evaluation", ev.seconds);
+  j.set("time_seconds", time);
+  io::Json dist;
+  for (size_t k = 0; k < ev.controllers.size(); ++k) {
+    io::Json m = walk_entry(ev.first_walk(static_cast<int>(k)));
+    m.set("distribution", distribution_json(ev.distributions[k]));
+    j.set(ev.controllers[k].name, m);
+  }
+  j.write((dir / "summary.json").string());
+  write_learning_curve(dir, tr, info.seed);
+  write_study_walks_csv((dir / "final_walks.csv").string(), ev.controllers, ev.walks);
+  write_comparison(dir, ev);
+}
+
+void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info) {
+  std::printf("trained %lld env steps (%.1f s of data), %lld updates; kept the policy of env step %lld (selection "
+              "score %d)\n",
+              tr.env_steps, static_cast<double>(tr.env_steps) * 1e-3, tr.updates, tr.best_at, tr.best_score);
+  std::printf("final evaluation: %zu starts (seeds %llu..%llu) x up to %d steps on %d threads\n",
+              ev.study.start_seeds.size(), static_cast<unsigned long long>(ev.study.start_seeds.front()),
+              static_cast<unsigned long long>(ev.study.start_seeds.back()), ev.study.max_steps, ev.study.threads);
+  for (const WalkDistribution& d : ev.distributions) std::printf("  %s\n", distribution_line(d).c_str());
+  std::printf("wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), final "
+              "evaluation %.1f\n",
+              info.wall_seconds, tr.sac_seconds, tr.plant_seconds, tr.controller_seconds, tr.eval_seconds,
+              tr.eval_wait_seconds, ev.seconds);
+}
+
+}  // namespace minnorm::bullet

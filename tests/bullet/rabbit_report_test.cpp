@@ -1,0 +1,83 @@
+// train_rabbit's training, final evaluation and report (minnorm_bullet/rabbit_training.hpp, rabbit_report.hpp)
+// on a tiny budget: one and two threads give the same selection walks, the same kept policy (byte-identical
+// checkpoint) and the same final evaluation; the report writes its files with the old and the new keys.
+#include "minnorm_bullet/rabbit_report.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "check.hpp"
+
+using namespace minnorm;
+
+namespace {
+learn::SacConfig tiny_sac() {
+  learn::SacConfig c = bullet::rabbit_sac_config(2);
+  c.warmup_steps = 100, c.batch_size = 32, c.hidden = {16, 16};
+  return c;
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+int main() {
+  const auto dir = std::filesystem::temp_directory_path() / "minnorm_rabbit_report_test";
+  std::filesystem::create_directories(dir);
+  bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
+  tc.env_steps = 500, tc.eval_interval = 100, tc.eval_walk_steps = 2;
+  tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, 2);
+  bullet::RabbitTrainResult res[2];
+  for (int t = 0; t < 2; ++t) {
+    tc.threads = t + 1;
+    tc.best_path = (dir / ("policy" + std::to_string(t) + ".ckpt")).string();
+    learn::Sac<float> sac(tiny_sac());
+    res[t] = bullet::train_rabbit(sac, tc);
+  }
+  CHECK(res[0].evals.size() == 5 && res[1].evals.size() == 5);  // at 100, 200, 300, 400 and the end
+  for (size_t i = 0; i < res[0].evals.size() && i < res[1].evals.size(); ++i) {
+    CHECK(res[0].evals[i].env_step == res[1].evals[i].env_step);
+    CHECK(res[0].evals[i].steps_walked == res[1].evals[i].steps_walked);
+    CHECK(res[0].evals[i].kept == res[1].evals[i].kept);
+  }
+  CHECK(res[0].best_at == res[1].best_at && res[0].best_score == res[1].best_score);
+  CHECK(res[0].eval_env_steps == res[1].eval_env_steps && res[0].eval_env_steps > 0);
+  CHECK(read(dir / "policy0.ckpt") == read(dir / "policy1.ckpt"));
+  int kept = 0;
+  for (const auto& e : res[0].evals) kept += e.kept;
+  CHECK(kept == 1);
+
+  learn::Sac<float> best(tiny_sac());
+  learn::load_sac_checkpoint((dir / "policy0.ckpt").string(), best, nullptr);
+  bullet::RabbitEvaluationConfig evc;
+  evc.starts = 2, evc.max_steps = 2;
+  evc.threads = 1;
+  const auto e1 = bullet::evaluate_rabbit(best.actor(), tc.env, evc);
+  evc.threads = 2;
+  const auto e2 = bullet::evaluate_rabbit(best.actor(), tc.env, evc);
+  CHECK(e1.walks.size() == 6 && e2.walks.size() == 6);
+  for (size_t i = 0; i < e1.walks.size() && i < e2.walks.size(); ++i) {
+    CHECK(e1.walks[i].result.steps_walked == e2.walks[i].result.steps_walked);
+    CHECK(e1.walks[i].result.torque_rms == e2.walks[i].result.torque_rms);
+  }
+  CHECK(!e1.first_walk(0).samples.empty() && e1.walks[1].result.samples.empty());
+  CHECK(e1.study.start_seeds.front() == bullet::evaluation_start_seed);
+
+  bullet::write_rabbit_report(dir, tc, res[0], e1, {2, 1, 1.0});
+  for (const char* f : {"summary.json", "learning_curve.csv", "learning_curve.svg", "eval_walks.csv", "final_walks.csv",
+                        "comparison.csv", "comparison.svg"})
+    CHECK_MSG(std::filesystem::exists(dir / f), f << " missing");
+  const std::string j = read(dir / "summary.json");
+  for (const char* key : {"\"env_steps\"", "\"eval_env_steps\"", "\"eval_start_seed\"", "\"best_policy_env_step\"",
+                          "\"time_seconds\"", "\"learned\"", "\"nominal\"", "\"true\"", "\"steps_walked\"",
+                          "\"torque_rms\"", "\"distribution\"", "\"reached_2\"", "\"median_steps\"", "\"selection\""})
+    CHECK_MSG(j.find(key) != std::string::npos, key << " missing in summary.json");
+  std::filesystem::remove_all(dir);
+  return minnorm_test::report();
+}

@@ -1,0 +1,68 @@
+// Walks from many starts (minnorm_bullet/walk_study.hpp): one and two threads give the same walks, bit for
+// bit; the distribution counts what the walks did (milestones, median, falls by cause); the nominal controller
+// falls on the x2 plant and its falls carry a cause; seeds of training, selection and evaluation stay apart.
+#include "minnorm_bullet/walk_study.hpp"
+
+#include <cstdio>
+
+#include "check.hpp"
+
+using namespace minnorm;
+
+int main() {
+  bullet::WalkStudyConfig c;
+  c.start_seeds = bullet::start_seed_range(bullet::evaluation_start_seed, 3);
+  c.max_steps = 3;
+  c.milestones = {2, 3};
+  const bullet::RabbitEnvConfig ec;
+  const std::vector<bullet::StudyController> cs = {bullet::nominal_study_controller(ec),
+                                                   bullet::true_model_study_controller(ec)};
+  c.threads = 1;
+  const auto a = bullet::run_walk_study(c, cs);
+  c.threads = 2;
+  long calls = 0;
+  const auto b = bullet::run_walk_study(c, cs, [&](long done, long total) {
+    ++calls;
+    CHECK(done >= 1 && done <= total && total == 6);
+  });
+  CHECK(calls == 6);
+  CHECK(a.size() == 6 && b.size() == 6);
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    CHECK(a[i].controller == static_cast<int>(i / 3) && a[i].start == static_cast<int>(i % 3));
+    CHECK(a[i].start_seed == bullet::evaluation_start_seed + i % 3);
+    CHECK(a[i].result.steps_walked == b[i].result.steps_walked);
+    CHECK(a[i].result.fell == b[i].result.fell);
+    CHECK(a[i].result.torque_rms == b[i].result.torque_rms);   // bit for bit
+    CHECK(a[i].result.sim_seconds == b[i].result.sim_seconds);
+    CHECK(a[i].result.samples.empty());  // record_starts = 0
+  }
+  const auto d = bullet::summarize_walk_study(c, cs, a);
+  CHECK(d.size() == 2);
+  for (const auto& x : d) {
+    std::printf("%s\n", bullet::distribution_line(x).c_str());
+    CHECK(x.walks == 3 && x.steps.size() == 3);
+    int fell = 0, causes = 0, r2 = 0, r3 = 0;
+    for (int s : x.steps) r2 += s >= 2, r3 += s >= 3;
+    CHECK(x.reached[0] == r2 && x.reached[1] == r3);
+    for (int k = 0; k < 3; ++k) fell += a[static_cast<size_t>(k + 3 * (&x - d.data()))].result.fell;
+    for (int k = 0; k < bullet::fall_cause_count; ++k) causes += x.causes[static_cast<size_t>(k)];
+    CHECK(x.fell == fell && causes == fell && x.causes[0] == 0);
+  }
+  // The nominal controller (x1 model) falls from every start on the x2 plant, within the 3-step cap.
+  CHECK(d[0].fell == 3 && d[0].reached[1] == 0);
+  for (size_t i = 0; i < 3; ++i) CHECK(a[i].result.fall_cause != bullet::FallCause::none);
+  // The true-model controller walks from these starts.
+  CHECK(d[1].reached[1] == 3);
+  // Samples are kept for the first record_starts starts only.
+  c.record_starts = 1;
+  c.threads = 1;
+  const auto r = bullet::run_walk_study(c, {cs[0]});
+  CHECK(!r[0].result.samples.empty() && r[1].result.samples.empty());
+  // Seed ranges are disjoint: selection 100.., evaluation 1000...
+  CHECK(bullet::selection_start_seed + 900 <= bullet::evaluation_start_seed);
+  CHECK_THROWS(bullet::start_seed_range(0, -1));
+  bullet::WalkStudyConfig empty = c;
+  empty.start_seeds.clear();
+  CHECK_THROWS(bullet::run_walk_study(empty, cs));
+  return minnorm_test::report();
+}
