@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
     const auto wall0 = std::chrono::steady_clock::now();
 
     // The learned controller: loaded, or trained here (the best policy by evaluation walks, as train_rabbit).
-    bullet::RabbitTrainConfig tc;
+    bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(train_seed);
+    tc.threads = threads;
     rc.env = tc.env;
     learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
     double train_seconds = 0;

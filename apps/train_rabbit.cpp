@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     long eval_start_seed = static_cast<long>(evc.first_start_seed), warmup = sc.warmup_steps;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int selection_starts = static_cast<int>(tc.eval_start_seeds.size());
-    std::string out = "out/rabbit_train";
+    std::string out = "out/rabbit_train", snapshot_dir;
     bool quiet = false;
     bullet::RabbitEnvConfig& ec = tc.env;
     io::Cli cli("train_rabbit",
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
         .add("eval-steps", evc.max_steps, "step cap of the final evaluation walks", 1, 100000)
         .add("eval-start-seed", eval_start_seed, "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)",
              0L, std::numeric_limits<long>::max())
+        .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt (empty: none)")
         .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1, 256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
@@ -66,7 +67,17 @@ int main(int argc, char** argv) {
     tc.eval_interval = eval_interval;
     tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
     tc.threads = threads;
+    tc.snapshot_dir = snapshot_dir;
     tc.best_path = (dir / "policy.ckpt").string();
+    // The nominal and true-model walks of the final evaluation do not depend on the training: beside it.
+    evc.first_start_seed = static_cast<std::uint64_t>(eval_start_seed);
+    evc.threads = threads;
+    bullet::RabbitReferenceWalks reference;
+    tc.side_job = [&] {
+      bullet::RabbitEvaluationConfig one = evc;
+      one.threads = 1;  // on the background thread, beside SAC
+      reference = bullet::rabbit_reference_walks(tc.env, one);
+    };
     sc.seed = tc.seed;
     sc.warmup_steps = warmup;
     learn::Sac<float> sac(sc);
@@ -82,10 +93,9 @@ int main(int argc, char** argv) {
     // The kept policy (best selection score) from policy.ckpt, walked with the references from the evaluation starts.
     learn::Sac<float> best(sc);
     learn::load_sac_checkpoint(tc.best_path, best, nullptr);
-    evc.first_start_seed = static_cast<std::uint64_t>(eval_start_seed);
-    evc.threads = threads;
-    const bullet::RabbitEvaluation ev = bullet::evaluate_rabbit(best.actor(), tc.env, evc);
-    bullet::RabbitRunInfo info{seed, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()};
+    const bullet::RabbitEvaluation ev = bullet::evaluate_rabbit(best.actor(), tc.env, evc, &reference);
+    const bullet::RabbitRunInfo info{
+        seed, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(), sc};
     bullet::write_rabbit_report(dir, tc, tr, ev, info);
     bullet::print_rabbit_report(tr, ev, info);
     std::printf("wrote %s\n", out.c_str());

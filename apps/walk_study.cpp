@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
     int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long first_seed = static_cast<long>(bullet::evaluation_start_seed);
-    bool raw_starts = false, quiet = false;
+    bool raw_starts = false, quiet = false, curve = false;
     io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
                               "the distribution of steps walked per controller (with why the falls happen).");
     cli.add("policy", policies, "train_rabbit policy.ckpt files, comma-separated (one learned controller each)")
@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
         .add("threads", threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("sq", sq, "start perturbation of the joint angles, rad (std)", 0.0, 1.0)
         .add("sv", sv, "start perturbation of the joint velocities, rad/s (std)", 0.0, 10.0)
+        .add_switch("curve", curve, "the policies are train_rabbit --snapshots files (<run>/snapshots/policy_<env "
+                    "step>.ckpt): also write curve.csv/.svg, walks to the cap against env steps per run")
         .add_switch("raw-starts", raw_starts, "keep draws that put the swing toe below the ground (not lifted)")
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
         .add("residual-limit", residual_limit, "residual bound S the policies were trained with, N m", 1e-3, 150.0)
@@ -65,14 +67,26 @@ int main(int argc, char** argv) {
     sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
     std::vector<bullet::StudyController> cs;
+    std::vector<long long> curve_steps;  // env step and run of each controller's snapshot (--curve)
+    std::vector<std::string> curve_runs;
     for (const std::string& c : split(controllers)) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
         for (const std::string& p : split(policies)) {
           learn::Sac<float> sac(bullet::rabbit_sac_config(0));
           bullet::load_policy_flag("--policy", p, sac);
-          const std::string parent = std::filesystem::path(p).parent_path().filename().string();
-          cs.push_back(bullet::learned_study_controller("learned " + (parent.empty() ? p : parent), sac.actor(), sc.env));
+          std::filesystem::path parent = std::filesystem::path(p).parent_path();
+          if (curve) {
+            const long long step = bullet::snapshot_env_step(p);
+            if (step < 0) throw io::UsageError("--curve: '" + p + "' is not named policy_<env step>.ckpt");
+            curve_steps.resize(cs.size() + 1, -1);
+            curve_steps[cs.size()] = step;
+            if (parent.filename() == "snapshots") parent = parent.parent_path();
+          }
+          const std::string run = parent.filename().string().empty() ? p : parent.filename().string();
+          if (curve) curve_runs.resize(cs.size() + 1), curve_runs[cs.size()] = run;
+          const std::string tag = curve ? " @" + std::to_string(curve_steps[cs.size()]) : "";
+          cs.push_back(bullet::learned_study_controller("learned " + run + tag, sac.actor(), sc.env));
         }
       } else if (c == "nominal") {
         cs.push_back(bullet::nominal_study_controller(sc.env));
@@ -110,6 +124,22 @@ int main(int argc, char** argv) {
                             "steps walked from " + std::to_string(starts) + " perturbed starts (x" +
                                 io::detail::fmt(mass_scale) + " plant, cap " + std::to_string(steps) + ")",
                             dist, steps);
+    if (curve) {
+      std::vector<bullet::StudyCurvePoint> pts;
+      for (const auto& d : dist) {
+        const size_t k = static_cast<size_t>(&d - dist.data());
+        if (k >= curve_runs.size() || curve_runs[k].empty()) continue;
+        bullet::StudyCurvePoint p;
+        p.run = curve_runs[k];
+        p.env_step = curve_steps[k];
+        p.reached = d.reached.back(), p.walks = d.walks, p.median_steps = d.median_steps;
+        pts.push_back(p);
+      }
+      bullet::write_study_curve((dir / "curve.csv").string(), (dir / "curve.svg").string(),
+                                "learning curve: " + std::to_string(starts) + " perturbed starts (seeds " +
+                                    std::to_string(first_seed) + "+), cap " + std::to_string(steps) + " steps",
+                                pts, steps);
+    }
     for (const auto& d : dist) std::printf("%s\n", bullet::distribution_line(d).c_str());
     std::printf("%d of %d raw draws put the swing toe below the ground (%s); %.0f s simulated in %.1f s wall on %d "
                 "threads\nwrote %s\n",

@@ -28,19 +28,30 @@ struct RabbitEvaluation {
   std::vector<StudyController> controllers;  // learned, nominal, true
   std::vector<StudyWalk> walks;
   std::vector<WalkDistribution> distributions;
-  double seconds = 0;
+  double seconds = 0, reference_seconds = 0;  // the learned walks (and the rest); the reference walks
   long long plant_steps = 0;
   const WalkResult& first_walk(int controller) const;  // from the first start, with samples
 };
 
+// The walks of the nominal and true-model references from the evaluation starts: they do not depend on the
+// training, so train_rabbit runs them beside SAC (RabbitTrainConfig::side_job).
+struct RabbitReferenceWalks {
+  std::vector<StudyWalk> walks;  // controllers 1 (nominal) and 2 (true), in run_walk_study's order
+  double seconds = 0;
+};
+RabbitReferenceWalks rabbit_reference_walks(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg);
+
+// The learned walks from the same starts, then the three distributions. Without `reference` the reference walks
+// are run here too.
 RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
-                                 const RabbitEvaluationConfig& cfg);
+                                 const RabbitEvaluationConfig& cfg, const RabbitReferenceWalks* reference = nullptr);
 
 // What the app knows beyond the two results (flags and its own clock).
 struct RabbitRunInfo {
   long seed = 0;
   int threads = 1;
   double wall_seconds = 0;
+  learn::SacConfig sac{};  // the learner's settings (batch, updates per step, warm-up) for the report
 };
 
 // Writes every file; summary.json keeps the keys of earlier versions (the first start's walk per controller

@@ -32,6 +32,10 @@ struct RabbitTrainConfig {
   // Threads: >= 2 runs the selection walks on a second thread while SAC goes on training (a snapshot of the
   // policy is walked, so the numbers are the same for every thread count; only the wall time changes).
   int threads = 1;
+  // Work that does not depend on the training (train_rabbit's reference walks): run first on the background
+  // thread while SAC trains (threads >= 2), or before training (threads = 1).
+  std::function<void()> side_job;
+  std::string snapshot_dir;         // non-empty: every selection snapshot is saved there as policy_<env step>.ckpt
   std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
 };
 
@@ -58,10 +62,11 @@ struct RabbitEvalPoint {
 
 struct RabbitTrainResult {
   long long env_steps = 0, eval_env_steps = 0;
-  // eval_seconds: time spent in selection walks (on whichever thread); eval_wait_seconds: of that, the time
-  // the training thread waited for them (all of it with threads = 1).
+  // eval_seconds: time spent in selection walks (on whichever thread); eval_wait_seconds: the time the
+  // training thread spent on them, waiting or walking (all of it with threads = 1; with threads >= 2 the
+  // backlog left when training ends, which both threads then share).
   double wall_seconds = 0, eval_seconds = 0, eval_wait_seconds = 0, plant_seconds = 0, controller_seconds = 0,
-         sac_seconds = 0;
+         sac_seconds = 0, side_job_seconds = 0;
   long long updates = 0;
   std::vector<RabbitCurvePoint> curve;
   std::vector<RabbitEvalPoint> evals;

@@ -91,4 +91,17 @@ void write_study_walks_csv(const std::string& path, const std::vector<StudyContr
 void write_study_svg(const std::string& path, const std::string& title, const std::vector<WalkDistribution>& d,
                      int max_steps);
 
+// A learning curve from policy snapshots (train_rabbit --snapshots): for each run and env step, how many of the
+// study's starts the snapshot walked to the cap, and its median steps.
+struct StudyCurvePoint {
+  std::string run;
+  long long env_step = 0;
+  int reached = 0, walks = 0;
+  double median_steps = 0;
+};
+// "…/policy_5000.ckpt" -> 5000; -1 if the name does not have that form.
+long long snapshot_env_step(const std::string& path);
+void write_study_curve(const std::string& csv_path, const std::string& svg_path, const std::string& title,
+                       const std::vector<StudyCurvePoint>& points, int max_steps);
+
 }  // namespace minnorm::bullet

@@ -19,25 +19,53 @@ const WalkResult& RabbitEvaluation::first_walk(int controller) const {
   return walks.front().result;
 }
 
-RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
-                                 const RabbitEvaluationConfig& cfg) {
+namespace {
+WalkStudyConfig evaluation_study(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
   MINNORM_REQUIRE(cfg.starts >= 1 && cfg.max_steps >= 1 && cfg.threads >= 1, "evaluate_rabbit: starts ", cfg.starts,
                   ", max_steps ", cfg.max_steps, ", threads ", cfg.threads);
+  WalkStudyConfig s;
+  s.start_seeds = start_seed_range(cfg.first_start_seed, cfg.starts);
+  s.perturbation = cfg.perturbation;
+  s.max_steps = cfg.max_steps;
+  s.milestones.clear();
+  for (int m : {100, 1000})
+    if (m < cfg.max_steps) s.milestones.push_back(m);
+  s.milestones.push_back(cfg.max_steps);
+  s.threads = cfg.threads;
+  s.record_starts = 1;
+  s.env = env;
+  return s;
+}
+}  // namespace
+
+RabbitReferenceWalks rabbit_reference_walks(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RabbitReferenceWalks r;
+  r.walks = run_walk_study(evaluation_study(env, cfg), {nominal_study_controller(env), true_model_study_controller(env)});
+  for (StudyWalk& w : r.walks) ++w.controller;  // after the learned controller
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
+                                 const RabbitEvaluationConfig& cfg, const RabbitReferenceWalks* reference) {
   const auto t0 = std::chrono::steady_clock::now();
   RabbitEvaluation ev;
-  ev.study.start_seeds = start_seed_range(cfg.first_start_seed, cfg.starts);
-  ev.study.perturbation = cfg.perturbation;
-  ev.study.max_steps = cfg.max_steps;
-  ev.study.milestones.clear();
-  for (int m : {100, 1000})
-    if (m < cfg.max_steps) ev.study.milestones.push_back(m);
-  ev.study.milestones.push_back(cfg.max_steps);
-  ev.study.threads = cfg.threads;
-  ev.study.record_starts = 1;
-  ev.study.env = env;
+  ev.study = evaluation_study(env, cfg);
   ev.controllers = {learned_study_controller("learned", learned, env), nominal_study_controller(env),
                     true_model_study_controller(env)};
-  ev.walks = run_walk_study(ev.study, ev.controllers);
+  ev.walks = run_walk_study(ev.study, {ev.controllers[0]});
+  RabbitReferenceWalks own;
+  if (!reference) own = rabbit_reference_walks(env, cfg);
+  const RabbitReferenceWalks& ref = reference ? *reference : own;
+  MINNORM_REQUIRE(ref.walks.size() == 2 * ev.study.start_seeds.size(), "evaluate_rabbit: ", ref.walks.size(),
+                  " reference walks for ", ev.study.start_seeds.size(), " starts");
+  for (const StudyWalk& w : ref.walks) {
+    MINNORM_REQUIRE(w.start_seed == ev.study.start_seeds[static_cast<size_t>(w.start)],
+                    "evaluate_rabbit: the reference walks come from other starts");
+    ev.walks.push_back(w);
+  }
+  ev.reference_seconds = ref.seconds;
   ev.distributions = summarize_walk_study(ev.study, ev.controllers, ev.walks);
   for (const StudyWalk& w : ev.walks) ev.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -151,6 +179,11 @@ void write_rabbit_report(const std::filesystem::path& dir, const RabbitTrainConf
   starts.set("chain_prob", ec.chain_prob).set("start_sq", ec.start_sq).set("start_sv", ec.start_sv);
   starts.set("end_on_stance_lift", ec.end_on_stance_lift);
   j.set("training_starts", starts);
+  io::Json sac;
+  sac.set("batch_size", info.sac.batch_size).set("updates_per_step", info.sac.updates_per_step);
+  sac.set("warmup_steps", static_cast<long long>(info.sac.warmup_steps)).set("gamma", info.sac.gamma);
+  sac.set("actor_lr", info.sac.actor_lr).set("critic_lr", info.sac.critic_lr);
+  j.set("sac", sac);
   io::Json time;
   time.set("plant", tr.plant_seconds)
       .set("controller", tr.controller_seconds)
@@ -158,7 +191,8 @@ void write_rabbit_report(const std::filesystem::path& dir, const RabbitTrainConf
       .set("training_evaluation_walks", tr.eval_seconds)
       .set("training_evaluation_wait", tr.eval_wait_seconds)
       .set("training", tr.wall_seconds)
-      .set("final_evaluation", ev.seconds);
+      .set("final_evaluation", ev.seconds)
+      .set("reference_walks", ev.reference_seconds);
   j.set("time_seconds", time);
   io::Json dist;
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
@@ -180,10 +214,11 @@ void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev
               ev.study.start_seeds.size(), static_cast<unsigned long long>(ev.study.start_seeds.front()),
               static_cast<unsigned long long>(ev.study.start_seeds.back()), ev.study.max_steps, ev.study.threads);
   for (const WalkDistribution& d : ev.distributions) std::printf("  %s\n", distribution_line(d).c_str());
-  std::printf("wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), final "
-              "evaluation %.1f\n",
+  std::printf("wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), reference "
+              "walks %.1f (%s), final learned walks %.1f\n",
               info.wall_seconds, tr.sac_seconds, tr.plant_seconds, tr.controller_seconds, tr.eval_seconds,
-              tr.eval_wait_seconds, ev.seconds);
+              tr.eval_wait_seconds, ev.reference_seconds, info.threads >= 2 ? "beside training" : "before training",
+              ev.seconds);
 }
 
 }  // namespace minnorm::bullet

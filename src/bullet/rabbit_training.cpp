@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -28,17 +29,27 @@ learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
   c.warmup_steps = 1000;
   c.replay_capacity = 100'000;
   c.actor_output_scale = 1e-3;
+  // Two gradient steps per env step on minibatches of 128 (docs/rabbit_walks.md): the same compute per env step
+  // as one step at SB3's 256 within 10%, and the lever that made 8,000 to 10,000 env steps enough (one step at
+  // 256: 1 of 3 seeds walked at 10,000; two at 128: 3 of 3).
+  c.batch_size = 128;
+  c.updates_per_step = 2;
   c.seed = seed;
   return c;
 }
 
 RabbitTrainConfig default_rabbit_train_config() {
   RabbitTrainConfig c;
-  c.env_steps = 10'000;
+  c.env_steps = 8'000;
+  // Selection on many starts: 8 perturbed starts (seeds 100..107) x 10 steps every 1,000 env steps. Learned falls
+  // come within the first 8 steps (walk_study); 6-step selection walks kept policies that fell by step 12.
   c.eval_interval = 1'000;
   c.eval_walk_steps = 10;
   c.eval_start_seeds = start_seed_range(selection_start_seed, 8);
+  // Training starts at the full evaluation perturbation (the swing toe lifted onto the ground), and half of the
+  // episodes that end in a step go on from there (the policy's own post-impact states).
   c.env.start_sq = 0.025, c.env.start_sv = 0.1;
+  c.env.chain_prob = 0.5;
   return c;
 }
 
@@ -106,6 +117,21 @@ class BackgroundQueue {
     }
     cv_.notify_all();
   }
+  // Runs queued jobs on the calling thread too (beside the worker) until none is left, then waits for the
+  // worker: the backlog at the end of training is shared by both threads.
+  void drain() {
+    for (;;) {
+      std::function<void()> job;
+      {
+        const std::lock_guard<std::mutex> lock(mu_);
+        if (jobs_.empty()) break;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      run(job);
+    }
+    wait();
+  }
   // Blocks until every submitted job has run; rethrows the first exception of a job.
   void wait() {
     std::unique_lock<std::mutex> lock(mu_);
@@ -128,18 +154,26 @@ class BackgroundQueue {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
-      try {
-        if (!error_) job();
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mu_);
-        if (!error_) error_ = std::current_exception();
-      }
-      {
-        const std::lock_guard<std::mutex> lock(mu_);
-        --pending_;
-      }
-      done_cv_.notify_all();
+      run(job);
     }
+  }
+  void run(const std::function<void()>& job) {
+    bool skip = false;
+    {
+      const std::lock_guard<std::mutex> lock(mu_);
+      skip = error_ != nullptr;
+    }
+    try {
+      if (!skip) job();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mu_);
+      if (!error_) error_ = std::current_exception();
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mu_);
+      --pending_;
+    }
+    done_cv_.notify_all();
   }
 
   std::thread worker_;
@@ -184,6 +218,13 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   sel.threads = std::max(1, cfg.threads - 1);
   sel.env = cfg.env;
   BackgroundQueue queue(cfg.threads >= 2);
+  double side_seconds = 0;
+  if (cfg.side_job)
+    queue.submit([&cfg, &side_seconds] {
+      const auto t0 = clock::now();
+      cfg.side_job();
+      side_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    });
   double wait_seconds = 0;
   auto run_eval = [&](long long step) {
     snaps.emplace_back();
@@ -239,7 +280,7 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   run_eval(sac.env_steps());
   {
     const auto t0 = clock::now();
-    queue.wait();
+    queue.drain();
     wait_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   }
   // The kept policy: the largest score, ties to the later one (trained on more data).
@@ -253,6 +294,12 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
     s.point.kept = &s == best;
     res.evals.push_back(s.point);
   }
+  if (!cfg.snapshot_dir.empty()) {
+    std::filesystem::create_directories(cfg.snapshot_dir);
+    for (const Snapshot& s : snaps)
+      s.record.save((std::filesystem::path(cfg.snapshot_dir) / ("policy_" + std::to_string(s.point.env_step) + ".ckpt")).string());
+  }
+  res.side_job_seconds = side_seconds;
   res.best_score = best->point.score;
   res.best_at = best->point.env_step;
   if (!cfg.best_path.empty()) best->record.save(cfg.best_path);

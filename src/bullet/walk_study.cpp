@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 
@@ -204,6 +205,43 @@ void write_study_svg(const std::string& path, const std::string& title, const st
                                                       std::to_string(max_steps) + ")", 12, "middle");
   c.text(x0 + (width - left - right) / 2, yb + 48, "green: reached the cap; red: fell", 12, "middle");
   c.write(path);
+}
+
+long long snapshot_env_step(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  const std::string pre = "policy_", post = ".ckpt";
+  if (name.size() <= pre.size() + post.size() || name.compare(0, pre.size(), pre) != 0 ||
+      name.compare(name.size() - post.size(), post.size(), post) != 0)
+    return -1;
+  const std::string digits = name.substr(pre.size(), name.size() - pre.size() - post.size());
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 15) return -1;
+  return std::stoll(digits);
+}
+
+void write_study_curve(const std::string& csv_path, const std::string& svg_path, const std::string& title,
+                       const std::vector<StudyCurvePoint>& points, int max_steps) {
+  io::CsvWriter csv(csv_path, {"run", "env_step", "reached_cap", "walks", "median_steps"});
+  std::vector<std::string> runs;
+  for (const StudyCurvePoint& p : points)
+    if (std::find(runs.begin(), runs.end(), p.run) == runs.end()) runs.push_back(p.run);
+  io::Panel reached{"starts walked to the cap (" + std::to_string(max_steps) + " steps)", "env steps", "starts", {}};
+  io::Panel med{"median steps walked", "env steps", "steps", {}};
+  for (size_t r = 0; r < runs.size(); ++r) {
+    io::Series a{runs[r], {}, {}}, b{runs[r], {}, {}};
+    a.markers = b.markers = true;
+    for (const StudyCurvePoint& p : points) {
+      if (p.run != runs[r]) continue;
+      csv.row({static_cast<double>(r), static_cast<double>(p.env_step), static_cast<double>(p.reached),
+               static_cast<double>(p.walks), p.median_steps});
+      a.x.push_back(static_cast<double>(p.env_step)), a.y.push_back(p.reached);
+      b.x.push_back(static_cast<double>(p.env_step)), b.y.push_back(p.median_steps);
+    }
+    reached.series.push_back(a), med.series.push_back(b);
+  }
+  io::Figure fig;
+  fig.title = title;
+  fig.panels = {reached, med};
+  io::write_svg(svg_path, fig);
 }
 
 }  // namespace minnorm::bullet

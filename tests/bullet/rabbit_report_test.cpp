@@ -69,7 +69,7 @@ int main() {
   CHECK(!e1.first_walk(0).samples.empty() && e1.walks[1].result.samples.empty());
   CHECK(e1.study.start_seeds.front() == bullet::evaluation_start_seed);
 
-  bullet::write_rabbit_report(dir, tc, res[0], e1, {2, 1, 1.0});
+  bullet::write_rabbit_report(dir, tc, res[0], e1, {2, 1, 1.0, tiny_sac()});
   for (const char* f : {"summary.json", "learning_curve.csv", "learning_curve.svg", "eval_walks.csv", "final_walks.csv",
                         "comparison.csv", "comparison.svg"})
     CHECK_MSG(std::filesystem::exists(dir / f), f << " missing");
