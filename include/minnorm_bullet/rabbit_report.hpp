@@ -18,7 +18,7 @@ namespace minnorm::bullet {
 struct RabbitEvaluationConfig {
   std::uint64_t first_start_seed = evaluation_start_seed;
   int starts = 10;
-  int max_steps = 30;
+  int max_steps = 20;
   StartPerturbation perturbation{};
   int threads = 1;
 };
