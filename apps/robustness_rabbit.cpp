@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
     for (double s : qdot_levels) rc.noises.push_back({0, s, 0});
     for (double s : u_levels) rc.noises.push_back({0, 0, s});
     rc.seeds = seeds, rc.seed = static_cast<std::uint64_t>(seed), rc.max_steps = max_steps, rc.threads = threads;
-    bullet::RabbitTrainConfig tc;
+    bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(train_seed);
+    tc.threads = threads;
     tc.env.base_model = files.model();
     tc.env.plant.gait = files.gait;
     tc.env.plant.toe_radius = files.description.toe_radius;
