@@ -2,7 +2,6 @@
 // the Bullet plant, keep the best policy by selection walks from several perturbed starts, then walk the kept
 // policy, the nominal and the true-model controllers from the evaluation starts (rabbit_report.hpp). Writes
 // summary.json, policy.ckpt, CSV and SVG. --threads runs the walks on threads (same numbers for any count).
-#include <chrono>
 #include <cstdio>
 #include <thread>
 
@@ -67,48 +66,31 @@ int main(int argc, char** argv) {
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published
     // at the end (io/atomic_file.hpp): an interrupted run leaves the previous run's files as they were.
     io::OutputSet outputs(dir);
-    const auto wall0 = std::chrono::steady_clock::now();
-
     tc.env_steps = env_steps;
     tc.seed = static_cast<std::uint64_t>(seed);
     tc.eval_interval = eval_interval;
     tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
-    tc.threads = threads;
     tc.snapshot_dir = snapshot_dir;
     tc.env.base_model = files.model();
     tc.env.plant.gait = files.gait;
     tc.env.plant.toe_radius = files.description.toe_radius;
     tc.best_path = outputs.path("policy.ckpt");
-    // The nominal and true-model walks of the final evaluation do not depend on the training: beside it.
     evc.first_start_seed = static_cast<std::uint64_t>(eval_start_seed);
     evc.threads = threads;
-    bullet::RabbitReferenceWalks reference;
-    tc.side_job = [&] {
-      bullet::RabbitEvaluationConfig one = evc;
-      one.threads = 1;  // on the background thread, beside SAC
-      reference = bullet::rabbit_reference_walks(tc.env, one);
-    };
-    sc.seed = tc.seed;
     sc.warmup_steps = warmup;
-    learn::Sac<float> sac(sc);
     io::ProgressBar bar(env_steps, "train", !quiet);
-    const bullet::RabbitTrainResult tr =
-        bullet::train_rabbit(sac, tc, [&](long long k, long episodes, double mean_r, int walk) {
+    const bullet::RabbitRun run =
+        bullet::run_rabbit_experiment(tc, sc, evc, [&](long long k, long episodes, double mean_r, int walk) {
           char info[160];
           std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d", episodes, mean_r, walk);
           bar.update(static_cast<long>(k), info);
         });
     bar.finish();
-
-    // The kept policy (best selection score) from policy.ckpt, walked with the references from the evaluation starts.
-    learn::Sac<float> best(sc);
-    learn::load_sac_checkpoint(tc.best_path, best, nullptr);
-    const bullet::RabbitEvaluation ev = bullet::evaluate_rabbit(best.actor(), tc.env, evc, &reference);
-    const bullet::RabbitRunInfo info{
-        seed, threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(), sc, files.model_path, files.gait_path};
-    bullet::write_rabbit_report(outputs, tc, tr, ev, info);
+    sc.seed = tc.seed;
+    const bullet::RabbitRunInfo info{seed, threads, run.wall_seconds, sc, files.model_path, files.gait_path};
+    bullet::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
     outputs.publish();
-    bullet::print_rabbit_report(tr, ev, info);
+    bullet::print_rabbit_report(run.train, run.evaluation, info);
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

@@ -47,6 +47,17 @@ RabbitReferenceWalks rabbit_reference_walks(const RabbitEnvConfig& env, const Ra
 RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
                                  const RabbitEvaluationConfig& cfg, const RabbitReferenceWalks* reference = nullptr);
 
+// A whole run as train_rabbit makes it: SAC (seeded with train.seed) on train's settings, the reference walks of
+// the final evaluation beside it, then the kept policy (read back from train.best_path, which must be set) walked
+// from the evaluation starts. eval.threads is also the walks' thread count during training.
+struct RabbitRun {
+  RabbitTrainResult train;
+  RabbitEvaluation evaluation;
+  double wall_seconds = 0;
+};
+RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,
+                                const RabbitTrainProgress& progress = {});
+
 // What the app knows beyond the two results (flags and its own clock).
 struct RabbitRunInfo {
   long seed = 0;

@@ -98,6 +98,7 @@ void write_learning_curve(io::OutputSet& out, const RabbitTrainResult& tr, long 
   for (const auto& e : tr.evals)
     ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
             static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0});
+  csv.close(), ev.close();  // a CsvWriter's file appears only at close() (io/atomic_file.hpp)
   io::Series r{"mean reward per step (episode)", {}, {}}, w{"selection score (steps walked, all starts)", {}, {}},
       wmin{"min over starts", {}, {}};
   wmin.dashed = true;
@@ -141,10 +142,35 @@ void write_comparison(io::OutputSet& out, const RabbitEvaluation& ev) {
     }
     csv.row(row);
   }
+  csv.close();
   fig.panels.push_back(py), fig.panels.push_back(pu);
   io::write_svg(out.path("comparison.svg"), fig);
 }
 }  // namespace
+
+RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,
+                                const RabbitTrainProgress& progress) {
+  MINNORM_REQUIRE(!train.best_path.empty(), "run_rabbit_experiment: train.best_path is empty");
+  const auto wall0 = std::chrono::steady_clock::now();
+  train.threads = eval.threads;
+  // The nominal and true-model walks of the final evaluation do not depend on the training: beside it.
+  RabbitReferenceWalks reference;
+  train.side_job = [&] {
+    RabbitEvaluationConfig one = eval;
+    one.threads = 1;  // on the background thread, beside SAC
+    reference = rabbit_reference_walks(train.env, one);
+  };
+  sac.seed = train.seed;
+  learn::Sac<float> learner(sac);
+  RabbitRun run;
+  run.train = train_rabbit(learner, train, progress);
+  // The kept policy (best selection score), walked with the references from the evaluation starts.
+  learn::Sac<float> best(sac);
+  learn::load_sac_checkpoint(train.best_path, best, nullptr);
+  run.evaluation = evaluate_rabbit(best.actor(), train.env, eval, &reference);
+  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return run;
+}
 
 void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const RabbitTrainResult& tr,
                          const RabbitEvaluation& ev, const RabbitRunInfo& info) {

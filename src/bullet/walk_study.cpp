@@ -174,6 +174,7 @@ void write_study_walks_csv(const std::string& path, const std::vector<StudyContr
              r.stance_lift_times.empty() ? nan : r.stance_lift_times.front(),
              r.scuff_times.empty() ? nan : r.scuff_times.front()});
   }
+  csv.close();
 }
 
 void write_study_svg(const std::string& path, const std::string& title, const std::vector<WalkDistribution>& d,
@@ -239,6 +240,7 @@ void write_study_curve(const std::string& csv_path, const std::string& svg_path,
     }
     reached.series.push_back(a), med.series.push_back(b);
   }
+  csv.close();
   io::Figure fig;
   fig.title = title;
   fig.panels = {reached, med};

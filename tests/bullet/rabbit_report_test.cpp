@@ -69,14 +69,19 @@ int main() {
   CHECK(!e1.first_walk(0).samples.empty() && e1.walks[1].result.samples.empty());
   CHECK(e1.study.start_seeds.front() == bullet::evaluation_start_seed);
 
-  bullet::write_rabbit_report(dir, tc, res[0], e1, {2, 1, 1.0, tiny_sac()});
+  {
+    io::OutputSet outputs(dir);
+    bullet::write_rabbit_report(outputs, tc, res[0], e1, {2, 1, 1.0, tiny_sac(), "model.urdf", "gait.txt"});
+    outputs.publish();
+  }
   for (const char* f : {"summary.json", "learning_curve.csv", "learning_curve.svg", "eval_walks.csv", "final_walks.csv",
                         "comparison.csv", "comparison.svg"})
     CHECK_MSG(std::filesystem::exists(dir / f), f << " missing");
   const std::string j = read(dir / "summary.json");
   for (const char* key : {"\"env_steps\"", "\"eval_env_steps\"", "\"eval_start_seed\"", "\"best_policy_env_step\"",
                           "\"time_seconds\"", "\"learned\"", "\"nominal\"", "\"true\"", "\"steps_walked\"",
-                          "\"torque_rms\"", "\"distribution\"", "\"reached_2\"", "\"median_steps\"", "\"selection\""})
+                          "\"torque_rms\"", "\"distribution\"", "\"reached_2\"", "\"median_steps\"", "\"selection\"",
+                          "\"model\": \"model.urdf\""})
     CHECK_MSG(j.find(key) != std::string::npos, key << " missing in summary.json");
   std::filesystem::remove_all(dir);
   return minnorm_test::report();
