@@ -63,7 +63,10 @@ void describe(A& a, PendulumControllerFile& f) {
   a.field("plant_l2", f.plant.l2), a.field("plant_g", f.plant.g);
   a.field("dt", f.dt);
   a.field("lambda", f.lambda);
-  a.field("torque_limit", f.torque_limit);
+  // No actuator limit (inf) is stored as 0: a checkpoint holds finite values only (io/checkpoint.hpp).
+  double stored_limit = std::isinf(f.torque_limit) ? 0.0 : f.torque_limit;
+  a.field("torque_limit", stored_limit);
+  f.torque_limit = stored_limit == 0 ? std::numeric_limits<double>::infinity() : stored_limit;
   a.field("theta_ridge", f.theta_ridge);
   a.field("substeps", f.substeps);
   a.field("learner", f.learner);
@@ -98,7 +101,7 @@ void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
   positive("dt", f.dt, 10), positive("lambda", f.lambda, 1e12);
   if (!(f.structure_floor >= 0 && f.structure_floor < 1e6)) r.fail("record 'structure_floor' = ", f.structure_floor);
   if (!(f.theta_ridge >= 0 && f.theta_ridge <= 1)) r.fail("record 'theta_ridge' = ", f.theta_ridge, ", expected in [0, 1]");
-  if (!(f.torque_limit > 0)) r.fail("record 'torque_limit' = ", f.torque_limit, ", expected > 0 (inf for none)");
+  if (!(f.torque_limit > 0)) r.fail("record 'torque_limit' = ", f.torque_limit, ", expected > 0 (stored 0 for none)");
   if (f.substeps < 1 || f.substeps > 100000) r.fail("record 'substeps' = ", f.substeps, ", expected 1 to 100000");
   for (const auto* p : {&f.model, &f.plant})
     for (double v : {p->m1, p->m2, p->l1, p->l2, p->g})
