@@ -17,10 +17,11 @@
 #include <functional>
 #include <vector>
 
-#include "minnorm/control/dense_qp.hpp"
+#include "minnorm/core/statistics.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/json.hpp"
+#include "minnorm/rabbit/clf_qp_controller.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
@@ -32,67 +33,6 @@ using rabbit::Q;
 using rabbit::U;
 using Clock = std::chrono::steady_clock;
 
-// The online CLF-QP in z = (u, delta): H = 2 diag(1, 1, 1, 1, p), rows [L_g V, -1] z <= -a and the box.
-class ClfQpController {
- public:
-  ClfQpController(const rabbit::Model& model, const rabbit::Gait& gait, const ResClfConfig& clf, double slack_weight,
-                  double torque_limit)
-      : model_(model), gait_(gait), clf_(clf), p_(slack_weight), limit_(torque_limit) {
-    A_.setZero();
-    A_(0, 4) = -1;
-    A_.block<4, 4>(1, 0).setIdentity();
-    A_.block<4, 4>(5, 0) = -Matrix<4, 4>::Identity();
-    b_.setConstant(limit_);
-    H_ = 2 * Matrix<5, 5>::Identity();
-    H_(4, 4) = 2 * p_;
-  }
-
-  // The full per-call cost: HZD terms of the model, V and its Lie derivatives, then the QP.
-  U act(const Q& q, const Q& qdot) {
-    const rabbit::HzdTerms t = rabbit::hzd_terms(model_, gait_, q, qdot);
-    const rabbit::Eta eta = t.eta();
-    const auto lie = clf_.lie_u<4>(eta, t.lf2y, t.lglfy);
-    return solve(lie.lf_v + clf_.rate(eta), lie.lg_v);
-  }
-
-  // The QP alone, on given a = L_f V + rate and b = L_g V (factors H each call, as a generic online solver).
-  U solve(double a, const Matrix<1, 4>& lg_v) {
-    A_.block<1, 4>(0, 0) = lg_v;
-    b_(0) = -a;
-    const auto& r = qp_.solve(H_, Vector<5>::Zero(), A_, b_);
-    last_ok_ = r.ok();
-    last_delta_ = r.z(4);
-    return r.z.head<4>();
-  }
-  bool last_ok() const { return last_ok_; }
-  double last_delta() const { return last_delta_; }
-
- private:
-  rabbit::Model model_;
-  rabbit::Gait gait_;
-  ResClf<4> clf_;
-  double p_, limit_;
-  Matrix<5, 5> H_;
-  Matrix<9, 5> A_;
-  Vector<9> b_;
-  DenseQp<5, 9> qp_;
-  bool last_ok_ = true;
-  double last_delta_ = 0;
-};
-
-struct Quartiles {
-  double q1 = 0, median = 0, q3 = 0;
-};
-Quartiles quartiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto at = [&](double f) {  // linear interpolation between order statistics
-    const double x = f * static_cast<double>(v.size() - 1);
-    const size_t i = static_cast<size_t>(x);
-    const double w = x - static_cast<double>(i);
-    return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
-  };
-  return {at(0.25), at(0.5), at(0.75)};
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,7 +64,7 @@ int main(int argc, char** argv) {
     // The learned controller: a train_rabbit checkpoint (checked before any work), or an untrained network
     // of the same shape.
     learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
-    if (!policy_file.empty()) bullet::load_policy_flag("--policy", policy_file, sac);
+    if (!policy_file.empty()) io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
     const auto dir = io::prepare_out_dir(out);
 
     const rabbit::Gait gait = files.gait;
@@ -164,7 +104,7 @@ int main(int argc, char** argv) {
     const double record_seconds = std::chrono::duration<double>(Clock::now() - rec0).count();
 
     bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit, files.model());
-    ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);
+    rabbit::ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);
 
     // Agreement of the CLF-QP with the exact bounded min-norm solution (huge p: they should agree where the
     // constraint can be met within the box), and the slack it takes.

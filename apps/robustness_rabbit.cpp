@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
     tc.env.plant.toe_radius = files.description.toe_radius;
     rc.env = tc.env;
     learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
-    if (!policy_file.empty()) bullet::load_policy_flag("--policy", policy_file, sac);  // checked before any work
+    if (!policy_file.empty())  // checked before any work
+      io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
     const auto dir = io::prepare_out_dir(out);
     // All outputs (a policy trained here too) are published together at the end (io/atomic_file.hpp).
     io::OutputSet outputs(dir);

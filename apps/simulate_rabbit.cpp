@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
       learn::Sac<float> sac(bullet::rabbit_sac_config(0));
-      bullet::load_policy_flag("--policy", policy_file, sac);
+      io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
       learned = std::make_shared<bullet::LearnedRabbitController<float>>(
           sac.actor(), gait, residual_limit, torque_limit > 0 ? torque_limit : 1e9, files.model());
     } else if (!policy_file.empty()) {

@@ -80,9 +80,6 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const
 
 // The deterministic policy of `sac` as a walking controller (a LearnedRabbitController<float>).
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec);
-// Loads a train_rabbit policy.ckpt given on the command line as `flag`; a missing, corrupt or
-// wrong-shape file becomes an io::UsageError naming the flag (the apps exit 2 with one line).
-void load_policy_flag(const std::string& flag, const std::string& path, learn::Sac<float>& sac);
 
 // on_progress(env_step, episodes, mean_reward_recent, last_eval_walk) is called every 250 env steps
 // (if set). SAC runs in src/bullet/rabbit_training.cpp with learn::train (learn/sac_train.hpp).

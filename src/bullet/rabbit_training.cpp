@@ -66,14 +66,6 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
 }
 
-void load_policy_flag(const std::string& flag, const std::string& path, learn::Sac<float>& sac) {
-  try {
-    learn::load_sac_checkpoint(path, sac, nullptr);
-  } catch (const io::CheckpointError& e) {
-    throw io::UsageError(flag + ": " + e.what());
-  }
-}
-
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
   auto ctrl = std::make_shared<LearnedRabbitController<float>>(sac.actor(), ec.plant.gait, ec.residual_limit,
                                                                ec.torque_limit, ec.base_model);

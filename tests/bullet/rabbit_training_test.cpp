@@ -1,4 +1,4 @@
-// Loading a train_rabbit policy as the apps do (bullet::load_policy_flag in minnorm_bullet/rabbit_training.hpp):
+// Loading a train_rabbit policy as the apps do (io::load_flag_file with learn::load_sac_checkpoint):
 // a saved policy loads; one whose weights hold NaN, Inf or 3e38 behind a valid checksum is refused as a usage
 // error naming the flag, the record and the entry; so are a directory and /dev/zero, at once.
 #include <unistd.h>
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 static std::string usage_error(const std::string& path) {
   learn::Sac<float> sac(bullet::rabbit_sac_config(0));
   try {
-    bullet::load_policy_flag("--policy", path, sac);
+    io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(path, sac, nullptr); });
   } catch (const io::UsageError& e) {
     return e.what();
   }

@@ -22,6 +22,7 @@
 
 #include "minnorm/core/require.hpp"
 #include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/checkpoint.hpp"
 #include "minnorm/io/parse_error.hpp"
 
 namespace minnorm::io {
@@ -29,6 +30,19 @@ namespace minnorm::io {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Runs load() on the file a flag names: a file the library refuses (CheckpointError, ParseError) becomes a
+// UsageError naming the flag, so the app exits 2 with one line. (The library itself never throws UsageError.)
+template <class Load>
+void load_flag_file(const std::string& flag, Load&& load) {
+  try {
+    load();
+  } catch (const CheckpointError& e) {
+    throw UsageError(flag + ": " + e.what());
+  } catch (const ParseError& e) {
+    throw UsageError(flag + ": " + e.what());
+  }
+}
 
 // The whole of v as a T in [lo, hi] (finite, no leading '+' or space, no hex), or a UsageError naming the flag.
 template <class T>
@@ -106,16 +120,17 @@ class Cli {
     return *this;
   }
 
-  // List flag "a,b": one or more of `choices`, no entry twice.
+  // List flag "a,b": one or more of `choices` (any entries when there are none, e.g. file names), no entry twice.
   Cli& add_list(const std::string& name, std::vector<std::string>& target, const std::string& help,
-                std::vector<std::string> choices) {
-    std::string def, h = help + " {";
+                std::vector<std::string> choices = {}) {
+    std::string def, h = help;
     for (std::size_t i = 0; i < target.size(); ++i) def += (i ? "," : "") + target[i];
-    for (std::size_t i = 0; i < choices.size(); ++i) h += (i ? "|" : "") + choices[i];
-    flags_.push_back({name, h + "}", def, false, [name, &target, choices](const std::string& v) {
+    for (std::size_t i = 0; i < choices.size(); ++i) h += (i ? "|" : " {") + choices[i];
+    if (!choices.empty()) h += "}";
+    flags_.push_back({name, h, def, false, [name, &target, choices](const std::string& v) {
                         std::vector<std::string> parsed;
                         for (const std::string& item : split_flag_list(name, v)) {
-                          if (std::find(choices.begin(), choices.end(), item) == choices.end())
+                          if (!choices.empty() && std::find(choices.begin(), choices.end(), item) == choices.end())
                             throw UsageError("--" + name + ": '" + shorten(item) + "' is not one of the allowed values");
                           if (std::find(parsed.begin(), parsed.end(), item) != parsed.end())
                             throw UsageError("--" + name + ": '" + item + "' is listed twice");

@@ -10,6 +10,7 @@
 
 #include "minnorm/clf/res_clf.hpp"
 #include "minnorm/rabbit/hzd.hpp"
+#include "minnorm/rabbit/walking_controller.hpp"
 
 namespace minnorm::rabbit {
 
@@ -61,5 +62,6 @@ class RabbitController {
   ControllerConfig config_;
   ResClf<4> clf_;
 };
+static_assert(WalkingController<RabbitController>);
 
 }  // namespace minnorm::rabbit
