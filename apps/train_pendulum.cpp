@@ -12,8 +12,10 @@ int main(int argc, char** argv) {
   return io::run_app("train_pendulum", [&] {
     // A preset sets the defaults; flags after it override them.
     std::string preset = "default", evaluate_file;
-    for (int i = 1; i + 1 < argc; ++i)
-      if (std::strcmp(argv[i], "--preset") == 0) preset = argv[i + 1];
+    for (int i = 1; i < argc; ++i) {
+      if (std::strcmp(argv[i], "--preset") == 0 && i + 1 < argc) preset = argv[i + 1];
+      if (std::strncmp(argv[i], "--preset=", 9) == 0) preset = argv[i] + 9;
+    }
     PendulumExperimentConfig cfg = preset == "paper" ? pendulum_paper_preset() : PendulumExperimentConfig{};
     auto& fit = std::get<LocalModelFitConfig>(cfg.learners);
     auto& pg = std::get<PolicyGradientConfig>(cfg.learners);
@@ -56,13 +58,7 @@ int main(int argc, char** argv) {
       throw io::UsageError("--rollouts must be even for pg (antithetic pairs), got " + std::to_string(cfg.rollouts));
     cfg.progress = !quiet;
     PendulumControllerFile file;
-    if (!evaluate_file.empty()) {
-      try {
-        file = load_pendulum_controller(evaluate_file);
-      } catch (const io::CheckpointError& e) {
-        throw io::UsageError(std::string("--evaluate: ") + e.what());
-      }
-    }
+    if (!evaluate_file.empty()) io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
     const auto dir = io::prepare_out_dir(out);
     const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
     std::string policy_file;

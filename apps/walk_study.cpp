@@ -7,37 +7,29 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_study.hpp"
-
-namespace {
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) v.push_back(item);
-  return v;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace minnorm;
   return io::run_app("walk_study", [&] {
-    std::string policies, controllers = "learned,nominal,true", out = "out/walk_study";
+    std::vector<std::string> policies, controllers = {"learned", "nominal", "true"};
+    std::string out = "out/walk_study";
+    rabbit::RabbitModelFiles files;
     double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
     int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long first_seed = static_cast<long>(bullet::evaluation_start_seed);
     bool raw_starts = false, quiet = false, curve = false;
     io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
                               "the distribution of steps walked per controller (with why the falls happen).");
-    cli.add("policy", policies, "train_rabbit policy.ckpt files, comma-separated (one learned controller each)")
-        .add("controllers", controllers, "comma-separated subset of learned,nominal,true")
+    cli.add_list("policy", policies, "train_rabbit policy.ckpt files, comma-separated (one learned controller each)")
+        .add_list("controllers", controllers, "comma-separated, each at most once", {"learned", "nominal", "true"})
         .add("starts", starts, "perturbed starts", 1, 100000)
         .add("first-seed", first_seed, "perturbed_start seed of the first start (training and selection use others)",
              0L, std::numeric_limits<long>::max())
@@ -53,8 +45,9 @@ int main(int argc, char** argv) {
         .add("torque-limit", torque_limit, "actuator box, N m", 1.0, 1e4)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
+    files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
-    const auto dir = io::prepare_out_dir(out);
+    files.load();
 
     bullet::WalkStudyConfig sc;
     sc.start_seeds = bullet::start_seed_range(static_cast<std::uint64_t>(first_seed), starts);
@@ -66,15 +59,18 @@ int main(int argc, char** argv) {
     sc.env.plant_mass_scale = mass_scale;
     sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
+    sc.env.base_model = files.model();
+    sc.env.plant.gait = files.gait;
+    sc.env.plant.toe_radius = files.description.toe_radius;
     std::vector<bullet::StudyController> cs;
     std::vector<long long> curve_steps;  // env step and run of each controller's snapshot (--curve)
     std::vector<std::string> curve_runs;
-    for (const std::string& c : split(controllers)) {
+    for (const std::string& c : controllers) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
-        for (const std::string& p : split(policies)) {
+        for (const std::string& p : policies) {
           learn::Sac<float> sac(bullet::rabbit_sac_config(0));
-          bullet::load_policy_flag("--policy", p, sac);
+          io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(p, sac, nullptr); });
           std::filesystem::path parent = std::filesystem::path(p).parent_path();
           if (curve) {
             const long long step = bullet::snapshot_env_step(p);
@@ -97,6 +93,8 @@ int main(int argc, char** argv) {
       }
     }
     if (cs.empty()) throw io::UsageError("--controllers: none given");
+    // Every flag and input file is checked above; the outputs are published together at the end.
+    io::OutputSet outputs(io::prepare_out_dir(out));
 
     const auto wall0 = std::chrono::steady_clock::now();
     io::ProgressBar bar(static_cast<long>(cs.size()) * starts, "walks", !quiet);
@@ -118,9 +116,9 @@ int main(int argc, char** argv) {
     io::Json per;
     for (const auto& d : dist) per.set(d.name, bullet::distribution_json(d));
     j.set("controllers", per);
-    j.write((dir / "summary.json").string());
-    bullet::write_study_walks_csv((dir / "walks.csv").string(), cs, walks);
-    bullet::write_study_svg((dir / "walks.svg").string(),
+    j.write(outputs.path("summary.json"));
+    bullet::write_study_walks_csv(outputs.path("walks.csv"), cs, walks);
+    bullet::write_study_svg(outputs.path("walks.svg"),
                             "steps walked from " + std::to_string(starts) + " perturbed starts (x" +
                                 io::detail::fmt(mass_scale) + " plant, cap " + std::to_string(steps) + ")",
                             dist, steps);
@@ -135,11 +133,12 @@ int main(int argc, char** argv) {
         p.reached = d.reached.back(), p.walks = d.walks, p.median_steps = d.median_steps;
         pts.push_back(p);
       }
-      bullet::write_study_curve((dir / "curve.csv").string(), (dir / "curve.svg").string(),
+      bullet::write_study_curve(outputs.path("curve.csv"), outputs.path("curve.svg"),
                                 "learning curve: " + std::to_string(starts) + " perturbed starts (seeds " +
                                     std::to_string(first_seed) + "+), cap " + std::to_string(steps) + " steps",
                                 pts, steps);
     }
+    outputs.publish();
     for (const auto& d : dist) std::printf("%s\n", bullet::distribution_line(d).c_str());
     std::printf("%d of %d raw draws put the swing toe below the ground (%s); %.0f s simulated in %.1f s wall on %d "
                 "threads\nwrote %s\n",

@@ -143,6 +143,21 @@ if(MINNORM_BUILD_APPS)
     PATTERN "--epochs is given more than once" ARGS --epochs 1 --epochs=2 --out out)
   minnorm_app_test(NAME simulate_rabbit_flag_as_value APP simulate_rabbit EXPECTED 2 ABSENT --quiet
     PATTERN "--out needs a value, got the flag '--quiet'" ARGS --steps 1 --out --quiet)
+  # 5: lambda is refused outside the range --help prints, before any folder exists; its top end trains.
+  minnorm_app_test(NAME train_pendulum_lambda_range APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--lambda" ARGS --lambda 1e9 --out out)
+  minnorm_app_test(NAME train_pendulum_lambda_max APP train_pendulum EXPECTED 0 EXISTS out/summary.json
+    ARGS --lambda 1e8 --epochs 2 --rollouts 20 --centres 8 --test-states 200 --oracle-states 200
+         --stabilize-states 2 --quiet --out out)
+  minnorm_app_test(NAME train_pendulum_preset_equals APP train_pendulum EXPECTED 0 PATTERN "learner pg, basis rbf"
+    ARGS --preset=paper --epochs 1 --rollouts 20 --centres 8 --test-states 200 --oracle-states 200
+         --stabilize-states 2 --quiet --out out)
+  minnorm_app_test(NAME walk_study_repeated_controller APP walk_study EXPECTED 2 ABSENT out
+    PATTERN "'nominal' is listed twice" ARGS --controllers nominal,nominal --out out)
+  minnorm_app_test(NAME walk_study_learned_needs_policy APP walk_study EXPECTED 2 ABSENT out
+    PATTERN "needs --policy" ARGS --controllers learned --out out)
+  minnorm_app_test(NAME reproduce_paper_bad_flag APP reproduce_paper EXPECTED 2 ABSENT docs
+    PATTERN "--walk-starts" ARGS --walk-starts 0 --out docs)
   # 10: a usage error creates no output folder.
   minnorm_app_test(NAME simulate_rabbit_usage_no_folder APP simulate_rabbit EXPECTED 2 ABSENT out
     PATTERN "--controller learned needs --policy FILE" ARGS --controller learned --out out)
