@@ -3,10 +3,11 @@
 #   bash setup.sh run    install what is missing, build in Release, run train_pendulum with defaults
 #   bash setup.sh test   install what is missing, build in Release in build-test/ (clang++ when it works), run the test suite
 # Extra: bash setup.sh sanitize   the same tests built with -fsanitize=address,undefined
+#        bash setup.sh paper      the paper's four figures (docs/figures) and docs/results.json / results.md
 set -euo pipefail
 cd "$(dirname "$0")"
 mode=${1:-}
-case "$mode" in run|test|sanitize) ;; *) echo "usage: bash setup.sh run|test|sanitize" >&2; exit 2 ;; esac
+case "$mode" in run|test|sanitize|paper) ;; *) echo "usage: bash setup.sh run|test|sanitize|paper" >&2; exit 2 ;; esac
 
 need=()
 for pkg in cmake g++ make libeigen3-dev libbullet-dev; do
@@ -43,6 +44,13 @@ case "$mode" in
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build build -j"$jobs" --target train_pendulum
     ./build/train_pendulum
+    ;;
+  paper)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build -j"$jobs" --target reproduce_paper
+    commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+    git diff --quiet HEAD 2>/dev/null || commit="$commit+changes"
+    ./build/reproduce_paper --commit "$commit" --out docs --runs out/paper
     ;;
   test)
     cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release $(test_cxx build-test) >/dev/null
