@@ -37,6 +37,15 @@ struct SquashedGaussianBatch {
   RowVec<Scalar> log_prob;  // 1 x B
 };
 
+// What one caller needs to evaluate tanh(mu) of one observation. The policy is only read, so callers on
+// several threads share one policy and each brings its own of these. Heap (Eigen-aligned) storage only:
+// a stack buffer of another alignment would change Eigen's packet/scalar split and so the last bits.
+template <class Scalar>
+struct SquashedGaussianEval {
+  nn::MlpWorkspace<Scalar> net;
+  Mat<Scalar> obs, a;  // obs_dim x 1, act_dim x 1
+};
+
 template <class Scalar>
 class SquashedGaussianPolicy {
  public:
@@ -146,6 +155,17 @@ class SquashedGaussianPolicy {
   void mean_action(const Eigen::MatrixBase<DO>& obs, nn::MlpWorkspace<Scalar>& ws, MatS& out) const {
     const MatS& y = net_.forward(obs, ws);
     out = y.topRows(act_dim()).array().tanh();
+  }
+  // tanh(mu(x)) of one observation x (any Eigen vector of obs_dim entries, cast to Scalar), in the
+  // caller's workspace; returns ws.a (act_dim x 1), valid until ws is used again.
+  template <class DX>
+  const MatS& mean_action(const Eigen::MatrixBase<DX>& x, SquashedGaussianEval<Scalar>& ws) const {
+    MINNORM_REQUIRE(x.size() == obs_dim(), "SquashedGaussianPolicy: observation has ", x.size(), " entries, expected ",
+                    obs_dim());
+    ws.obs.resize(obs_dim(), 1);
+    ws.obs.col(0) = x.template cast<Scalar>();
+    mean_action(ws.obs, ws.net, ws.a);
+    return ws.a;
   }
 
  private:
