@@ -34,7 +34,7 @@ int main() {
   CHECK(usage_error(path).empty());
   for (const float bad : {std::nanf(""), HUGE_VALF, 3e38f}) {
     learn::Sac<float> broken(bullet::rabbit_sac_config(1));
-    broken.actor().net().params()(7) = bad;
+    broken.model().actor.net().params()(7) = bad;
     learn::save_sac_checkpoint(path, broken, nullptr, false);
     const std::string e = usage_error(path);
     std::cout << "  error: " << e << "\n";

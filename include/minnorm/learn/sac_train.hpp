@@ -38,31 +38,32 @@ void train(Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callback&& callb
   MINNORM_REQUIRE(env.observation_dim() == sac.obs_dim() && env.action_dim() == sac.act_dim(),
                   "train: environment has obs ", env.observation_dim(), ", act ", env.action_dim(),
                   "; learner expects ", sac.obs_dim(), ", ", sac.act_dim());
-  auto& cur = sac.cursor();
+  SacState<Scalar>& st = sac.state();
+  EpisodeCursor<Scalar>& cur = st.cursor;
   const auto& cfg = sac.config();
   for (long long k = 0; k < steps; ++k) {
     if (cur.need_reset) {
       cur.obs = detail::to_vec<typename E::Observation, Scalar>(env.reset(rng));
       cur.episode_return = 0, cur.episode_length = 0, cur.need_reset = false;
     }
-    const bool warm = sac.env_steps() < cfg.warmup_steps;
+    const bool warm = st.env_steps < cfg.warmup_steps;
     const nn::Vec<Scalar> a = warm ? sac.act_random(rng) : sac.act(cur.obs, rng);
     const typename E::Action action = a.template cast<double>();
     const StepResult<typename E::Observation> r = env.step(action);
     const nn::Vec<Scalar> next = detail::to_vec<typename E::Observation, Scalar>(r.observation);
-    MINNORM_CHECK_FINITE(next, "train: observation after env step ", sac.env_steps());
+    MINNORM_CHECK_FINITE(next, "train: observation after env step ", st.env_steps);
     sac.add_transition(cur.obs, a, r.reward, next, r.terminated);
-    ++sac.env_steps();
+    ++st.env_steps;
     cur.episode_return += r.reward;
     ++cur.episode_length;
 
     SacStepInfo info;
     SacUpdateStats stats;
-    if (sac.env_steps() >= cfg.warmup_steps && sac.replay().size() >= cfg.batch_size) {
+    if (st.env_steps >= cfg.warmup_steps && st.replay.size() >= cfg.batch_size) {
       for (int u = 0; u < cfg.updates_per_step; ++u) stats = sac.update(rng);
       if (cfg.updates_per_step > 0) info.update = &stats;
     }
-    info.env_step = sac.env_steps();
+    info.env_step = st.env_steps;
     info.reward = r.reward;
     if (r.terminated || r.truncated) {
       info.episode_end = true;
