@@ -221,3 +221,8 @@ if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND TARGET simulate_rabbit AND NOT
     COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_rabbit> -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DSTEPS=4
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_roundtrip -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_policy_roundtrip.cmake)
 endif()
+
+# Checkpoint fixtures written by earlier versions (kept small: each under 100 KB).
+if(TARGET learn_sac_checkpoint_test)
+  target_compile_definitions(learn_sac_checkpoint_test PRIVATE MINNORM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/learn/data")
+endif()
