@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
     }
     const double record_seconds = std::chrono::duration<double>(Clock::now() - rec0).count();
 
-    bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit, files.model());
+    const bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit, files.model());
+    bullet::LearnedRabbitController<float>::Workspace learned_ws;  // this thread's: the timed calls allocate nothing
     ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);
 
     // Agreement of the CLF-QP with the exact bounded min-norm solution (huge p: they should agree where the
@@ -196,7 +197,7 @@ int main(int argc, char** argv) {
       std::vector<double> per_call;  // seconds, one per batch
     };
     std::vector<Bench> benches = {
-        {"learned", "learned: u_m (x1, bounded) + MLP residual", [&](size_t k) { return learned.act(qs[k], vs[k]); }, {}},
+        {"learned", "learned: u_m (x1, bounded) + MLP residual", [&](size_t k) { return learned.act(qs[k], vs[k], learned_ws); }, {}},
         {"true_closed_form", "true-model (x2) min-norm, closed form", [&](size_t k) { return true_closed.act(qs[k], vs[k]); }, {}},
         {"true_bounded", "true-model (x2) min-norm, exact box (min_norm_bounded)", [&](size_t k) { return true_bounded.act(qs[k], vs[k]); }, {}},
         {"clf_qp", "online CLF-QP with slack (HZD terms + dense_qp)", [&](size_t k) { return clf_qp.act(qs[k], vs[k]); }, {}},

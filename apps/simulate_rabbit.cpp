@@ -87,9 +87,10 @@ int main(int argc, char** argv) {
     wc.max_steps = steps;
     wc.torque_limit = torque_limit;
     io::ProgressBar bar(steps, "walk", !quiet);
+    bullet::LearnedRabbitController<float>::Workspace learned_ws;
     const auto r = bullet::walk(
-        plant, [&](const Q& q, const Q& v) { return learned ? learned->act(q, v) : ctrl.act(q, v); }, gait, ctrl.clf(),
-        wc,
+        plant, [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, gait,
+        ctrl.clf(), wc,
         [&](const bullet::WalkSample& s) {
           if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
         });

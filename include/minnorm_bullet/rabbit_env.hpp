@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -127,21 +128,38 @@ static_assert(Environment<RabbitEnv>);
 
 // The learned controller u = u_m + S tanh(mu(obs)) (deterministic), clipped to the actuator box: what
 // the evaluation walks, train_rabbit's final evaluation and simulate_rabbit --controller learned run.
-// Compiled for Scalar = float (train_rabbit's SAC) and double (src/bullet/rabbit_env.cpp).
+// Compiled for Scalar = float (train_rabbit's SAC) and double (src/bullet/rabbit_env.cpp). act only reads the
+// controller: each caller brings its own Workspace, so one controller serves several threads at once.
 template <class Scalar>
 class LearnedRabbitController {
  public:
+  using Workspace = policy::SquashedGaussianEval<Scalar>;
   LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
                           double residual_limit, double torque_limit = 150,
                           const rabbit::Model& nominal_model = rabbit::default_model());
-  U act(const Q& q, const Q& qdot);
+  // In the caller's workspace (reused across calls, no allocation once sized).
+  U act(const Q& q, const Q& qdot, Workspace& ws) const;
+  // With a workspace of this call (a few small allocations): for one-off calls.
+  U act(const Q& q, const Q& qdot) const {
+    Workspace ws;
+    return act(q, qdot, ws);
+  }
+  const policy::SquashedGaussianPolicy<Scalar>& actor() const { return actor_; }
 
  private:
   policy::SquashedGaussianPolicy<Scalar> actor_;
   rabbit::RabbitController nominal_;
   double limit_, torque_limit_;
-  nn::MlpWorkspace<Scalar> ws_;
-  nn::Mat<Scalar> obs_, a_;
 };
+
+// A walking controller (walk.hpp's signature) calling `c` in a workspace of its own: copies of the function
+// (one per thread) never share one.
+template <class Scalar>
+WalkController as_walk_controller(std::shared_ptr<const LearnedRabbitController<Scalar>> c) {
+  return [c = std::move(c), ws = typename LearnedRabbitController<Scalar>::Workspace()](const Q& q,
+                                                                                      const Q& qdot) mutable {
+    return c->act(q, qdot, ws);
+  };
+}
 
 }  // namespace minnorm::bullet

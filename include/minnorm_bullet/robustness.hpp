@@ -93,9 +93,8 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::S
   WalkController inner;
   if (which == RobustController::learned) {
     MINNORM_REQUIRE(learned != nullptr, "robustness_walk: the learned controller needs a policy");
-    auto ctrl = std::make_shared<LearnedRabbitController<float>>(*learned, gait, ec.residual_limit, ec.torque_limit,
-                                                                 ec.base_model);
-    inner = [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
+    inner = as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(
+        *learned, gait, ec.residual_limit, ec.torque_limit, ec.base_model));
   } else {
     const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
     auto ctrl = std::make_shared<rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc);

@@ -156,15 +156,13 @@ LearnedRabbitController<Scalar>::LearnedRabbitController(policy::SquashedGaussia
       limit_(residual_limit), torque_limit_(torque_limit) {
   MINNORM_REQUIRE(actor_.obs_dim() == rabbit_obs_dim && actor_.act_dim() == 4, "LearnedRabbitController: actor has obs ",
                   actor_.obs_dim(), ", act ", actor_.act_dim(), "; expected ", rabbit_obs_dim, ", 4");
-  actor_.net().make_workspace(ws_, 1);
 }
 
 template <class Scalar>
-U LearnedRabbitController<Scalar>::act(const Q& q, const Q& qdot) {
+U LearnedRabbitController<Scalar>::act(const Q& q, const Q& qdot, Workspace& ws) const {
   const rabbit::ControlOutput o = nominal_.evaluate(q, qdot);
-  obs_ = rabbit_observation(q, qdot, o.u, o.tau, limit_).cast<Scalar>();
-  actor_.mean_action(obs_, ws_, a_);
-  const U u = o.u + limit_ * a_.col(0).template cast<double>();
+  const auto& a = actor_.mean_action(rabbit_observation(q, qdot, o.u, o.tau, limit_), ws);
+  const U u = o.u + limit_ * a.col(0).template cast<double>();
   return u.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
 }
 

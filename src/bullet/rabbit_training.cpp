@@ -75,9 +75,8 @@ void load_policy_flag(const std::string& flag, const std::string& path, learn::S
 }
 
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
-  auto ctrl = std::make_shared<LearnedRabbitController<float>>(sac.actor(), ec.plant.gait, ec.residual_limit,
-                                                               ec.torque_limit, ec.base_model);
-  return [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
+  return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(
+      sac.actor(), ec.plant.gait, ec.residual_limit, ec.torque_limit, ec.base_model));
 }
 
 namespace {

@@ -43,8 +43,7 @@ StudyController learned_study_controller(std::string name, const policy::Squashe
                                          const RabbitEnvConfig& ec) {
   return {std::move(name), [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit,
                             model = ec.base_model] {
-            auto c = std::make_shared<LearnedRabbitController<float>>(actor, gait, S, box, model);
-            return WalkController([c](const Q& q, const Q& v) { return c->act(q, v); });
+            return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(actor, gait, S, box, model));
           }};
 }
 

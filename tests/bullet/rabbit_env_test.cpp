@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <thread>
+#include <vector>
 
 #include "check.hpp"
 #include "minnorm/io/svg.hpp"
@@ -66,6 +69,40 @@ void tiny_run(learn::Sac<float>& sac, std::uint64_t seed) {
   learn::train(sac, env, 400, rng);
 }
 
+// One learned controller called from two std::threads at once, each with its own workspace (and through
+// as_walk_controller copies), acts bitwise as on one thread: act only reads the controller.
+void shared_controller(const bullet::LearnedRabbitController<float>& c, const rabbit::Gait& gait) {
+  constexpr int n = 600;
+  std::vector<std::pair<Q, Q>> states(n);
+  Rng rng(21);
+  for (auto& [q, v] : states) {
+    fill_normal(q, rng, 0.02), fill_normal(v, rng, 0.1);
+    q += gait.q0, v += gait.dq0;
+  }
+  auto run = [&](int threads) {
+    std::vector<U> out(n), walk_out(n);
+    const auto shared = std::make_shared<const bullet::LearnedRabbitController<float>>(c);
+    const bullet::WalkController walk = bullet::as_walk_controller(shared);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        bullet::LearnedRabbitController<float>::Workspace ws;
+        const bullet::WalkController mine = walk;  // a copy: its own workspace
+        for (int i = t; i < n; i += threads) {
+          out[static_cast<size_t>(i)] = c.act(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second, ws);
+          walk_out[static_cast<size_t>(i)] = mine(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second);
+        }
+      });
+    for (auto& th : pool) th.join();
+    CHECK(out == walk_out);
+    return out;
+  };
+  const std::vector<U> one = run(1), two = run(2);
+  CHECK(one == two);
+  CHECK(one[0] != one[1]);
+  CHECK(c.act(states[5].first, states[5].second) == one[5]);
+}
+
 void deterministic_and_checkpoint() {
   learn::Sac<float> a(tiny_config()), b(tiny_config());
   tiny_run(a, 11);
@@ -87,6 +124,7 @@ void deterministic_and_checkpoint() {
     CHECK_MATRIX_NEAR(la.act(env.plant().q(), env.plant().qdot()), lc.act(env.plant().q(), env.plant().qdot()), 0.0);
     o = env.step(a.act_deterministic(o).cast<double>()).observation;
   }
+  shared_controller(la, gait);
   // Other shapes and corrupt files are refused with an error.
   learn::SacConfig other = tiny_config();
   other.hidden = {16, 8};

@@ -20,20 +20,22 @@ struct SacLearnerConfig {
   double reward_scale = 0.1;
 };
 
-// u = base(x) + scale tanh(mu(x)) from a copy of the actor. Each thread evaluates the network in its own workspace.
+// u = base(x) + scale tanh(mu(x)) from a copy of the actor. The actor is only read: a call evaluates it in a
+// workspace of its caller, so any number of threads may call one controller at once.
 template <class Base, int N, int NU>
 class SacResidualController {
  public:
+  using Workspace = policy::SquashedGaussianEval<float>;
   SacResidualController(std::shared_ptr<const policy::SquashedGaussianPolicy<float>> actor, Base base, double scale)
       : actor_(std::move(actor)), base_(std::move(base)), scale_(scale) {}
+  // In the caller's workspace (reused across calls, no allocation once sized).
+  Vector<NU> operator()(const Vector<N>& x, Workspace& ws) const {
+    return base_.act(x) + scale_ * actor_->mean_action(x, ws).col(0).template cast<double>();
+  }
+  // The learner contract's u = c(x): a workspace of this call (a few small allocations).
   Vector<NU> operator()(const Vector<N>& x) const {
-    // One workspace per thread and template instance: a call overwrites all it reads, so sharing it between
-    // controllers on one thread is safe, and threads never share one.
-    thread_local nn::MlpWorkspace<float> ws;
-    thread_local nn::Mat<float> obs(N, 1), a;
-    obs.col(0) = x.template cast<float>();
-    actor_->mean_action(obs, ws, a);
-    return base_.act(x) + scale_ * a.col(0).template cast<double>();
+    Workspace ws;
+    return (*this)(x, ws);
   }
 
  private:
