@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   return io::run_app("reproduce_paper", [&] {
     std::string out = "docs", runs = "out/paper", commit = "unknown";
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    int walk_starts = 20, walk_steps = 1000;
+    int walk_starts = 10, walk_steps = 1000;
     long rabbit_seed = 0;
     bool quiet = false;
     rabbit::RabbitModelFiles files;

@@ -149,9 +149,9 @@ if(MINNORM_BUILD_APPS)
   minnorm_app_test(NAME train_pendulum_lambda_max APP train_pendulum EXPECTED 0 EXISTS out/summary.json
     ARGS --lambda 1e8 --epochs 2 --rollouts 20 --centres 8 --test-states 200 --oracle-states 200
          --stabilize-states 2 --quiet --out out)
-  minnorm_app_test(NAME train_pendulum_preset_equals APP train_pendulum EXPECTED 0 PATTERN "learner pg, basis rbf"
-    ARGS --preset=paper --epochs 1 --rollouts 20 --centres 8 --test-states 200 --oracle-states 200
-         --stabilize-states 2 --quiet --out out)
+  # --preset=paper sets pg's defaults as --preset paper does: pg refuses an odd --rollouts (the fit learner would not).
+  minnorm_app_test(NAME train_pendulum_preset_equals APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--rollouts must be even for pg" ARGS --preset=paper --rollouts 51 --out out)
   minnorm_app_test(NAME walk_study_repeated_controller APP walk_study EXPECTED 2 ABSENT out
     PATTERN "'nominal' is listed twice" ARGS --controllers nominal,nominal --out out)
   minnorm_app_test(NAME walk_study_learned_needs_policy APP walk_study EXPECTED 2 ABSENT out

@@ -66,7 +66,7 @@ int main() {
   }
   const std::string good = slurp(path);
   dump(path, good.substr(0, good.size() / 2));
-  CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "checksum"));
+  CHECK(contains(error_of([&] { load_pendulum_controller(path); }), "truncated"));
   std::string bad = good;
   bad[good.size() / 3] ^= 0x01;
   dump(path, bad);
@@ -95,13 +95,16 @@ int main() {
   };
   PendulumControllerFile g = sample();
   g.theta(3) = std::nan("");
-  refused(g, "'theta' holds a non-finite value");
+  refused(g, "record 'theta' entry (3, 0) is nan");  // the checkpoint reader refuses it first
   g = sample();
-  g.theta.resize(39);
+  g.theta.conservativeResize(39);
   refused(g, "theta has 39 entries, expected 40");
   g = sample();
   g.plant.m1 = 1e300;
-  refused(g, "is 1e+300, expected in (1e-6, 1e6)");
+  refused(g, "record 'plant_m1' entry (0, 0) is 1e+300");
+  g = sample();
+  g.plant.m1 = 1e7;  // finite and within the checkpoint's bound, but no pendulum
+  refused(g, "is 1e+07, expected in (1e-6, 1e6)");
   g = sample();
   g.basis = "wavelets";
   refused(g, "basis 'wavelets'");
