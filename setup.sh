@@ -41,19 +41,19 @@ test_cxx() {  # $1: build directory
 }
 case "$mode" in
   run)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMINNORM_EXPORT_NATIVE=ON >/dev/null
     cmake --build build -j"$jobs" --target train_pendulum
     ./build/train_pendulum
     ;;
   paper)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMINNORM_EXPORT_NATIVE=ON >/dev/null
     cmake --build build -j"$jobs" --target reproduce_paper
     commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
     git diff --quiet HEAD 2>/dev/null || commit="$commit+changes"
     ./build/reproduce_paper --commit "$commit" --out docs --runs out/paper
     ;;
   test)
-    cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release $(test_cxx build-test) >/dev/null
+    cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DMINNORM_EXPORT_NATIVE=ON $(test_cxx build-test) >/dev/null
     cmake --build build-test -j"$jobs"
     ctest --test-dir build-test --output-on-failure -j"$jobs"
     ;;

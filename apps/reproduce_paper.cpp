@@ -1,7 +1,8 @@
 // reproduce_paper: the paper's four figures and our headline numbers from one run (`bash setup.sh paper`).
 // Runs train_pendulum's defaults and its --preset paper, train_rabbit's defaults, and long walks of the kept
-// RABBIT policy, nominal and true-model controllers from perturbed starts; copies Fig. 1, 2b, 3 and 4 into
-// <out>/figures and writes <out>/results.json and <out>/results.md (with the commit, compiler and wall times).
+// RABBIT policy, nominal and true-model controllers from perturbed starts; copies Fig. 1, 2b, 3 and 4 (and an
+// animated learned walk) into <out>/figures and writes <out>/results.json and <out>/results.md (with the
+// commit, the compiler and the wall times).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_report.hpp"
+#include "minnorm_bullet/walk_report.hpp"
 
 namespace {
 using namespace minnorm;
@@ -147,6 +149,11 @@ int main(int argc, char** argv) {
         {rabbit_dir / "learning_curve.svg", "fig3_rabbit_learning_curve.svg"},
         {rabbit_dir / "comparison.svg", "fig4_rabbit_tracking.svg"}};
     for (const auto& [from, name] : figures) fs::copy_file(from, dir / "figures" / name, fs::copy_options::overwrite_existing);
+    // The learned walk on the x2 plant from the first evaluation start, animated (plays in a browser).
+    bullet::WalkAnimation anim;
+    anim.title = "learned controller, RABBIT with every mass x2 (Bullet, 1 ms)";
+    bullet::write_walk_animation((dir / "figures" / "rabbit_walk_animation.svg").string(),
+                                 tc.env.base_model.scaled(tc.env.plant_mass_scale), rr.evaluation.first_walk(0), anim);
 
     io::Json j, rabbit, long_walks;
     j.set("commit", commit).set("compiler", compiler()).set("threads", threads);

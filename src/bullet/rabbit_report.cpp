@@ -99,7 +99,7 @@ void write_learning_curve(io::OutputSet& out, const RabbitTrainResult& tr, long 
     ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
             static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0});
   csv.close(), ev.close();  // a CsvWriter's file appears only at close() (io/atomic_file.hpp)
-  io::Series r{"mean reward per step (episode)", {}, {}}, w{"selection score (steps walked, all starts)", {}, {}},
+  io::Series r{"episode mean", {}, {}}, w{"selection score", {}, {}},
       wmin{"min over starts", {}, {}};
   wmin.dashed = true;
   for (const auto& p : tr.curve) r.x.push_back(static_cast<double>(p.env_step)), r.y.push_back(p.mean_reward);
@@ -110,8 +110,9 @@ void write_learning_curve(io::OutputSet& out, const RabbitTrainResult& tr, long 
   }
   io::Figure fig;
   fig.title = "train_rabbit seed " + std::to_string(seed);
-  fig.panels.push_back({"reward", "env steps", "mean reward", {r}});
-  fig.panels.push_back({"selection walks", "env steps", "steps walked", {w, wmin}});
+  fig.panels.push_back({"reward per step", "env steps", "mean reward", {r}});
+  fig.panels.push_back(
+      {"selection walks: steps summed over the starts, and the least", "env steps", "steps walked", {w, wmin}});
   io::write_svg(out.path("learning_curve.svg"), fig);
 }
 
