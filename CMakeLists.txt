@@ -11,7 +11,12 @@ else()
   set(MINNORM_TOP_LEVEL OFF)
 endif()
 
-option(MINNORM_NATIVE "Compile our own targets with -march=native" ON)
+option(MINNORM_NATIVE "Compile our own apps and tests that link no compiled part with -march=native" ON)
+# Fixed-size Eigen types change size and alignment with the ISA (16-byte SSE vs 32/64-byte AVX), so code that
+# links a compiled part must be compiled with the same -march as that part, or the two disagree on struct layouts.
+# Hence -march=native on the compiled parts is opt-in and, when on, PUBLIC: every target linking them, ours and an
+# installed package's consumers alike, then gets it too.
+option(MINNORM_EXPORT_NATIVE "Compile minnorm::rabbit, ::experiments and ::bullet with -march=native and propagate it to everything linking them (installed consumers included)" OFF)
 option(MINNORM_BUILD_TESTS "Build the tests" ${MINNORM_TOP_LEVEL})
 option(MINNORM_BUILD_APPS "Build the apps" ${MINNORM_TOP_LEVEL})
 option(MINNORM_BUILD_LIBS "Build the compiled parts minnorm::rabbit and minnorm::experiments" ON)
@@ -36,19 +41,18 @@ target_link_libraries(minnorm INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(minnorm INTERFACE cxx_std_20)
 target_compile_definitions(minnorm INTERFACE
   $<BUILD_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models">
-  $<INSTALL_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/minnorm/models">)
+  $<INSTALL_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/minnorm/models">
+  $<BUILD_INTERFACE:MINNORM_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/minnorm/models">)
 
 # Flags for our own targets only (never pushed onto consumers).
 add_library(minnorm_project_flags INTERFACE)
 target_compile_options(minnorm_project_flags INTERFACE -Wall -Wextra -Wpedantic)
-if(MINNORM_NATIVE)
-  target_compile_options(minnorm_project_flags INTERFACE -march=native)
-  # GCC 12's AVX-512 intrinsics headers warn about their own _mm512_undefined_* values once inlined
-  # into Eigen code (GCC bug 105593, fixed in GCC 13), and -Warray-bounds misfires on Eigen's
-  # AVX-512 loads of small dynamic matrices: silence only these false positives, only there.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(minnorm_project_flags INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
-  endif()
+# GCC 12's AVX-512 intrinsics headers warn about their own _mm512_undefined_* values once inlined
+# into Eigen code (GCC bug 105593, fixed in GCC 13), and -Warray-bounds misfires on Eigen's
+# AVX-512 loads of small dynamic matrices: silence only these false positives, only where -march=native is on.
+add_library(minnorm_native_warnings INTERFACE)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(minnorm_native_warnings INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
 endif()
 if(MINNORM_SANITIZE)
   target_compile_options(minnorm_project_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -57,15 +61,18 @@ endif()
 
 # Compiled parts: the non-template code (RABBIT's model and controllers, the experiment drivers) is
 # compiled once into static libraries instead of in every app and test that includes it.
-# -march=native is PUBLIC there: fixed-size Eigen types change layout and alignment with the ISA,
-# so everything linking such a library must be compiled for the same one.
+# -march=native only with MINNORM_EXPORT_NATIVE, and then PUBLIC (see the option).
+function(minnorm_native_library target)
+  if(MINNORM_EXPORT_NATIVE)
+    target_compile_options(${target} PUBLIC -march=native)
+    target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:minnorm_native_warnings>)
+  endif()
+endfunction()
 function(minnorm_compiled_library name)
   add_library(minnorm_${name} STATIC ${ARGN})
   add_library(minnorm::${name} ALIAS minnorm_${name})
   target_link_libraries(minnorm_${name} PUBLIC minnorm::minnorm PRIVATE $<BUILD_INTERFACE:minnorm_project_flags>)
-  if(MINNORM_NATIVE)
-    target_compile_options(minnorm_${name} PUBLIC -march=native)
-  endif()
+  minnorm_native_library(minnorm_${name})
   set_target_properties(minnorm_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
 endfunction()
 foreach(part rabbit experiments)
@@ -80,9 +87,18 @@ endif()
 # Helper: link an app or test against the compiled parts whose headers its source includes
 # (minnorm/rabbit/ -> minnorm::rabbit, minnorm/experiments/ -> minnorm::experiments, minnorm_bullet/ ->
 # minnorm::bullet); when such a part is not built, the target is left out of the build and its test skipped.
+# It gets -march=native with MINNORM_NATIVE only when it links no compiled part (which decide for themselves).
 function(minnorm_link_for_source target source)
   target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)
   file(STRINGS ${source} includes REGEX "#include [<\"]minnorm(/rabbit|/experiments|_bullet)/")
+  if(includes)
+    if(MINNORM_EXPORT_NATIVE)
+      target_link_libraries(${target} PRIVATE minnorm_native_warnings)
+    endif()
+  elseif(MINNORM_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+    target_link_libraries(${target} PRIVATE minnorm_native_warnings)
+  endif()
   foreach(part rabbit experiments bullet)
     set(dir minnorm/${part}/)
     if(part STREQUAL "bullet")
@@ -115,7 +131,9 @@ if(MINNORM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Packaging: find_package(minnorm CONFIG) gives minnorm::minnorm.
+# Packaging: find_package(minnorm CONFIG [COMPONENTS rabbit experiments bullet]) gives minnorm::minnorm and the
+# compiled parts that were built; the apps go to bin/, the models to share/minnorm/models (where the installed
+# apps look for them: rabbit/models_dir.hpp).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/minnorm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/minnorm/models)
@@ -127,10 +145,31 @@ foreach(part rabbit experiments)
 endforeach()
 install(TARGETS ${minnorm_installed} EXPORT minnormTargets)
 install(EXPORT minnormTargets NAMESPACE minnorm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+# The Bullet part has its own export file, read only when the bullet component is asked for: a consumer of the
+# core alone then needs no Bullet.
+if(TARGET minnorm_bullet)
+  install(DIRECTORY include/minnorm_bullet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS minnorm_bullet EXPORT minnormBulletTargets)
+  install(EXPORT minnormBulletTargets NAMESPACE minnorm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+  install(FILES cmake/FindBulletFloat64.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+endif()
+if(MINNORM_BUILD_APPS)
+  foreach(src ${minnorm_apps})
+    get_filename_component(name ${src} NAME_WE)
+    if(NOT ${name}_SKIPPED)
+      install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    endif()
+  endforeach()
+endif()
 configure_package_config_file(cmake/minnormConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/minnormConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
+# Arch-independent only while nothing compiled is installed (a 32-bit consumer cannot link 64-bit libraries).
+set(minnorm_arch_independent ARCH_INDEPENDENT)
+if(TARGET minnorm_rabbit OR TARGET minnorm_experiments OR TARGET minnorm_bullet)
+  set(minnorm_arch_independent "")
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/minnormConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion ${minnorm_arch_independent})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minnormConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/minnormConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)

@@ -18,6 +18,7 @@
 
 #include "minnorm/io/parse_error.hpp"
 #include "minnorm/rabbit/gait.hpp"
+#include "minnorm/rabbit/models_dir.hpp"
 
 namespace minnorm::rabbit {
 
@@ -110,8 +111,8 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
 inline Gait read_gait_file(const std::string& path) { return parse_gait(io::read_text_file(path), path); }
 
 #ifdef MINNORM_MODELS_DIR
-// The default gait file, models/rabbit_gait.txt (MINNORM_MODELS_DIR comes with the minnorm::minnorm target).
-inline std::string default_rabbit_gait_path() { return std::string(MINNORM_MODELS_DIR) + "/rabbit_gait.txt"; }
+// The default gait file, models/rabbit_gait.txt, where rabbit/models_dir.hpp finds it (installed or in the source tree).
+inline std::string default_rabbit_gait_path() { return default_model_file("rabbit_gait.txt"); }
 #endif
 
 }  // namespace minnorm::rabbit

@@ -17,6 +17,7 @@
 
 #include "minnorm/io/urdf.hpp"
 #include "minnorm/rabbit/model.hpp"
+#include "minnorm/rabbit/models_dir.hpp"
 
 namespace minnorm::rabbit {
 
@@ -187,8 +188,8 @@ inline RabbitDescription rabbit_from_urdf(const io::UrdfRobot& r) {
 inline RabbitDescription read_rabbit_urdf(const std::string& path) { return rabbit_from_urdf(io::read_urdf_file(path)); }
 
 #ifdef MINNORM_MODELS_DIR
-// The default model file, models/rabbit.urdf (MINNORM_MODELS_DIR comes with the minnorm::minnorm target).
-inline std::string default_rabbit_urdf_path() { return std::string(MINNORM_MODELS_DIR) + "/rabbit.urdf"; }
+// The default model file, models/rabbit.urdf, where rabbit/models_dir.hpp finds it (installed or in the source tree).
+inline std::string default_rabbit_urdf_path() { return default_model_file("rabbit.urdf"); }
 #endif
 
 }  // namespace minnorm::rabbit
