@@ -32,6 +32,14 @@ add_test(NAME packaging/add_subdirectory
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir
           -DMODE=add_subdirectory -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(packaging/find_package packaging/add_subdirectory PROPERTIES TIMEOUT 300)
+# What `cmake --install` gives a user of the compiled parts: needs the whole build (it installs every app).
+if(TARGET minnorm_bullet AND MINNORM_BUILD_APPS AND TARGET simulate_rabbit)
+  add_test(NAME packaging/installed_bullet
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_installed -DCXX=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_installed.cmake)
+  set_tests_properties(packaging/installed_bullet PROPERTIES TIMEOUT 300)
+endif()
 
 # libFuzzer targets (clang only): tests/fuzz/CMakeLists.txt, built with -DMINNORM_FUZZ=ON.
 if(MINNORM_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

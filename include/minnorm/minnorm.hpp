@@ -10,6 +10,7 @@
 #include "minnorm/core/rk4.hpp"
 #include "minnorm/core/types.hpp"
 
+#include "minnorm/clf/pd_lyapunov_clf.hpp"
 #include "minnorm/clf/quadratic_clf.hpp"
 #include "minnorm/control/min_norm.hpp"
 #include "minnorm/control/min_norm_controller.hpp"

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "minnorm/clf/pd_lyapunov_clf.hpp"
 #include "minnorm/clf/riccati.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
@@ -39,9 +40,7 @@ class ResClf {
     if (c.p_source == ResClfPSource::lyapunov_pd) {
       MINNORM_REQUIRE(c.kp > 0.0 && c.kd > 0.0, "ResClf: PD gains kp = ", c.kp, ", kd = ", c.kd,
                       " must be positive (A Hurwitz)");
-      MatrixX A(NE, NE);
-      A << Z, I, -c.kp * I, -c.kd * I;
-      P = solve_lyapunov(A, Q);
+      P = solve_lyapunov(pd_closed_loop<NY>(Vector<NY>::Constant(c.kp), Vector<NY>::Constant(c.kd)), Q);
     } else {
       MatrixX F(NE, NE), G(NE, NY);
       F << Z, I, Z, Z;
