@@ -215,6 +215,17 @@ if(MINNORM_BUILD_APPS AND TARGET train_swingup)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
 endif()
 
+# "Your own system": the three-link arm example learns a controller for its unknown payload (README).
+if(MINNORM_BUILD_APPS AND TARGET three_link_arm)
+  add_test(NAME apps/three_link_arm_stabilizes
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:three_link_arm>;--epochs;1000;--starts;50" -DMIN_LEARNED=0.9
+            -DMAX_MODEL_ONLY=0.5 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/three_link_arm.cmake)
+  set_tests_properties(apps/three_link_arm_stabilizes PROPERTIES TIMEOUT 180)
+  minnorm_app_test(NAME three_link_arm_bad_flag APP three_link_arm EXPECTED 2
+    PATTERN "^three_link_arm: error: unknown flag '--bogus'" ARGS --bogus)
+  minnorm_app_test(NAME three_link_arm_bad_payload APP three_link_arm EXPECTED 2 PATTERN "--payload" ARGS --payload -1)
+endif()
+
 # The controller train_pendulum saves reproduces its own evaluation when train_pendulum --evaluate loads it.
 if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/pendulum_policy_roundtrip

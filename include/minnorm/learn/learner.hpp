@@ -94,7 +94,7 @@ int train_learner(L& learner, int epochs, Rng& rng, Callbacks&&... callbacks) {
   for (int e = 1; e <= epochs; ++e) {
     learner.epoch(rng);
     bool stop = false;
-    const auto call = [&](auto& cb) {
+    [[maybe_unused]] const auto call = [&](auto& cb) {  // unused when there are no callbacks
       if constexpr (EndEpochCallback<std::remove_cvref_t<decltype(cb)>, L>) {
         if constexpr (std::is_same_v<decltype(cb.end_epoch(learner, e)), bool>)
           stop = cb.end_epoch(learner, e) || stop;

@@ -1,0 +1,129 @@
+// three_link_arm: "your own system, in one file" (README). A planar three-link arm, fully actuated, balanced
+// upright with an unknown payload at its tip: the model has none, the true plant carries --payload kg. Write the
+// dynamics (ControlAffineSystem), take the CLF from PD gains, learn u = u_m + delta_u(x, theta) from transitions with
+// LocalModelFit on the structured basis (the double pendulum's recipe), and count the starts that converge.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "minnorm/minnorm.hpp"
+#include "minnorm/io/cli.hpp"
+
+using namespace minnorm;
+
+// Point masses m_i at the ends of massless links l_i; q_i relative to the previous link (q_1 from the upward
+// vertical), so link i's absolute angle is phi_i = q_1 + ... + q_i and its end sits at sum_j l_j (sin phi_j, cos phi_j).
+// M = sum_i m_i J_i'J_i and M qdd + sum_i m_i J_i' Jdot_i qd + G = u, from the point masses' accelerations.
+class ThreeLinkArm {
+ public:
+  static constexpr int nx = 6, nu = 3;
+  using State = Vector<6>;
+  using Input = Vector<3>;
+  ThreeLinkArm(Vector<3> m, Vector<3> l) : m_(m), l_(l) {}
+
+  State f(const State& x) const { return dynamics(x, Input::Zero()); }
+  Matrix<6, 3> g(const State& x) const {
+    Matrix<6, 3> G = Matrix<6, 3>::Zero();
+    G.bottomRows<3>() = terms(x).M.inverse();
+    return G;
+  }
+  State dynamics(const State& x, const Input& u) const {
+    const Terms t = terms(x);
+    State xd;
+    xd << x.tail<3>(), t.M.ldlt().solve(u - t.h);
+    return xd;
+  }
+
+ private:
+  struct Terms {
+    Matrix<3, 3> M;
+    Vector<3> h;  // Coriolis, centrifugal and gravity terms
+  };
+  Terms terms(const State& x) const {
+    Vector<3> phi, phid;
+    phi << x(0), x(0) + x(1), x(0) + x(1) + x(2);
+    phid << x(3), x(3) + x(4), x(3) + x(4) + x(5);
+    Terms t{Matrix<3, 3>::Zero(), Vector<3>::Zero()};
+    for (int i = 0; i < 3; ++i) {
+      Matrix<2, 3> J = Matrix<2, 3>::Zero();  // d(end of link i) / dq: q_k turns links k..i
+      Vector<2> centripetal = Vector<2>::Zero();  // Jdot_i qd
+      for (int j = 0; j <= i; ++j) {
+        const Vector<2> along(std::sin(phi(j)), std::cos(phi(j))), across(std::cos(phi(j)), -std::sin(phi(j)));
+        for (int k = 0; k <= j; ++k) J.col(k) += l_(j) * across;
+        centripetal -= l_(j) * phid(j) * phid(j) * along;
+      }
+      t.M += m_(i) * J.transpose() * J;
+      t.h += m_(i) * J.transpose() * (centripetal + Vector<2>(0.0, 9.81));
+    }
+    return t;
+  }
+  Vector<3> m_, l_;
+};
+
+int main(int argc, char** argv) {
+  return io::run_app("three_link_arm", [&] {
+    double payload = 1.0, lambda = 1e4, level = 1.0, horizon = 4.0, ratio = 0.1, rate = 0.0;
+    std::string sigma = "decrease";
+    int epochs = 1200, centres = 16, starts = 50, threads = 2;
+    std::uint64_t seed = 1;
+    io::Cli cli("three_link_arm", "Learn a controller that balances a three-link arm upright with an unknown payload\n"
+                                  "at its tip, from one-step transitions (README, \"Your own system\").");
+    cli.add("payload", payload, "payload at the tip of the true arm, unknown to the model (kg)", 0.0, 100.0)
+        .add("epochs", epochs, "training epochs of 50 one-step transitions (1 ms each)", 1, 1000000)
+        .add("centres", centres, "RBF centres (18 parameters each)", 1, 2000)
+        .add("lambda", lambda, "penalty weight lambda", 1e-6, 1e8)
+        .add("sigma", sigma, "required decrease: rate V (exponential) or x'Qx (decrease, the PD loop's own)",
+             {"decrease", "exponential"})
+        .add("rate", rate, "exponential: the rate (1/s); 0: lambda_min(Q) / lambda_max(P)", 0.0, 1e3)
+        .add("level", level, "level c of the region W^c = {V <= c}", 1e-3, 100.0)
+        .add("starts", starts, "closed-loop starts, uniform in W^c", 1, 100000)
+        .add("horizon", horizon, "stabilized: V(horizon) < ratio V(x0) (s)", 1e-3, 1e3)
+        .add("ratio", ratio, "stabilized: V(horizon) < ratio V(x0)", 1e-12, 1.0)
+        .add("threads", threads, "worker threads", 1, 256)
+        .add("seed", seed, "random seed (training data and RBF centres)");
+    if (!cli.parse(argc, argv)) return 0;
+
+    const Vector<3> links(0.6, 0.5, 0.4), masses(1.0, 1.0, 0.5);
+    const ThreeLinkArm model(masses, links), truth(masses + Vector<3>(0, 0, payload), links);
+    PdLyapunovClfConfig<3> clf_cfg;  // P from Kp = I, Kd = 2I, Q = I
+    clf_cfg.level = level;
+    clf_cfg.sigma = sigma == "decrease" ? PdSigma::closed_loop_decrease : PdSigma::exponential;
+    clf_cfg.rate = rate;
+    const QuadraticClf<6> clf = pd_lyapunov_clf<3>(clf_cfg);
+    const EllipsoidSampler<6> region(clf.P(), clf.level());
+    const MinNormController u_m(model, clf), u_star(truth, clf);  // u_star: for comparison only
+    using Structure = MinNormStructure<decltype(u_m)>;
+    const ResidualPolicy policy(u_m, RbfPolicy<6, 3, Structure>(RbfBasis<6>(region, centres, 1.5, seed), Structure{u_m}));
+    const SimulatedPlant<ThreeLinkArm> plant(truth, 0.001, 2);  // the learner sees only its transitions
+    LocalModelFitConfig cfg;
+    cfg.quad_states = 8000;
+    cfg.solver.threads = threads;
+    Rng rng(seed);
+    LocalModelFit fit(make_penalty_problem(policy, plant, clf, region, lambda), cfg, rng);
+    train_learner(fit, epochs, rng);
+    const auto learned = fit.controller();
+
+    // Stabilized: V(T) < ratio V0 on the true arm, the controller updated every 0.1 ms (FACTS 1: u* chatters at 1 ms).
+    Rng eval_rng(20200421);
+    const auto x0 = region.sample(eval_rng, starts);
+    const auto report = [&](const char* name, const auto& ctrl) {
+      auto r = closed_loop_ratios(truth, ctrl, clf, x0, {horizon}, 1e-4, threads);
+      const double share = share_below(r, 0, ratio);
+      std::vector<double> v;
+      for (const auto& ri : r) v.push_back(std::isfinite(ri[0]) ? ri[0] : HUGE_VAL);
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      std::printf("%-14s stabilized %.2f  median V(T)/V0 %.3g\n", name, share, v[v.size() / 2]);
+    };
+    const auto model_only = [&](const Vector<6>& x) { return u_m.act(x); };
+    const auto true_min_norm = [&](const Vector<6>& x) { return u_star.act(x); };
+    const auto err = controller_errors(learned, true_min_norm, region.sample(eval_rng, 1000));
+    std::printf("%d parameters, %ld transitions (%.0f s of data); R_total against u* %.3f\n", policy.num_params(),
+                fit.env_steps(), fit.env_steps() * plant.dt(), err.R_total);
+    std::printf("stabilized: V(%g s) < %g V(x0) on the true arm, from %d starts uniform in W^c\n", horizon, ratio, starts);
+    report("learned", learned);
+    report("model-only", model_only);
+    report("true min-norm", true_min_norm);
+    return 0;
+  });
+}
