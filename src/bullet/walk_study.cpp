@@ -43,8 +43,7 @@ StudyController learned_study_controller(std::string name, const policy::Squashe
                                          const RabbitEnvConfig& ec) {
   return {std::move(name), [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit,
                             model = ec.base_model] {
-            auto c = std::make_shared<LearnedRabbitController<float>>(actor, gait, S, box, model);
-            return WalkController([c](const Q& q, const Q& v) { return c->act(q, v); });
+            return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(actor, gait, S, box, model));
           }};
 }
 
@@ -174,6 +173,7 @@ void write_study_walks_csv(const std::string& path, const std::vector<StudyContr
              r.stance_lift_times.empty() ? nan : r.stance_lift_times.front(),
              r.scuff_times.empty() ? nan : r.scuff_times.front()});
   }
+  csv.close();
 }
 
 void write_study_svg(const std::string& path, const std::string& title, const std::vector<WalkDistribution>& d,
@@ -239,6 +239,7 @@ void write_study_curve(const std::string& csv_path, const std::string& svg_path,
     }
     reached.series.push_back(a), med.series.push_back(b);
   }
+  csv.close();
   io::Figure fig;
   fig.title = title;
   fig.panels = {reached, med};
