@@ -21,20 +21,9 @@ if(rc OR at EQUAL -1)
   message(FATAL_ERROR "the installed simulate_rabbit's default --model is not the installed file:\n${help}")
 endif()
 
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/bullet -B ${BINARY_DIR}/consumer
-                -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DCMAKE_PREFIX_PATH=${prefix}
-                RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "configuring the Bullet consumer failed")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY_DIR}/consumer RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "building the Bullet consumer failed")
-endif()
-execute_process(COMMAND ${BINARY_DIR}/consumer/bullet_consumer RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "the Bullet consumer failed: ${rc}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/build_and_run.cmake)
+minnorm_build_and_run_consumer(${SOURCE_DIR}/tests/consumer/bullet ${BINARY_DIR}/consumer bullet_consumer
+  "the Bullet consumer" -DCMAKE_PREFIX_PATH=${prefix})
 
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/unknown_component -B ${BINARY_DIR}/unknown
                 -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} OUTPUT_VARIABLE out ERROR_VARIABLE err
