@@ -41,8 +41,7 @@ target_link_libraries(minnorm INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(minnorm INTERFACE cxx_std_20)
 target_compile_definitions(minnorm INTERFACE
   $<BUILD_INTERFACE:MINNORM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models">
-  $<INSTALL_INTERFACE:MINNORM_MODELS_DIR="$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/minnorm/models">
-  $<BUILD_INTERFACE:MINNORM_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/minnorm/models">)
+  $<INSTALL_INTERFACE:MINNORM_MODELS_DIR="$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/minnorm/models">)
 
 # Flags for our own targets only (never pushed onto consumers).
 add_library(minnorm_project_flags INTERFACE)
