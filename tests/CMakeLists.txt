@@ -32,6 +32,14 @@ add_test(NAME packaging/add_subdirectory
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdir
           -DMODE=add_subdirectory -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(packaging/find_package packaging/add_subdirectory PROPERTIES TIMEOUT 300)
+# What `cmake --install` gives a user of the compiled parts: needs the whole build (it installs every app).
+if(TARGET minnorm_bullet AND MINNORM_BUILD_APPS AND TARGET simulate_rabbit)
+  add_test(NAME packaging/installed_bullet
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_installed -DCXX=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_installed.cmake)
+  set_tests_properties(packaging/installed_bullet PROPERTIES TIMEOUT 300)
+endif()
 
 # libFuzzer targets (clang only): tests/fuzz/CMakeLists.txt, built with -DMINNORM_FUZZ=ON.
 if(MINNORM_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
@@ -220,6 +228,17 @@ if(MINNORM_BUILD_APPS AND TARGET train_swingup)
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:train_swingup>;--env-steps;1500" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_swingup
             "-DFILES=summary.json;learning_curve.csv;learning_curve.svg" "-DKEYS=eval_return_mean;eval_return_std;env_steps;wall_seconds"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
+endif()
+
+# "Your own system": the three-link arm example learns a controller for its unknown payload (README).
+if(MINNORM_BUILD_APPS AND TARGET three_link_arm)
+  add_test(NAME apps/three_link_arm_stabilizes
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:three_link_arm>;--epochs;1000;--starts;50" -DMIN_LEARNED=0.9
+            -DMAX_MODEL_ONLY=0.5 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/three_link_arm.cmake)
+  set_tests_properties(apps/three_link_arm_stabilizes PROPERTIES TIMEOUT 180)
+  minnorm_app_test(NAME three_link_arm_bad_flag APP three_link_arm EXPECTED 2
+    PATTERN "^three_link_arm: error: unknown flag '--bogus'" ARGS --bogus)
+  minnorm_app_test(NAME three_link_arm_bad_payload APP three_link_arm EXPECTED 2 PATTERN "--payload" ARGS --payload -1)
 endif()
 
 # The controller train_pendulum saves reproduces its own evaluation when train_pendulum --evaluate loads it.
