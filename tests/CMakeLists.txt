@@ -23,6 +23,14 @@ foreach(src ${minnorm_tests})
   endif()
 endforeach()
 
+# Concepts are the contract: a system missing dynamics(x, u) is refused by ControlAffineSystem by name.
+add_test(NAME concepts/missing_member_refused
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/include
+          "-DEIGEN=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>" -DCONCEPT=ControlAffineSystem
+          -DCONFORMING=${CMAKE_CURRENT_SOURCE_DIR}/concepts/conforming.cpp
+          -DFAILING=${CMAKE_CURRENT_SOURCE_DIR}/concepts/missing_dynamics.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/concepts/expect_compile_fail.cmake)
+
 # Packaging cannot rot: install to a scratch prefix, then configure and build a consumer with
 # find_package, and another with add_subdirectory.
 add_test(NAME packaging/find_package

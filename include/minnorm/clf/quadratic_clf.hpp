@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
 
@@ -33,5 +34,6 @@ class QuadraticClf {
   Matrix<N, N> P_, S_;
   double c_;
 };
+static_assert(QuadraticClfLike<QuadraticClf<4>, 4>);
 
 }  // namespace minnorm

@@ -10,17 +10,20 @@
 
 namespace minnorm {
 
-// xdot = f(x) + g(x) u with fixed sizes. Example: systems/double_pendulum.hpp.
+// xdot = f(x) + g(x) u with fixed sizes; dynamics(x, u) is xdot itself (what SimulatedPlant integrates; it may be
+// cheaper than f + g u). Example: systems/double_pendulum.hpp.
 //   struct S { static constexpr int nx = 4, nu = 2; using State = Vector<4>; using Input = Vector<2>;
-//              State f(const State&) const; Matrix<4, 2> g(const State&) const; };
+//              State f(const State&) const; Matrix<4, 2> g(const State&) const;
+//              State dynamics(const State&, const Input&) const; };
 template <class S>
-concept ControlAffineSystem = requires(const S& s, const typename S::State& x) {
+concept ControlAffineSystem = requires(const S& s, const typename S::State& x, const typename S::Input& u) {
   requires std::same_as<std::remove_cv_t<decltype(S::nx)>, int>;
   requires std::same_as<std::remove_cv_t<decltype(S::nu)>, int>;
   typename S::State;
   typename S::Input;
   { s.f(x) } -> std::convertible_to<Vector<S::nx>>;
   { s.g(x) } -> std::convertible_to<Matrix<S::nx, S::nu>>;
+  { s.dynamics(x, u) } -> std::convertible_to<typename S::State>;
 };
 
 // A control Lyapunov function over states of size N: V(x), grad V(x) as a row, and the required

@@ -4,6 +4,7 @@
 // Linear in theta, so the paper's penalty loss stays convex (its lemma).
 #pragma once
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/policy/rbf_basis.hpp"
 
 namespace minnorm {
@@ -78,5 +79,6 @@ class RbfPolicy {
   Multipliers m_;
   VectorX theta_;
 };
+static_assert(LinearInParameters<RbfPolicy<4, 2>, Vector<4>>);
 
 }  // namespace minnorm

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
 
@@ -75,5 +76,6 @@ class DoublePendulum {
  private:
   DoublePendulumParams p_;
 };
+static_assert(ControlAffineSystem<DoublePendulum>);
 
 }  // namespace minnorm
