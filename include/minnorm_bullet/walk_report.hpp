@@ -26,6 +26,8 @@ namespace minnorm::bullet {
 //                             toe descends through 2 cm, interpolated between the two bracketing samples).
 //   pre_impact_change_median, _p90, _max   the same section figure over all steps after the first 20.
 // A figure that cannot be formed (too few steps) is null.
+// What a walk came to: steps, the fall (time, reason, cause), speed, tracking and torque, simulated time.
+io::Json walk_outcome(const WalkResult& r);
 io::Json walk_summary(const WalkResult& r, double plant_total_mass);
 
 // log.csv: every `every`-th period (every = 1: one row per ms).

@@ -9,6 +9,7 @@
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm_bullet/walk_report.hpp"
 
 namespace minnorm::bullet {
 
@@ -73,20 +74,6 @@ RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& le
 }
 
 namespace {
-io::Json walk_entry(const WalkResult& r) {
-  io::Json m;
-  m.set("steps_walked", r.steps_walked)
-      .set("fell", r.fell)
-      .set("tracking_error_rms", r.tracking_error_rms)
-      .set("torque_rms", r.torque_rms)
-      .set("mean_speed", r.mean_speed)
-      .set("torque_peak", r.torque_peak)
-      .set("fall_time", r.fall_time)
-      .set("fall_reason", r.fall_reason)
-      .set("fall_cause", fall_cause_name(r.fall_cause))
-      .set("sim_seconds", r.sim_seconds);
-  return m;
-}
 
 void write_learning_curve(io::OutputSet& out, const RabbitTrainResult& tr, long seed) {
   io::CsvWriter csv(out.path("learning_curve.csv"),
@@ -225,7 +212,7 @@ void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const 
   j.set("time_seconds", time);
   io::Json dist;
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
-    io::Json m = walk_entry(ev.first_walk(static_cast<int>(k)));
+    io::Json m = walk_outcome(ev.first_walk(static_cast<int>(k)));
     m.set("distribution", distribution_json(ev.distributions[k]));
     j.set(ev.controllers[k].name, m);
   }

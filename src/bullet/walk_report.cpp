@@ -16,18 +16,24 @@
 
 namespace minnorm::bullet {
 
-io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
+io::Json walk_outcome(const WalkResult& r) {
   io::Json j;
   j.set("steps_walked", r.steps_walked)
       .set("fell", r.fell)
       .set("fall_time", r.fall_time)
       .set("fall_reason", r.fall_reason)
+      .set("fall_cause", fall_cause_name(r.fall_cause))
       .set("mean_speed", r.mean_speed)
       .set("tracking_error_rms", r.tracking_error_rms)
       .set("torque_rms", r.torque_rms)
       .set("torque_peak", r.torque_peak)
-      .set("plant_total_mass", plant_total_mass)
-      .set("sim_seconds", r.sim_seconds)
+      .set("sim_seconds", r.sim_seconds);
+  return j;
+}
+
+io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
+  io::Json j = walk_outcome(r);
+  j.set("plant_total_mass", plant_total_mass)
       .set("wall_seconds", r.wall_seconds)
       .set("distance", r.distance)
       .set("min_stance_fz", std::isfinite(r.min_stance_fz) ? r.min_stance_fz : std::nan(""))
