@@ -12,6 +12,7 @@
 
 #include "minnorm/rabbit/gait.hpp"
 #include "minnorm/rabbit/model.hpp"
+#include "minnorm/rabbit/touchdown.hpp"
 
 namespace minnorm::bullet {
 
@@ -36,10 +37,8 @@ struct RabbitPlantConfig {
   bool with_rotors = true;  // false only to show what the rotor links are for (tests)
   // The gait gives the phase variable tau (rabbit/gait.hpp) that step detection uses.
   rabbit::Gait gait = rabbit::published_gait();
-  double step_tau_min = 0.9;  // a swing-toe touch counts as a step only past this phase
-  // ... and only with the swing toe this far ahead of the stance toe (m). As in rabbit/hybrid_sim.hpp:
-  // a falling robot scissors its legs and would otherwise "step" every few ms (the gait's step: 0.36 m).
-  double min_step_length = 0.1;
+  // Which swing-toe touches are steps (rabbit/touchdown.hpp, the rule of the hybrid simulation too).
+  rabbit::TouchdownRule touchdown{};
   // Fall: hip below this height, or the torso / a knee outside these ranges (rad).
   double fall_hip_height = 0.4;
   double torso_min = -0.8, torso_max = 1.0;
@@ -47,7 +46,7 @@ struct RabbitPlantConfig {
 };
 
 struct StepEvent {
-  bool stepped = false;  // the swing toe touched with tau > step_tau_min: legs were relabelled
+  bool stepped = false;  // a swing-toe touch the touchdown rule accepts: legs were relabelled
   bool fell = false;     // a fall condition holds (the plant keeps stepping if asked to)
 };
 

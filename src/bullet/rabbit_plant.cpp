@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "minnorm/core/require.hpp"
+#include "minnorm/rabbit/planar_dynamics.hpp"
 
 namespace minnorm::bullet {
 namespace {
@@ -210,14 +211,6 @@ struct RabbitPlant::Impl {
     qm(0) -= origin_x;
   }
 
-  // World toe position of a labelled leg from q (model kinematics, the sphere centre).
-  Eigen::Vector2d toe(const Q& qm, bool stance) const {
-    const int h = stance ? 3 : 5;
-    const double a1 = qm(2) + qm(h), a2 = a1 + qm(h + 1);
-    return Eigen::Vector2d(qm(0) + model.femur.length * std::sin(a1) + model.tibia.length * std::sin(a2),
-                           qm(1) + model.femur.length * std::cos(a1) + model.tibia.length * std::cos(a2));
-  }
-
   double phase(const Q& qm) const { return rabbit::phase_tau(cfg.gait, qm); }
 
   // Forces from the solver's impulses on the toe manifolds over the last Bullet step of length h.
@@ -302,12 +295,13 @@ StepEvent RabbitPlant::step(const U& u) {
     for (int r = 0; r < m.num_rotors(); ++r)
       gear = std::max(gear, std::abs(m.body->getJointVel(kLrotor0 + r) - m.model.gear_ratio * m.body->getJointVel(kLfemR + r)));
     const int swing_side = m.stance_right ? 1 : 0;
-    const bool swing_touch = m.force[swing_side].touching || m.toe(m.q, false)(1) < 0.0;
-    const double step_length = m.toe(m.q, false)(0) - m.toe(m.q, true)(0);
-    if (!ev.stepped && swing_touch && m.phase(m.q) > m.cfg.step_tau_min && step_length > m.cfg.min_step_length) {
+    const Eigen::Vector2d swing_toe = rabbit::toe_position(m.model, m.q, rabbit::Leg::left);
+    const bool swing_touch = m.force[swing_side].touching || swing_toe(1) < 0.0;
+    const double step_length = swing_toe(0) - rabbit::toe_position(m.model, m.q, rabbit::Leg::right)(0);
+    if (!ev.stepped && swing_touch && m.cfg.touchdown.accepts(m.phase(m.q), step_length)) {
       // Touchdown: the swing leg becomes the stance leg; x is re-referenced to its toe, as the
       // model's impact map does. Bullet's contact solver applies the impact impulse itself.
-      const Eigen::Vector2d new_toe = m.toe(m.q, false);
+      const Eigen::Vector2d new_toe = swing_toe;
       m.origin_x += new_toe(0);
       m.stance_right = !m.stance_right;
       m.read_state(m.q, m.qdot);

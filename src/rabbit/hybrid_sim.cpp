@@ -71,8 +71,8 @@ HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Cont
     double h = cfg.dt;
     const double z_swing0 = toe_position(plant, q, Leg::left)(1);
     const Vec2 swing1 = toe_position(plant, qn, Leg::left);
-    const bool crossing = swing1(1) < 0.0 && swing1(1) < z_swing0 && phase_tau(gait, qn) > cfg.impact_tau &&
-                          swing1(0) - toe_pin(0) > cfg.min_step_length;
+    const bool crossing = swing1(1) < 0.0 && swing1(1) < z_swing0 &&
+                          cfg.touchdown.accepts(phase_tau(gait, qn), swing1(0) - toe_pin(0));
     if (crossing && cfg.locate_impact && z_swing0 > 0.0) {
       double lo = 0.0, hi = cfg.dt;  // z(lo) > 0 >= z(hi)
       for (int it = 0; it < 50; ++it) {

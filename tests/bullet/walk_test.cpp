@@ -25,7 +25,7 @@ void standing() {
   const double z_swing = rabbit::toe_position(model, q, rabbit::Leg::left)(1);
   CHECK_MSG(std::abs(z_swing) < 2e-3, "the second toe is " << z_swing << " m off the ground");
   bullet::RabbitPlantConfig cfg;
-  cfg.step_tau_min = 10;  // never relabel: we stand
+  cfg.touchdown.min_tau = 10;  // never relabel: we stand
   bullet::RabbitPlant plant(model, cfg);
   plant.set_state(q, Q::Zero());
   const Q q_ref = plant.q();

@@ -11,6 +11,7 @@
 
 #include "minnorm/rabbit/hzd.hpp"
 #include "minnorm/rabbit/impact.hpp"
+#include "minnorm/rabbit/touchdown.hpp"
 
 namespace minnorm::rabbit {
 
@@ -19,13 +20,10 @@ struct HybridSimConfig {
   int max_steps = 50;        // stop after this many impacts
   double max_time = 120.0;   // s
   double fall_height = 0.4;  // m, hip z below this is a fall
-  double impact_tau = 0.9;   // an impact counts only past this phase
   bool locate_impact = true; // bisect the crossing inside the step (else impact at the step's end)
-  // An impact needs the swing toe ahead of the stance toe by more than this (the gait's step is 0.345 m).
-  // Our choice, not in FACTS 2: without it a falling robot scissors its legs and "steps" every few ms with
-  // its toes millimetres apart (Zeno-like chatter) until the step cap; with it the swing toe passes
-  // through the ground and the fall is caught by the hip height, as in the reference table.
-  double min_step_length = 0.1;
+  // Which ground crossings of the swing toe are impacts (touchdown.hpp); the others pass through the ground
+  // and a fall is caught by the hip height, as in the reference table.
+  TouchdownRule touchdown{};
 };
 
 // One sample per control period, for logs and plots.
