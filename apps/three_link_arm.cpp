@@ -60,6 +60,7 @@ class ThreeLinkArm {
   }
   Vector<3> m_, l_;
 };
+static_assert(ControlAffineSystem<ThreeLinkArm>);
 
 int main(int argc, char** argv) {
   return io::run_app("three_link_arm", [&] {

@@ -11,7 +11,7 @@
 
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/core/random.hpp"
-#include "minnorm/policy/squashed_gaussian.hpp"
+#include "minnorm/policy/residual_mlp_policy.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/walk.hpp"
@@ -114,6 +114,7 @@ class RabbitEnv {
   rabbit::Model plant_model_;
   rabbit::RabbitController nominal_;
   RabbitPlant plant_;
+  policy::ResidualBound bound_;  // u = clip(u_m + S a) in the actuator box
   rabbit::ControlOutput nominal_out_{};
   RabbitStepInfo info_{};
   double t_ = 0, plant_seconds_ = 0, controller_seconds_ = 0;
@@ -126,14 +127,14 @@ class RabbitEnv {
 };
 static_assert(Environment<RabbitEnv>);
 
-// The learned controller u = u_m + S tanh(mu(obs)) (deterministic), clipped to the actuator box: what
-// the evaluation walks, train_rabbit's final evaluation and simulate_rabbit --controller learned run.
-// Compiled for Scalar = float (train_rabbit's SAC) and double (src/bullet/rabbit_env.cpp). act only reads the
-// controller: each caller brings its own Workspace, so one controller serves several threads at once.
+// The learned controller u = clip(u_m + S tanh(mu(obs))) (deterministic, policy/residual_mlp_policy.hpp), clipped
+// to the actuator box: what the evaluation walks, train_rabbit's final evaluation and simulate_rabbit --controller
+// learned run. Compiled for Scalar = float (train_rabbit's SAC) and double (src/bullet/rabbit_env.cpp). act only
+// reads the controller: each caller brings its own Workspace, so one controller serves several threads at once.
 template <class Scalar>
 class LearnedRabbitController {
  public:
-  using Workspace = policy::SquashedGaussianEval<Scalar>;
+  using Workspace = typename policy::ResidualMlpPolicy<Scalar>::Workspace;
   LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
                           double residual_limit, double torque_limit = 150,
                           const rabbit::Model& nominal_model = rabbit::default_model());
@@ -144,13 +145,14 @@ class LearnedRabbitController {
     Workspace ws;
     return act(q, qdot, ws);
   }
-  const policy::SquashedGaussianPolicy<Scalar>& actor() const { return actor_; }
+  const policy::SquashedGaussianPolicy<Scalar>& actor() const { return residual_.actor(); }
 
  private:
-  policy::SquashedGaussianPolicy<Scalar> actor_;
+  policy::ResidualMlpPolicy<Scalar> residual_;
   rabbit::RabbitController nominal_;
-  double limit_, torque_limit_;
 };
+
+static_assert(rabbit::WalkingController<LearnedRabbitController<float>>);
 
 // A walking controller (walk.hpp's signature) calling `c` in a workspace of its own: copies of the function
 // (one per thread) never share one.

@@ -9,6 +9,7 @@
 
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
+#include "minnorm/loss/penalty_loss.hpp"
 
 namespace minnorm::bullet {
 
@@ -20,7 +21,8 @@ Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, doub
 
 RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
     : config_(config), gait_(config.plant.gait), plant_model_(config.base_model.scaled(config.plant_mass_scale)),
-      nominal_(config.base_model, gait_, nominal_config(config)), plant_(plant_model_, config.plant) {
+      nominal_(config.base_model, gait_, nominal_config(config)), plant_(plant_model_, config.plant),
+      bound_(4, config.residual_limit, config.torque_limit) {
   const auto prob = [](double p) { return p >= 0 && p <= 1; };
   MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
                       config.max_episode_time > 0 && prob(config.published_start_prob) &&
@@ -88,8 +90,7 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   s.u_m = nominal_out_.u;
   s.V0 = nominal_out_.V;
   s.rate0 = nominal_out_.rate;
-  const U delta_u = config_.residual_limit * a.cwiseMax(-1.0).cwiseMin(1.0);
-  s.u = (s.u_m + delta_u).cwiseMax(-config_.torque_limit).cwiseMin(config_.torque_limit);
+  s.u = bound_.compose(s.u_m, a);
   const auto t0 = std::chrono::steady_clock::now();
   const StepEvent ev = plant_.step(s.u);
   const auto t1 = std::chrono::steady_clock::now();
@@ -114,9 +115,8 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
     buffer_next_ = (buffer_next_ + 1) % static_cast<size_t>(config_.start_buffer_capacity);
   }
   // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
-  s.delta = ev.stepped ? 0.0 : (s.V1 - s.V0) / RabbitPlant::dt + s.rate0;
-  s.reward = std::max(config_.reward_floor,
-                      -config_.reward_scale * (s.u.squaredNorm() + config_.lambda * std::max(0.0, s.delta)));
+  s.delta = ev.stepped ? 0.0 : delta_tilde(s.V0, s.V1, s.rate0, RabbitPlant::dt);
+  s.reward = std::max(config_.reward_floor, penalty_reward(s.u, s.delta, config_.lambda, config_.reward_scale));
   if (s.fell) s.reward -= config_.fall_penalty;
   s.time_limit = !s.fell && !s.stepped && t_ >= config_.max_episode_time - 0.5 * RabbitPlant::dt;
   last_stepped_ = s.stepped && !s.fell;
@@ -152,18 +152,17 @@ template <class Scalar>
 LearnedRabbitController<Scalar>::LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor,
                                                          const rabbit::Gait& gait, double residual_limit,
                                                          double torque_limit, const rabbit::Model& nominal_model)
-    : actor_(std::move(actor)), nominal_(nominal_model, gait, learned_nominal_config(torque_limit)),
-      limit_(residual_limit), torque_limit_(torque_limit) {
-  MINNORM_REQUIRE(actor_.obs_dim() == rabbit_obs_dim && actor_.act_dim() == 4, "LearnedRabbitController: actor has obs ",
-                  actor_.obs_dim(), ", act ", actor_.act_dim(), "; expected ", rabbit_obs_dim, ", 4");
+    : residual_(std::move(actor), policy::ResidualBound(4, residual_limit, torque_limit)),
+      nominal_(nominal_model, gait, learned_nominal_config(torque_limit)) {
+  MINNORM_REQUIRE(residual_.actor().obs_dim() == rabbit_obs_dim && residual_.actor().act_dim() == 4,
+                  "LearnedRabbitController: actor has obs ", residual_.actor().obs_dim(), ", act ",
+                  residual_.actor().act_dim(), "; expected ", rabbit_obs_dim, ", 4");
 }
 
 template <class Scalar>
 U LearnedRabbitController<Scalar>::act(const Q& q, const Q& qdot, Workspace& ws) const {
   const rabbit::ControlOutput o = nominal_.evaluate(q, qdot);
-  const auto& a = actor_.mean_action(rabbit_observation(q, qdot, o.u, o.tau, limit_), ws);
-  const U u = o.u + limit_ * a.col(0).template cast<double>();
-  return u.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
+  return residual_.act(rabbit_observation(q, qdot, o.u, o.tau, residual_.bound().scale(0)), o.u, ws);
 }
 
 template class LearnedRabbitController<float>;

@@ -68,9 +68,10 @@ int main() {
   CHECK(one[0] != one[1] && one[0].cwiseAbs().maxCoeff() < 1);
 
   // The learner's controller: one value called from both threads, each call in its caller's workspace, and
-  // the convenience call (a workspace of its own) agrees.
+  // the convenience call (a workspace of its thread) agrees, also after that workspace served another actor.
   const SacResidualController<ZeroBase, kObs, kAct> ctrl(
-      std::make_shared<const policy::SquashedGaussianPolicy<float>>(model.actor), ZeroBase{}, 1.0);
+      std::make_shared<const policy::ResidualMlpPolicy<float>>(model.actor, policy::ResidualBound(kAct, 1.0)),
+      ZeroBase{});
   auto call = [&](int i, policy::SquashedGaussianEval<float>& ws) { return ctrl(xs[static_cast<size_t>(i)], ws); };
   const auto c1 = run<policy::SquashedGaussianEval<float>>(1, call), c2 = run<policy::SquashedGaussianEval<float>>(2, call);
   differ = 0;
@@ -78,6 +79,18 @@ int main() {
     differ += c1[static_cast<size_t>(i)] != c2[static_cast<size_t>(i)] || c1[static_cast<size_t>(i)] != one[static_cast<size_t>(i)];
   CHECK_MSG(differ == 0, differ << " controller outputs differ (threads or from sac_act_deterministic)");
   CHECK(ctrl(xs[3]) == c1[3]);
+  {
+    policy::SquashedGaussianConfig small = model.actor.config();
+    for (int& h : small.hidden) h = 7;  // same depth, other widths
+    policy::SquashedGaussianPolicy<float> other(small);
+    Rng r2(3);
+    other.init(r2);
+    const SacResidualController<ZeroBase, kObs, kAct> ctrl2(
+        std::make_shared<const policy::ResidualMlpPolicy<float>>(other, policy::ResidualBound(kAct, 1.0)), ZeroBase{});
+    policy::SquashedGaussianEval<float> fresh;
+    CHECK(ctrl2(xs[3]) == ctrl2(xs[3], fresh));
+    CHECK(ctrl(xs[3]) == c1[3]);
+  }
   CHECK(model.actor.net().params() == actor_before);
 
   // The facade acts through the same functions: same action as a caller-owned SacActData.

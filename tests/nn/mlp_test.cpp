@@ -82,5 +82,22 @@ int main() {
   const Eigen::MatrixXf yf = f.forward(X.cast<float>(), wf);
   CHECK_MATRIX_NEAR(yf.cast<double>(), yd, 1e-4);
   CHECK_THROWS(a.forward(MatrixXd(13, 2), wd));
+  // One workspace reused by two networks of the same depth and batch but other widths (a thread's workspace
+  // serving two controllers) gives what a fresh workspace gives.
+  {
+    MlpConfig narrow, wide;
+    narrow.widths = {3, 4, 2}, wide.widths = {5, 9, 2};
+    narrow.layer_norm = wide.layer_norm = true;
+    Mlp<double> n(narrow), w(wide);
+    minnorm::Rng r(5);
+    n.init(r), w.init(r);
+    MlpWorkspace<double> shared, fresh_n, fresh_w;
+    const MatrixXd xn = MatrixXd::Ones(3, 1), xw = MatrixXd::Ones(5, 1);
+    const MatrixXd yn = n.forward(xn, shared);
+    const MatrixXd yw = w.forward(xw, shared);
+    CHECK_MATRIX_NEAR(yn, n.forward(xn, fresh_n), 0.0);
+    CHECK_MATRIX_NEAR(yw, w.forward(xw, fresh_w), 0.0);
+    CHECK_MATRIX_NEAR(n.forward(xn, shared), yn, 0.0);
+  }
   return minnorm_test::report();
 }

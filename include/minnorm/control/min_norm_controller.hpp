@@ -57,4 +57,6 @@ class MinNormController {
   std::optional<Input> lo_, hi_;
 };
 
+static_assert(Policy<MinNormController<detail::Integrator1, detail::Bowl1>, Vector<1>>);
+
 }  // namespace minnorm

@@ -42,20 +42,32 @@ concept QuadraticClfLike = Clf<C, N> && requires(const C& c) {
   { c.P() } -> std::convertible_to<Matrix<N, N>>;
 };
 
-// A state-feedback controller: u = act(x).
+// A state-feedback policy: u = act(x) for a state x.
 template <class P, class State>
 concept Policy = requires(const P& p, const State& x) {
   { p.act(x) };
 };
 
-// A policy linear in its parameters: u(x, theta) = u0(x) + Phi(x) theta. Phi is nu x num_params.
-// The penalty loss of such a policy is convex in theta (the paper's lemma).
+// A policy linear in its parameters: u(x, theta) = u0(x) + Phi(x) theta, Phi nu x num_params, with the current
+// theta (a learner's start). It names its State and Input (the learners and the exact solver size their data by
+// them). The penalty loss of such a policy is convex in theta (the paper's lemma).
 template <class P, class State>
 concept LinearInParameters = Policy<P, State> && requires(const P& p, const State& x, const VectorX& theta) {
+  typename P::State;
+  typename P::Input;
+  requires std::same_as<typename P::State, State>;
   { p.num_params() } -> std::convertible_to<int>;
   { p.features(x) } -> std::convertible_to<MatrixX>;
-  { p.offset(x) };
-  { p.act(x, theta) };
+  { p.offset(x) } -> std::convertible_to<typename P::Input>;
+  { p.act(x, theta) } -> std::convertible_to<typename P::Input>;
+  { p.theta() } -> std::convertible_to<VectorX>;
+};
+
+// A controller as a value: copyable, u = c(x), safe to call from several threads at once (what learners hand out
+// and what the evaluation in eval/controller_metrics.hpp runs).
+template <class C, class State, class Input>
+concept Controller = std::copy_constructible<C> && requires(const C& c, const State& x) {
+  { c(x) } -> std::convertible_to<Input>;
 };
 
 // What a learner may see of a plant: from state x, hold input u for one control period dt,
@@ -88,5 +100,36 @@ concept Environment = requires(E& e, Rng& rng, const typename E::Action& a) {
   { e.reset(rng) } -> std::convertible_to<typename E::Observation>;
   { e.step(a) } -> std::convertible_to<StepResult<typename E::Observation>>;
 };
+
+// The smallest model of each concept, in one state and one input: what the static_asserts next to the generic
+// definitions (SimulatedPlant, MinNormController, OneStepResidualEnv, ...) instantiate them with.
+namespace detail {
+struct Integrator1 {  // xdot = u
+  static constexpr int nx = 1, nu = 1;
+  using State = Vector<1>;
+  using Input = Vector<1>;
+  State f(const State&) const { return State::Zero(); }
+  Matrix<1, 1> g(const State&) const { return Matrix<1, 1>::Identity(); }
+  State dynamics(const State&, const Input& u) const { return u; }
+};
+struct Hold1 {  // x_{k+1} = x_k + dt u
+  using State = Vector<1>;
+  using Input = Vector<1>;
+  double dt() const { return 1e-3; }
+  State transition(const State& x, const Input& u) const { return x + dt() * u; }
+};
+struct Bowl1 {  // V = x^2, sigma = x^2
+  double value(const Vector<1>& x) const { return x.squaredNorm(); }
+  Matrix<1, 1> gradient(const Vector<1>& x) const { return 2.0 * x.transpose(); }
+  double sigma(const Vector<1>& x) const { return x.squaredNorm(); }
+};
+struct Zero1 {  // u = 0
+  Vector<1> act(const Vector<1>&) const { return Vector<1>::Zero(); }
+};
+}  // namespace detail
+static_assert(ControlAffineSystem<detail::Integrator1>);
+static_assert(TransitionPlant<detail::Hold1>);
+static_assert(Clf<detail::Bowl1, 1>);
+static_assert(Policy<detail::Zero1, Vector<1>>);
 
 }  // namespace minnorm

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <functional>
 #include <vector>
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/core/parallel.hpp"
 #include "minnorm/core/rk4.hpp"
 #include "minnorm/core/types.hpp"
@@ -20,6 +22,7 @@ struct ControllerErrors {
 };
 
 template <class State, class Hat, class Star>
+  requires std::invocable<const Hat&, const State&> && std::invocable<const Star&, const State&>
 ControllerErrors controller_errors(const Hat& u_hat, const Star& u_star, const std::vector<State>& states) {
   ControllerErrors e;
   double sum_err = 0, sum_star = 0, sum_ratio = 0;
@@ -36,6 +39,8 @@ ControllerErrors controller_errors(const Hat& u_hat, const Star& u_star, const s
 
 // Share of states where delta(x, u(x)) = grad V (f_p + g_p u) + sigma > 0 (true plant, continuous time).
 template <class State, class Ctrl, class Delta>
+  requires std::invocable<const Ctrl&, const State&> &&
+           std::invocable<const Delta&, const State&, std::invoke_result_t<const Ctrl&, const State&>>
 double violation_fraction(const Ctrl& u, const Delta& delta, const std::vector<State>& states, double tol = 1e-9) {
   int bad = 0;
   for (const auto& x : states) bad += delta(x, u(x)) > tol;
@@ -43,7 +48,8 @@ double violation_fraction(const Ctrl& u, const Delta& delta, const std::vector<S
 }
 
 // Closed loop with the input held for control_dt (one RK4 step each); records every record_every steps.
-template <class System, class Ctrl>
+template <ControlAffineSystem System, class Ctrl>
+  requires Controller<Ctrl, typename System::State, typename System::Input>
 std::vector<std::pair<double, typename System::State>> simulate_closed_loop(const System& sys, const Ctrl& ctrl,
                                                                              typename System::State x, double T,
                                                                              double control_dt, int record_every) {
@@ -61,7 +67,8 @@ std::vector<std::pair<double, typename System::State>> simulate_closed_loop(cons
 
 // V(x(t_k)) / V(x0) at each of the times t_k (ascending) from each start, one simulation per start (NaN once the
 // state is no longer finite). threads > 1 needs a ctrl that is safe to call concurrently.
-template <class System, class Ctrl, class C>
+template <ControlAffineSystem System, class Ctrl, class C>
+  requires Controller<Ctrl, typename System::State, typename System::Input> && Clf<C, System::nx>
 std::vector<std::vector<double>> closed_loop_ratios(const System& sys, const Ctrl& ctrl, const C& clf,
                                                     const std::vector<typename System::State>& starts,
                                                     const std::vector<double>& times, double control_dt,
@@ -96,7 +103,8 @@ inline double share_below(const std::vector<std::vector<double>>& ratios, size_t
 }
 
 // Share of initial states from which V(x(T)) < ratio * V(x0) under the controller.
-template <class System, class Ctrl, class C>
+template <ControlAffineSystem System, class Ctrl, class C>
+  requires Controller<Ctrl, typename System::State, typename System::Input> && Clf<C, System::nx>
 double stabilized_fraction(const System& sys, const Ctrl& ctrl, const C& clf,
                            const std::vector<typename System::State>& starts, double T, double control_dt,
                            double ratio = 0.1, int threads = 1) {

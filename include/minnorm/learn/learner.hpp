@@ -43,12 +43,6 @@ PenaltyProblem<Policy, Plant, C> make_penalty_problem(Policy policy, Plant plant
   return {std::move(policy), std::move(plant), std::move(clf), std::move(region), lambda};
 }
 
-// A controller: a copyable value, u = c(x), safe to call concurrently.
-template <class C, class State, class Input>
-concept Controller = std::copy_constructible<C> && requires(const C& c, const State& x) {
-  { c(x) } -> std::convertible_to<Input>;
-};
-
 // A policy linear in its parameters at fixed theta, as a controller (shares the problem, copies theta).
 template <class Problem>
 class PolicyController {

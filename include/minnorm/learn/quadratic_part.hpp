@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/core/parallel.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/types.hpp"
@@ -58,8 +59,9 @@ MatrixX gram_matrix(int n, int P, int threads, Rows&& rows) {
   return A.selfadjointView<Eigen::Lower>();
 }
 
-template <class Policy, class State>
-QuadraticPart quadratic_part(const Policy& policy, const std::vector<State>& states, double ridge, bool factorize = true,
+template <class Pol, class State>
+  requires LinearInParameters<Pol, State>
+QuadraticPart quadratic_part(const Pol& policy, const std::vector<State>& states, double ridge, bool factorize = true,
                              int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "quadratic_part: no states");
   const int P = policy.num_params(), n = static_cast<int>(states.size());

@@ -10,6 +10,7 @@
 #include "minnorm/learn/one_step_env.hpp"
 #include "minnorm/learn/sac.hpp"
 #include "minnorm/learn/sac_train.hpp"
+#include "minnorm/policy/residual_mlp_policy.hpp"
 
 namespace minnorm {
 
@@ -20,31 +21,35 @@ struct SacLearnerConfig {
   double reward_scale = 0.1;
 };
 
-// u = base(x) + scale tanh(mu(x)) from a copy of the actor. The actor is only read: a call evaluates it in a
-// workspace of its caller, so any number of threads may call one controller at once.
+// u = base(x) + scale tanh(mu(x)) (policy/residual_mlp_policy.hpp) from a copy of the actor. The actor is only
+// read: a call evaluates it in a workspace of its caller, so any number of threads may call one controller at once.
 template <class Base, int N, int NU>
+  requires Policy<Base, Vector<N>>
 class SacResidualController {
  public:
-  using Workspace = policy::SquashedGaussianEval<float>;
-  SacResidualController(std::shared_ptr<const policy::SquashedGaussianPolicy<float>> actor, Base base, double scale)
-      : actor_(std::move(actor)), base_(std::move(base)), scale_(scale) {}
+  using Workspace = policy::ResidualMlpPolicy<float>::Workspace;
+  SacResidualController(std::shared_ptr<const policy::ResidualMlpPolicy<float>> residual, Base base)
+      : residual_(std::move(residual)), base_(std::move(base)) {}
   // In the caller's workspace (reused across calls, no allocation once sized).
-  Vector<NU> operator()(const Vector<N>& x, Workspace& ws) const {
-    return base_.act(x) + scale_ * actor_->mean_action(x, ws).col(0).template cast<double>();
-  }
-  // The learner contract's u = c(x): a workspace of this call (a few small allocations).
+  Vector<NU> operator()(const Vector<N>& x, Workspace& ws) const { return residual_->act(x, base_.act(x), ws); }
+  // The learner contract's u = c(x): a workspace of this thread, reused across its calls.
   Vector<NU> operator()(const Vector<N>& x) const {
-    Workspace ws;
+    thread_local Workspace ws;
     return (*this)(x, ws);
   }
 
  private:
-  std::shared_ptr<const policy::SquashedGaussianPolicy<float>> actor_;
+  std::shared_ptr<const policy::ResidualMlpPolicy<float>> residual_;
   Base base_;
-  double scale_;
 };
 
+static_assert(Controller<SacResidualController<detail::Zero1, 1, 1>, Vector<1>, Vector<1>>);
+
+// The problem's policy must name its model-based part u_m = policy.base() (a ResidualPolicy).
 template <class ProblemT>
+  requires requires(const typename ProblemT::Policy& p) {
+    { p.base() } -> Policy<typename ProblemT::State>;
+  }
 class SacLearner {
  public:
   using Problem = ProblemT;
@@ -66,7 +71,8 @@ class SacLearner {
   void epoch(Rng& rng) { learn::train(*sac_, env_, cfg_.rollouts, rng); }
   long env_steps() const { return static_cast<long>(sac_->env_steps()); }
   SacResidualController<Base, N, NU> controller() const {
-    return {std::make_shared<const policy::SquashedGaussianPolicy<float>>(sac_->actor()), p_->policy.base(), cfg_.scale};
+    return {std::make_shared<const policy::ResidualMlpPolicy<float>>(sac_->actor(), policy::ResidualBound(NU, cfg_.scale)),
+            p_->policy.base()};
   }
   const learn::Sac<float>& sac() const { return *sac_; }
 

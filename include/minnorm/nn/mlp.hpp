@@ -31,7 +31,7 @@ struct MlpConfig {
   double output_scale = 1.0;                 // shrinks the output layer's initial weights
 };
 
-// Activations of one batch size. A workspace is tied to the Mlp shape it was made for.
+// Activations of one batch size, sized by make_workspace for the network that uses them (resized for another).
 template <class Scalar>
 struct MlpWorkspace {
   std::vector<Mat<Scalar>> h;        // h[l]: output of layer l (after LN + activation); last = y
@@ -85,9 +85,13 @@ class Mlp {
     }
   }
 
+  // Sizes ws for this network and batch; a workspace last used by a network of other widths is resized too.
   void make_workspace(MlpWorkspace<Scalar>& ws, Eigen::Index batch) const {
-    if (ws.batch == batch && ws.h.size() == layers_.size()) return;
     const size_t L = layers_.size();
+    bool fits = ws.batch == batch && ws.h.size() == L && ws.dx.rows() == input_dim();
+    for (size_t l = 0; fits && l < L; ++l)
+      fits = ws.h[l].rows() == layers_[l].out && (!has_ln(l) || ws.xhat[l].rows() == layers_[l].out);
+    if (fits) return;
     ws.h.resize(L), ws.xhat.resize(L), ws.inv_std.resize(L), ws.delta.resize(L);
     for (size_t l = 0; l < L; ++l) {
       ws.h[l].resize(layers_[l].out, batch);

@@ -4,6 +4,8 @@
 // Linear in theta, so the paper's penalty loss stays convex (its lemma).
 #pragma once
 
+#include <concepts>
+
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/policy/rbf_basis.hpp"
 
@@ -16,7 +18,15 @@ struct UnitMultiplier {
   Vector<1> operator()(const Vector<N>&) const { return Vector<1>::Ones(); }
 };
 
+// What multiplies each RBF: `size` values m(x) (UnitMultiplier; MinNormStructure in structured_basis.hpp).
+template <class M, int N>
+concept RbfMultipliers = requires(const M& m, const Vector<N>& x) {
+  requires std::same_as<std::remove_cv_t<decltype(M::size)>, int>;
+  { m(x) } -> std::convertible_to<Vector<M::size>>;
+};
+
 template <int N, int NU, class Multipliers = UnitMultiplier<N>>
+  requires RbfMultipliers<Multipliers, N>
 class RbfPolicy {
  public:
   static constexpr int M = Multipliers::size;

@@ -1,8 +1,9 @@
-// A residual policy on top of a model-based controller: u = u_m(x) + scale . a, a = tanh(mu(obs))
-// (deterministic) or a sample of the squashed Gaussian (training), so a in [-1, 1]^m and the learned
-// part is bounded by scale. The mean's output layer starts tiny, so training starts from u_m itself.
+// A residual policy on top of a model-based controller: u = clip(u_m(x) + S . a), a = tanh(mu(obs))
+// (deterministic) or a sample of the squashed Gaussian (training), composed by residual_bound.hpp, so the
+// learned part is bounded by S. The mean's output layer starts tiny, so training starts from u_m itself.
 #pragma once
 
+#include "minnorm/policy/residual_bound.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
 
 namespace minnorm::policy {
@@ -16,60 +17,59 @@ inline SquashedGaussianConfig residual_actor_config(int obs_dim, int act_dim, st
   return c;
 }
 
+// Only reads its actor: each caller brings a Workspace (or a batch for sampling), so one policy serves several
+// threads at once.
 template <class Scalar>
 class ResidualMlpPolicy {
  public:
-  using VecS = Vec<Scalar>;
+  using Workspace = SquashedGaussianEval<Scalar>;
 
-  // actor: the (trained or fresh) squashed Gaussian; scale: one bound per input (e.g. 40 N m).
-  ResidualMlpPolicy(SquashedGaussianPolicy<Scalar> actor, Eigen::VectorXd scale)
-      : actor_(std::move(actor)), scale_(std::move(scale)) {
-    MINNORM_REQUIRE(scale_.size() == actor_.act_dim(), "ResidualMlpPolicy: scale has ", scale_.size(),
-                    " entries, expected ", actor_.act_dim());
-    MINNORM_REQUIRE((scale_.array() > 0).all(), "ResidualMlpPolicy: every scale must be > 0");
+  // actor: the (trained or fresh) squashed Gaussian; bound: S per input (e.g. 40 N m) and the actuator box.
+  ResidualMlpPolicy(SquashedGaussianPolicy<Scalar> actor, ResidualBound bound)
+      : actor_(std::move(actor)), bound_(std::move(bound)) {
+    MINNORM_REQUIRE(bound_.size() == actor_.act_dim(), "ResidualMlpPolicy: the bound has ", bound_.size(),
+                    " entries, the actor ", actor_.act_dim(), " actions");
   }
 
-  // The bounded residual delta_u = scale . tanh(mu(obs)).
+  // The normalized action tanh(mu(obs)) in [-1, 1]^m, in ws (valid until ws is used again).
   template <class DO>
-  Eigen::VectorXd residual(const Eigen::MatrixBase<DO>& obs) {
+  auto mean_action(const Eigen::MatrixBase<DO>& obs, Workspace& ws) const {
+    return actor_.mean_action(obs, ws).col(0);
+  }
+  // The residual part S . tanh(mu(obs)) alone (before the actuator box).
+  template <class DO>
+  Eigen::VectorXd residual(const Eigen::MatrixBase<DO>& obs, Workspace& ws) const {
+    return bound_.scale.cwiseProduct(mean_action(obs, ws).template cast<double>());
+  }
+  // u = clip(u_m + S . tanh(mu(obs))): deterministic, for evaluation and deployment.
+  template <class DO, class DU>
+  Eigen::Matrix<double, DU::RowsAtCompileTime, 1> act(const Eigen::MatrixBase<DO>& obs,
+                                                      const Eigen::MatrixBase<DU>& u_m, Workspace& ws) const {
+    return bound_.compose(u_m, mean_action(obs, ws));
+  }
+  // u = clip(u_m + S . a) with a sampled (exploration), in the caller's batch.
+  template <class DO, class DU>
+  Eigen::Matrix<double, DU::RowsAtCompileTime, 1> act_sample(const Eigen::MatrixBase<DO>& obs,
+                                                             const Eigen::MatrixBase<DU>& u_m, Rng& rng,
+                                                             SquashedGaussianBatch<Scalar>& batch) const {
     MINNORM_REQUIRE(obs.size() == actor_.obs_dim(), "ResidualMlpPolicy: observation has ", obs.size(),
                     " entries, expected ", actor_.obs_dim());
-    obs_ = obs.template cast<Scalar>();
-    actor_.mean_action(obs_, ws_, a_);
-    return scale_.cwiseProduct(a_.col(0).template cast<double>());
+    actor_.sample(obs.template cast<Scalar>().eval(), rng, batch);
+    return bound_.compose(u_m, batch.a.col(0));
   }
-
-  // u = u_m + delta_u (deterministic: for evaluation and deployment).
-  template <class DO, class DU>
-  Eigen::VectorXd act(const Eigen::MatrixBase<DO>& obs, const Eigen::MatrixBase<DU>& u_m) {
-    MINNORM_REQUIRE(u_m.size() == scale_.size(), "ResidualMlpPolicy: u_m has ", u_m.size(), " entries, expected ",
-                    scale_.size());
-    return u_m.template cast<double>() + residual(obs);
-  }
-
-  // u = u_m + scale . a with a sampled (exploration).
-  template <class DO, class DU>
-  Eigen::VectorXd act_sample(const Eigen::MatrixBase<DO>& obs, const Eigen::MatrixBase<DU>& u_m, Rng& rng) {
-    obs_ = obs.template cast<Scalar>();
-    actor_.sample(obs_, rng, batch_);
-    return u_m.template cast<double>() + scale_.cwiseProduct(batch_.a.col(0).template cast<double>());
-  }
-
-  // From a normalized action a in [-1, 1]^m (what an Environment receives) to the torque.
+  // From a normalized action a (what an Environment receives) to the input.
   template <class DU, class DA>
-  Eigen::VectorXd compose(const Eigen::MatrixBase<DU>& u_m, const Eigen::MatrixBase<DA>& a) const {
-    return u_m.template cast<double>() + scale_.cwiseProduct(a.template cast<double>());
+  Eigen::Matrix<double, DU::RowsAtCompileTime, 1> compose(const Eigen::MatrixBase<DU>& u_m,
+                                                          const Eigen::MatrixBase<DA>& a) const {
+    return bound_.compose(u_m, a);
   }
 
-  SquashedGaussianPolicy<Scalar>& actor() { return actor_; }
-  const Eigen::VectorXd& scale() const { return scale_; }
+  const SquashedGaussianPolicy<Scalar>& actor() const { return actor_; }
+  const ResidualBound& bound() const { return bound_; }
 
  private:
   SquashedGaussianPolicy<Scalar> actor_;
-  Eigen::VectorXd scale_;
-  Mat<Scalar> obs_, a_;
-  nn::MlpWorkspace<Scalar> ws_;
-  SquashedGaussianBatch<Scalar> batch_;
+  ResidualBound bound_;
 };
 
 }  // namespace minnorm::policy

@@ -2,11 +2,14 @@
 // learned correction. If delta_u is linear in theta, so is u (offset u_m, same features).
 #pragma once
 
+#include "minnorm/core/concepts.hpp"
 #include "minnorm/core/types.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
 
 namespace minnorm {
 
 template <class Base, class Learned>
+  requires Policy<Base, typename Learned::State> && Policy<Learned, typename Learned::State>
 class ResidualPolicy {
  public:
   using State = typename Learned::State;
@@ -28,5 +31,12 @@ class ResidualPolicy {
   Base base_;
   Learned learned_;
 };
+
+namespace detail {
+struct ZeroPolicy42 {  // the smallest base for the check below
+  Vector<2> act(const Vector<4>&) const { return Vector<2>::Zero(); }
+};
+}  // namespace detail
+static_assert(LinearInParameters<ResidualPolicy<detail::ZeroPolicy42, RbfPolicy<4, 2>>, Vector<4>>);
 
 }  // namespace minnorm

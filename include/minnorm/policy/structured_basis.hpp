@@ -3,11 +3,19 @@
 // u* = -a b' / ||b||^2 shares their direction and their ridges where b is small (FACTS 1).
 #pragma once
 
+#include <concepts>
+
 #include "minnorm/core/types.hpp"
 
 namespace minnorm {
 
+// ModelController: the model's min-norm controller (control/min_norm_controller.hpp), whose solve(x, a, b) also
+// returns the constraint a + b u <= 0 it solved.
 template <class ModelController>
+  requires requires(const ModelController& m, const typename ModelController::State& x, double& a,
+                    Matrix<1, ModelController::Input::RowsAtCompileTime>& b) {
+    { m.solve(x, a, b).u } -> std::convertible_to<typename ModelController::Input>;
+  }
 struct MinNormStructure {
   static constexpr int nu = ModelController::Input::RowsAtCompileTime;
   static constexpr int size = 2 * nu;

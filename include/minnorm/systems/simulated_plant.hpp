@@ -43,17 +43,6 @@ class SimulatedPlant {
   double limit_;
 };
 
-namespace detail {
-// The smallest ControlAffineSystem, xdot = u: what the check below instantiates SimulatedPlant with.
-struct Integrator1 {
-  static constexpr int nx = 1, nu = 1;
-  using State = Vector<1>;
-  using Input = Vector<1>;
-  State f(const State&) const { return State::Zero(); }
-  Matrix<1, 1> g(const State&) const { return Matrix<1, 1>::Identity(); }
-  State dynamics(const State&, const Input& u) const { return u; }
-};
-}  // namespace detail
 static_assert(TransitionPlant<SimulatedPlant<detail::Integrator1>>);
 
 }  // namespace minnorm
