@@ -1,0 +1,27 @@
+// The control file of a compile-fail check: a learner with every member the Learner concept names is trained by
+// train_learner.
+#include "minnorm/learn/learner.hpp"
+
+struct Problem {
+  using State = minnorm::Vector<1>;
+  using Input = minnorm::Vector<1>;
+};
+struct ZeroController {
+  Problem::Input operator()(const Problem::State&) const { return Problem::Input::Zero(); }
+};
+struct CountingLearner {
+  using Problem = ::Problem;
+  struct Config {};
+  static constexpr std::string_view name = "counting";
+  CountingLearner(Problem, Config, minnorm::Rng&) {}
+  void epoch(minnorm::Rng&) { ++steps; }
+  long env_steps() const { return steps; }
+  ZeroController controller() const { return {}; }
+  long steps = 0;
+};
+
+int main() {
+  minnorm::Rng rng(1);
+  CountingLearner l(Problem{}, {}, rng);
+  return minnorm::train_learner(l, 3, rng) == 3 && l.env_steps() == 3 ? 0 : 1;
+}
