@@ -25,17 +25,16 @@ endforeach()
 
 # Concepts are the contract: a type missing a member is refused by the concept's name (and its conforming twin
 # compiles): a system without dynamics(x, u), a learner without env_steps(), a linear policy without theta().
-function(minnorm_concept_test name concept conforming failing)
+function(minnorm_concept_test name concept source)
   add_test(NAME concepts/${name}
     COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}/include
             "-DEIGEN=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>" -DCONCEPT=${concept}
-            -DCONFORMING=${CMAKE_CURRENT_SOURCE_DIR}/concepts/${conforming}
-            -DFAILING=${CMAKE_CURRENT_SOURCE_DIR}/concepts/${failing}
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/concepts/${source}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/concepts/expect_compile_fail.cmake)
 endfunction()
-minnorm_concept_test(missing_member_refused ControlAffineSystem conforming.cpp missing_dynamics.cpp)
-minnorm_concept_test(learner_missing_member_refused Learner learner_conforming.cpp learner_missing_env_steps.cpp)
-minnorm_concept_test(policy_missing_member_refused LinearInParameters policy_conforming.cpp policy_missing_theta.cpp)
+minnorm_concept_test(missing_member_refused ControlAffineSystem system.cpp)
+minnorm_concept_test(learner_missing_member_refused Learner learner.cpp)
+minnorm_concept_test(policy_missing_member_refused LinearInParameters linear_policy.cpp)
 
 # Packaging cannot rot: install to a scratch prefix, then configure and build a consumer with
 # find_package, and another with add_subdirectory.

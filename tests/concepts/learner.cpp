@@ -1,5 +1,5 @@
-// The control file of a compile-fail check: a learner with every member the Learner concept names is trained by
-// train_learner.
+// A learner with every member the Learner concept names is trained by train_learner; built with MISSING_MEMBER
+// it has no env_steps() and must NOT compile, refused naming Learner (expect_compile_fail.cmake).
 #include "minnorm/learn/learner.hpp"
 
 struct Problem {
@@ -15,7 +15,9 @@ struct CountingLearner {
   static constexpr std::string_view name = "counting";
   CountingLearner(Problem, Config, minnorm::Rng&) {}
   void epoch(minnorm::Rng&) { ++steps; }
+#ifndef MISSING_MEMBER
   long env_steps() const { return steps; }
+#endif
   ZeroController controller() const { return {}; }
   long steps = 0;
 };
@@ -23,5 +25,5 @@ struct CountingLearner {
 int main() {
   minnorm::Rng rng(1);
   CountingLearner l(Problem{}, {}, rng);
-  return minnorm::train_learner(l, 3, rng) == 3 && l.env_steps() == 3 ? 0 : 1;
+  return minnorm::train_learner(l, 3, rng) == 3 && l.steps == 3 ? 0 : 1;
 }
