@@ -44,7 +44,7 @@ bool dispatch(LearnerList<Ls...>, const std::string& name, F&& f) {
   return found;
 }
 
-using AnyProblem = PenaltyProblem<ResidualPolicy<ModelCtrl, RbfPolicy<4, 2>>, Plant, QuadraticClf<4>>;
+using AnyProblem = PendulumRbfProblem;
 template <template <class> class... Ls>
 std::vector<std::string> names(LearnerList<Ls...>) {
   return {std::string(Ls<AnyProblem>::name)...};

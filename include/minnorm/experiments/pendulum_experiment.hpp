@@ -15,22 +15,37 @@
 #include <utility>
 #include <vector>
 
+#include "minnorm/clf/quadratic_clf.hpp"
+#include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/core/types.hpp"
 #include "minnorm/learn/ars.hpp"
 #include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
 #include "minnorm/learn/sac_learner.hpp"
+#include "minnorm/policy/rbf_policy.hpp"
+#include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
+#include "minnorm/systems/simulated_plant.hpp"
 
 namespace minnorm {
 
 // The learners the pendulum experiment (and compare_learners) can run, by name: adding one is its header and an
-// entry here. Each is a template over the learning problem.
+// entry here (its configuration, the CLI's choices and the comparison follow). Each is a template over the problem.
 template <template <class> class... Ls>
 struct LearnerList {};
 using PendulumLearners = LearnerList<LocalModelFit, PolicyGradient, Ars, SacLearner>;
+
+// The pendulum's learning problem with plain RBFs (the structured basis changes the policy, not any Config).
+using PendulumRbfProblem = PenaltyProblem<ResidualPolicy<MinNormController<DoublePendulum, QuadraticClf<4>>, RbfPolicy<4, 2>>,
+                                          SimulatedPlant<DoublePendulum>, QuadraticClf<4>>;
+template <class Problem, class List>
+struct LearnerConfigs;
+template <class Problem, template <class> class... Ls>
+struct LearnerConfigs<Problem, LearnerList<Ls...>> {
+  using type = std::tuple<typename Ls<Problem>::Config...>;
+};
 // One configuration per listed learner.
-using PendulumLearnerConfigs = std::tuple<LocalModelFitConfig, PolicyGradientConfig, ArsConfig, SacLearnerConfig>;
+using PendulumLearnerConfigs = LearnerConfigs<PendulumRbfProblem, PendulumLearners>::type;
 std::vector<std::string> pendulum_learner_names();
 // Whether the learner's answer depends on the basis (SAC's MLP residual does not).
 bool pendulum_learner_uses_basis(const std::string& learner);
