@@ -6,16 +6,24 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "minnorm/clf/res_clf.hpp"
 #include "minnorm/rabbit/hzd.hpp"
+#include "minnorm/rabbit/walking_controller.hpp"
 #include "minnorm_bullet/rabbit_plant.hpp"
 
 namespace minnorm::bullet {
 
 using WalkController = std::function<U(const Q& q, const Q& qdot)>;
+
+// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller; copies of the function share c.
+template <rabbit::WalkingController C>
+WalkController as_walk_controller(std::shared_ptr<C> c) {
+  return [c = std::move(c)](const Q& q, const Q& qdot) -> U { return c->act(q, qdot); };
+}
 
 struct WalkConfig {
   int max_steps = 100;       // stop after this many touchdowns

@@ -29,8 +29,7 @@ StudyController model_controller(std::string name, const RabbitEnvConfig& ec, do
   const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
   const rabbit::Gait gait = ec.plant.gait;
   return {std::move(name), [cc, gait, model = ec.base_model.scaled(model_scale)] {
-            auto c = std::make_shared<rabbit::RabbitController>(model, gait, cc);
-            return WalkController([c](const Q& q, const Q& v) { return c->act(q, v); });
+            return as_walk_controller(std::make_shared<const rabbit::RabbitController>(model, gait, cc));
           }};
 }
 }  // namespace
