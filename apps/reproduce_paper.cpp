@@ -123,8 +123,6 @@ int main(int argc, char** argv) {
     const bullet::RabbitRun rr = bullet::run_rabbit_experiment(tc, sc, evc);
     const bullet::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, sc, files.model_path, files.gait_path};
     bullet::write_rabbit_report(outputs, tc, rr.train, rr.evaluation, info);
-    learn::Sac<float> kept(sc);
-    learn::load_sac_checkpoint(tc.best_path, kept, nullptr);
     outputs.publish();
 
     bullet::WalkStudyConfig ws;
@@ -134,7 +132,7 @@ int main(int argc, char** argv) {
     if (ws.milestones[0] == ws.milestones[1]) ws.milestones.pop_back();
     ws.threads = threads;
     ws.env = tc.env;
-    const std::vector<bullet::StudyController> cs = {bullet::learned_study_controller("learned", kept.actor(), tc.env),
+    const std::vector<bullet::StudyController> cs = {bullet::learned_study_controller("learned", *rr.kept_actor, tc.env),
                                                      bullet::nominal_study_controller(tc.env),
                                                      bullet::true_model_study_controller(tc.env)};
     const auto w0 = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& le
 struct RabbitRun {
   RabbitTrainResult train;
   RabbitEvaluation evaluation;
+  std::shared_ptr<const policy::SquashedGaussianPolicy<float>> kept_actor;  // the policy evaluated (as saved)
   double wall_seconds = 0;
 };
 RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,

@@ -155,7 +155,8 @@ RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, c
   // The kept policy (best selection score), walked with the references from the evaluation starts.
   learn::Sac<float> best(sac);
   learn::load_sac_checkpoint(train.best_path, best, nullptr);
-  run.evaluation = evaluate_rabbit(best.actor(), train.env, eval, &reference);
+  run.kept_actor = std::make_shared<const policy::SquashedGaussianPolicy<float>>(best.actor());
+  run.evaluation = evaluate_rabbit(*run.kept_actor, train.env, eval, &reference);
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
 }

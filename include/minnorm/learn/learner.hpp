@@ -45,6 +45,7 @@ PenaltyProblem<Policy, Plant, C> make_penalty_problem(Policy policy, Plant plant
 
 // A policy linear in its parameters at fixed theta, as a controller (shares the problem, copies theta).
 template <class Problem>
+  requires LinearInParameters<typename Problem::Policy, typename Problem::State>
 class PolicyController {
  public:
   PolicyController(std::shared_ptr<const Problem> problem, VectorX theta)

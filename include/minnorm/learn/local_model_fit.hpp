@@ -34,7 +34,8 @@ struct LocalModelFitConfig {
 };
 
 template <class ProblemT>
-  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
+  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State> &&
+           QuadraticClfLike<typename ProblemT::ClfType, ProblemT::N>  // the exact solve writes Delta~ with P
 class LocalModelFit {
  public:
   using Problem = ProblemT;
