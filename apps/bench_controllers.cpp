@@ -77,9 +77,7 @@ int main(int argc, char** argv) {
     // published start; should a walk end early, more walks from perturbed starts (seeded) fill the rest.
     bullet::RabbitEnvConfig ec;
     ec.plant_mass_scale = 2.0;
-    ec.base_model = files.model();
-    ec.plant.gait = gait;
-    ec.plant.toe_radius = files.description.toe_radius;
+    bullet::use_model_files(ec, files);
     ec.torque_limit = torque_limit;
     std::vector<Q> qs, vs;
     qs.reserve(static_cast<size_t>(states)), vs.reserve(static_cast<size_t>(states));

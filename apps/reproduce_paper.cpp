@@ -10,6 +10,7 @@
 
 #include "minnorm/experiments/pendulum_report.hpp"
 #include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
@@ -20,9 +21,6 @@ namespace {
 using namespace minnorm;
 namespace fs = std::filesystem;
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 const char* compiler() {
 #if defined(__clang__)
   return "clang " __clang_version__;
@@ -49,7 +47,7 @@ struct PendulumRun {
 PendulumRun pendulum_run(const PendulumExperimentConfig& cfg, const fs::path& dir) {
   const auto t0 = std::chrono::steady_clock::now();
   PendulumRun run{run_pendulum_experiment(cfg), 0};
-  run.seconds = seconds_since(t0);
+  run.seconds = io::seconds_since(t0);
   fs::create_directories(dir);
   write_pendulum_report(dir, cfg, run.r);
   return run;
@@ -110,8 +108,7 @@ int main(int argc, char** argv) {
     // RABBIT: train_rabbit's defaults (Fig. 3, 4), then long walks of the kept policy and the references.
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(rabbit_seed);
-    tc.env.base_model = files.model(), tc.env.plant.gait = files.gait;
-    tc.env.plant.toe_radius = files.description.toe_radius;
+    bullet::use_model_files(tc.env, files);
     bullet::RabbitEvaluationConfig evc;
     evc.threads = threads;
     const fs::path rabbit_dir = io::prepare_out_dir((run_dir / "rabbit").string());
@@ -121,7 +118,7 @@ int main(int argc, char** argv) {
     std::printf("train_rabbit --seed %ld ...\n", rabbit_seed);
     std::fflush(stdout);
     const bullet::RabbitRun rr = bullet::run_rabbit_experiment(tc, sc, evc);
-    const bullet::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, sc, files.model_path, files.gait_path};
+    const bullet::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, rr.sac, files.model_path, files.gait_path};
     bullet::write_rabbit_report(outputs, tc, rr.train, rr.evaluation, info);
     outputs.publish();
 
@@ -137,7 +134,7 @@ int main(int argc, char** argv) {
                                                      bullet::true_model_study_controller(tc.env)};
     const auto w0 = std::chrono::steady_clock::now();
     const auto walks = bullet::run_walk_study(ws, cs);
-    const double walk_seconds = seconds_since(w0);
+    const double walk_seconds = io::seconds_since(w0);
     const auto dist = bullet::summarize_walk_study(ws, cs, walks);
 
     // The figures, under the paper's numbers.
@@ -161,11 +158,11 @@ int main(int argc, char** argv) {
     long_walks.set("starts", walk_starts).set("steps", walk_steps).set("wall_seconds", walk_seconds);
     for (const auto& d : dist) long_walks.set(d.name, bullet::distribution_json(d));
     rabbit.set("long_walks", long_walks);
-    j.set("rabbit", rabbit).set("wall_seconds", seconds_since(wall0));
+    j.set("rabbit", rabbit).set("wall_seconds", io::seconds_since(wall0));
     j.write((dir / "results.json").string());
 
     std::string md = "# Results (written by reproduce_paper)\n\ncommit " + commit + ", " + compiler() + ", " +
-                     std::to_string(threads) + " threads, " + io::detail::fmt(seconds_since(wall0)) + " s wall.\n\n";
+                     std::to_string(threads) + " threads, " + io::detail::fmt(io::seconds_since(wall0)) + " s wall.\n\n";
     md += "## Double pendulum\n\n" + pendulum_md("Our defaults (train_pendulum)", ours, p_ours) +
           pendulum_md("The paper's setup (train_pendulum --preset paper)", paper, p_paper);
     char b[300];

@@ -83,9 +83,7 @@ int main(int argc, char** argv) {
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(train_seed);
     tc.threads = threads;
-    tc.env.base_model = files.model();
-    tc.env.plant.gait = files.gait;
-    tc.env.plant.toe_radius = files.description.toe_radius;
+    bullet::use_model_files(tc.env, files);
     rc.env = tc.env;
     learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
     if (!policy_file.empty())  // checked before any work

@@ -71,9 +71,7 @@ int main(int argc, char** argv) {
     tc.eval_interval = eval_interval;
     tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
     tc.snapshot_dir = snapshot_dir;
-    tc.env.base_model = files.model();
-    tc.env.plant.gait = files.gait;
-    tc.env.plant.toe_radius = files.description.toe_radius;
+    bullet::use_model_files(tc.env, files);
     tc.best_path = outputs.path("policy.ckpt");
     evc.first_start_seed = static_cast<std::uint64_t>(eval_start_seed);
     evc.threads = threads;
@@ -86,8 +84,7 @@ int main(int argc, char** argv) {
           bar.update(static_cast<long>(k), info);
         });
     bar.finish();
-    sc.seed = tc.seed;
-    const bullet::RabbitRunInfo info{seed, threads, run.wall_seconds, sc, files.model_path, files.gait_path};
+    const bullet::RabbitRunInfo info{seed, threads, run.wall_seconds, run.sac, files.model_path, files.gait_path};
     bullet::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
     outputs.publish();
     bullet::print_rabbit_report(run.train, run.evaluation, info);

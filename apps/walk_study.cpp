@@ -59,9 +59,7 @@ int main(int argc, char** argv) {
     sc.env.plant_mass_scale = mass_scale;
     sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
-    sc.env.base_model = files.model();
-    sc.env.plant.gait = files.gait;
-    sc.env.plant.toe_radius = files.description.toe_radius;
+    bullet::use_model_files(sc.env, files);
     std::vector<bullet::StudyController> cs;
     std::vector<long long> curve_steps;  // env step and run of each controller's snapshot (--curve)
     std::vector<std::string> curve_runs;

@@ -13,6 +13,7 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/policy/residual_mlp_policy.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/walk.hpp"
 
@@ -55,10 +56,19 @@ struct RabbitEnvConfig {
   rabbit::Model base_model{};
 };
 
+// The model, gait and toe radius of the apps' --model / --gait files into an environment's configuration.
+inline void use_model_files(RabbitEnvConfig& env, const rabbit::RabbitModelFiles& files) {
+  env.base_model = files.model();
+  env.plant.gait = files.gait;
+  env.plant.toe_radius = files.description.toe_radius;
+}
+
 // Observation, 19 entries: q (7; x from the stance toe), qdot (7), u_m / S (4) and the phase tau.
 // FACTS 6: u_m in the observation made 3 of 3 seeds walk against 2 of 3 with q, qdot alone.
 inline constexpr int rabbit_obs_dim = 19;
-Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit);
+// Fixed size, so the learned controller builds it on the stack every control period.
+using RabbitObservation = Eigen::Matrix<double, rabbit_obs_dim, 1>;
+RabbitObservation rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit);
 
 // What the last step saw (for tests, logs and the reward's hand check).
 struct RabbitStepInfo {
@@ -153,15 +163,5 @@ class LearnedRabbitController {
 };
 
 static_assert(rabbit::WalkingController<LearnedRabbitController<float>>);
-
-// A walking controller (walk.hpp's signature) calling `c` in a workspace of its own: copies of the function
-// (one per thread) never share one.
-template <class Scalar>
-WalkController as_walk_controller(std::shared_ptr<const LearnedRabbitController<Scalar>> c) {
-  return [c = std::move(c), ws = typename LearnedRabbitController<Scalar>::Workspace()](const Q& q,
-                                                                                      const Q& qdot) mutable {
-    return c->act(q, qdot, ws);
-  };
-}
 
 }  // namespace minnorm::bullet

@@ -55,6 +55,7 @@ struct RabbitRun {
   RabbitTrainResult train;
   RabbitEvaluation evaluation;
   std::shared_ptr<const policy::SquashedGaussianPolicy<float>> kept_actor;  // the policy evaluated (as saved)
+  learn::SacConfig sac{};  // the learner's settings as run (seeded with train.seed)
   double wall_seconds = 0;
 };
 RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,

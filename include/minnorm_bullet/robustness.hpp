@@ -97,8 +97,7 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::S
         *learned, gait, ec.residual_limit, ec.torque_limit, ec.base_model));
   } else {
     const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
-    auto ctrl = std::make_shared<rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc);
-    inner = [ctrl](const Q& q, const Q& v) { return ctrl->act(q, v); };
+    inner = as_walk_controller(std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
   }
   const WalkController control =
       noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));

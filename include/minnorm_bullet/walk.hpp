@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "minnorm/clf/res_clf.hpp"
@@ -19,10 +20,19 @@ namespace minnorm::bullet {
 
 using WalkController = std::function<U(const Q& q, const Q& qdot)>;
 
-// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller; copies of the function share c.
+// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller; copies of the function share c. A
+// controller with a Workspace (act(q, qdot, ws), e.g. the learned one) is called in a workspace of each copy, so
+// copies on several threads never share one and no call allocates once it is sized.
 template <rabbit::WalkingController C>
 WalkController as_walk_controller(std::shared_ptr<C> c) {
-  return [c = std::move(c)](const Q& q, const Q& qdot) -> U { return c->act(q, qdot); };
+  using Plain = std::remove_const_t<C>;
+  if constexpr (requires { typename Plain::Workspace; }) {
+    return [c = std::move(c), ws = typename Plain::Workspace()](const Q& q, const Q& qdot) mutable -> U {
+      return c->act(q, qdot, ws);
+    };
+  } else {
+    return [c = std::move(c)](const Q& q, const Q& qdot) -> U { return c->act(q, qdot); };
+  }
 }
 
 struct WalkConfig {

@@ -13,8 +13,8 @@
 
 namespace minnorm::bullet {
 
-Eigen::VectorXd rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit) {
-  Eigen::VectorXd o(rabbit_obs_dim);
+RabbitObservation rabbit_observation(const Q& q, const Q& qdot, const U& u_m, double tau, double limit) {
+  RabbitObservation o;
   o << q, qdot, u_m / limit, tau;
   return o;
 }

@@ -297,12 +297,11 @@ StepEvent RabbitPlant::step(const U& u) {
     const int swing_side = m.stance_right ? 1 : 0;
     const Eigen::Vector2d swing_toe = rabbit::toe_position(m.model, m.q, rabbit::Leg::left);
     const bool swing_touch = m.force[swing_side].touching || swing_toe(1) < 0.0;
-    const double step_length = swing_toe(0) - rabbit::toe_position(m.model, m.q, rabbit::Leg::right)(0);
-    if (!ev.stepped && swing_touch && m.cfg.touchdown.accepts(m.phase(m.q), step_length)) {
+    const auto step_length = [&] { return swing_toe(0) - rabbit::toe_position(m.model, m.q, rabbit::Leg::right)(0); };
+    if (!ev.stepped && swing_touch && m.cfg.touchdown.accepts(m.phase(m.q), step_length())) {
       // Touchdown: the swing leg becomes the stance leg; x is re-referenced to its toe, as the
       // model's impact map does. Bullet's contact solver applies the impact impulse itself.
-      const Eigen::Vector2d new_toe = swing_toe;
-      m.origin_x += new_toe(0);
+      m.origin_x += swing_toe(0);
       m.stance_right = !m.stance_right;
       m.read_state(m.q, m.qdot);
       ++m.steps;

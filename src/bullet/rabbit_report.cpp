@@ -151,6 +151,7 @@ RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, c
   sac.seed = train.seed;
   learn::Sac<float> learner(sac);
   RabbitRun run;
+  run.sac = sac;
   run.train = train_rabbit(learner, train, progress);
   // The kept policy (best selection score), walked with the references from the evaluation starts.
   learn::Sac<float> best(sac);

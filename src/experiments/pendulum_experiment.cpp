@@ -44,10 +44,9 @@ bool dispatch(LearnerList<Ls...>, const std::string& name, F&& f) {
   return found;
 }
 
-using AnyProblem = PendulumRbfProblem;
 template <template <class> class... Ls>
 std::vector<std::string> names(LearnerList<Ls...>) {
-  return {std::string(Ls<AnyProblem>::name)...};
+  return {std::string(Ls<PendulumRbfProblem>::name)...};
 }
 // A learner whose answer does not depend on the basis says so with `static constexpr bool uses_basis = false`.
 template <class L>
@@ -60,7 +59,7 @@ constexpr bool uses_basis() {
 template <template <class> class... Ls>
 bool uses_basis_by_name(LearnerList<Ls...>, const std::string& name) {
   bool uses = true;
-  ((name == Ls<AnyProblem>::name ? (uses = uses_basis<Ls<AnyProblem>>()) : false), ...);
+  ((name == Ls<PendulumRbfProblem>::name ? (uses = uses_basis<Ls<PendulumRbfProblem>>()) : false), ...);
   return uses;
 }
 
@@ -120,7 +119,7 @@ Setup make_setup(const PendulumExperimentConfig& cfg, const DoublePendulum& mode
           Plant(truth, cfg.dt, cfg.substeps, cfg.torque_limit), truth};
 }
 
-using RbfResidual = ResidualPolicy<ModelCtrl, RbfPolicy<4, 2>>;
+using RbfResidual = PendulumRbfProblem::Policy;
 using StructuredResidual = ResidualPolicy<ModelCtrl, RbfPolicy<4, 2, MinNormStructure<ModelCtrl>>>;
 
 // Builds cfg.basis's residual policy (centres from the seed, or those of a saved file) and calls f(policy).

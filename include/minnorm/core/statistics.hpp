@@ -19,19 +19,26 @@ inline double median(std::vector<double> v) {
   return 0.5 * (*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)) + v[m]);
 }
 
-// Quantile p in [0, 1] with linear interpolation between order statistics.
-inline double quantile(std::vector<double> v, double p) {
+// Quantile p in [0, 1] of an ascending sample, with linear interpolation between order statistics.
+inline double sorted_quantile(const std::vector<double>& v, double p) {
   MINNORM_REQUIRE(!v.empty() && p >= 0 && p <= 1, "quantile: ", v.size(), " values, p ", p);
-  std::sort(v.begin(), v.end());
   const double x = p * static_cast<double>(v.size() - 1);
   const size_t i = static_cast<size_t>(x);
   const double w = x - static_cast<double>(i);
   return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
 }
+// The same of any sample.
+inline double quantile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return sorted_quantile(v, p);
+}
 
 struct Quartiles {
   double q1 = 0, median = 0, q3 = 0;
 };
-inline Quartiles quartiles(const std::vector<double>& v) { return {quantile(v, 0.25), quantile(v, 0.5), quantile(v, 0.75)}; }
+inline Quartiles quartiles(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {sorted_quantile(v, 0.25), sorted_quantile(v, 0.5), sorted_quantile(v, 0.75)};
+}
 
 }  // namespace minnorm

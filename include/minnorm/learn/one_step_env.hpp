@@ -22,7 +22,7 @@ class OneStepResidualEnv {
   OneStepResidualEnv(Base u_m, Plant plant, C clf, EllipsoidSampler<N> region, double lambda, double scale,
                      double reward_scale = 0.1)
       : u_m_(std::move(u_m)), plant_(std::move(plant)), clf_(std::move(clf)), region_(std::move(region)),
-        bound_(NU, checked_scale(scale)), lambda_(lambda), reward_scale_(reward_scale) {
+        bound_(NU, scale), lambda_(lambda), reward_scale_(reward_scale) {
     MINNORM_REQUIRE(lambda > 0 && reward_scale > 0, "OneStepResidualEnv: lambda ", lambda, ", reward_scale ",
                     reward_scale, " must both be > 0");
   }
@@ -43,12 +43,10 @@ class OneStepResidualEnv {
   }
   Vector<NU> input(const Vector<N>& x, const Action& a) const { return bound_.compose(u_m_.act(x), a); }
   long env_steps() const { return steps_; }
+  const Base& base() const { return u_m_; }
+  const policy::ResidualBound& bound() const { return bound_; }
 
  private:
-  static double checked_scale(double scale) {
-    MINNORM_REQUIRE(scale > 0, "OneStepResidualEnv: scale ", scale, " must be > 0");
-    return scale;
-  }
   Base u_m_;
   Plant plant_;
   C clf_;

@@ -68,7 +68,6 @@ class Sac {
   // One gradient step on a minibatch from the replay (needs at least one stored transition).
   SacUpdateStats update(Rng& rng) { return sac_update(config_, model_, state_, update_data_, rng); }
   // Polyak averaging of both target critics.
-  void update_targets() { sac_update_targets(model_, config_.tau); }
 
   double alpha() const { return model_.alpha(); }
   long long updates() const { return state_.updates; }

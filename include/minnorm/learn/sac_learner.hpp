@@ -62,17 +62,16 @@ class SacLearner {
   using Base = std::remove_cvref_t<decltype(std::declval<const typename Problem::Policy&>().base())>;
 
   SacLearner(ProblemT problem, Config cfg, Rng& /*rng: SAC's networks are seeded by cfg.sac.seed*/)
-      : p_(std::make_shared<const Problem>(std::move(problem))), cfg_(with_dims(cfg)),
-        sac_(std::make_unique<learn::Sac<float>>(cfg_.sac)),
-        env_(p_->policy.base(), p_->plant, p_->clf, p_->region, p_->lambda, cfg_.scale, cfg_.reward_scale) {
+      : cfg_(with_dims(cfg)), sac_(std::make_unique<learn::Sac<float>>(cfg_.sac)),
+        env_(problem.policy.base(), std::move(problem.plant), std::move(problem.clf), std::move(problem.region),
+             problem.lambda, cfg_.scale, cfg_.reward_scale) {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "SacLearner: rollouts is ", cfg.rollouts, ", expected >= 1");
   }
 
   void epoch(Rng& rng) { learn::train(*sac_, env_, cfg_.rollouts, rng); }
   long env_steps() const { return static_cast<long>(sac_->env_steps()); }
   SacResidualController<Base, N, NU> controller() const {
-    return {std::make_shared<const policy::ResidualMlpPolicy<float>>(sac_->actor(), policy::ResidualBound(NU, cfg_.scale)),
-            p_->policy.base()};
+    return {std::make_shared<const policy::ResidualMlpPolicy<float>>(sac_->actor(), env_.bound()), env_.base()};
   }
   const learn::Sac<float>& sac() const { return *sac_; }
 
@@ -81,7 +80,6 @@ class SacLearner {
     c.sac.obs_dim = N, c.sac.act_dim = NU;
     return c;
   }
-  std::shared_ptr<const Problem> p_;
   Config cfg_;
   std::unique_ptr<learn::Sac<float>> sac_;
   OneStepResidualEnv<Base, typename Problem::Plant, typename Problem::ClfType> env_;

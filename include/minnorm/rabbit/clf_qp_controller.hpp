@@ -17,14 +17,14 @@ class ClfQpController {
  public:
   ClfQpController(const Model& model, const Gait& gait, const ResClfConfig& clf, double slack_weight,
                   double torque_limit)
-      : model_(model), gait_(gait), clf_(clf), p_(slack_weight), limit_(torque_limit) {
+      : model_(model), gait_(gait), clf_(clf) {
     A_.setZero();
     A_(0, 4) = -1;
     A_.block<4, 4>(1, 0).setIdentity();
     A_.block<4, 4>(5, 0) = -Matrix<4, 4>::Identity();
-    b_.setConstant(limit_);
+    b_.setConstant(torque_limit);
     H_ = 2 * Matrix<5, 5>::Identity();
-    H_(4, 4) = 2 * p_;
+    H_(4, 4) = 2 * slack_weight;
   }
 
   // The full per-call cost: HZD terms of the model, V and its Lie derivatives, then the QP.
@@ -51,7 +51,6 @@ class ClfQpController {
   Model model_;
   Gait gait_;
   ResClf<4> clf_;
-  double p_, limit_;
   Matrix<5, 5> H_;
   Matrix<9, 5> A_;
   Vector<9> b_;
