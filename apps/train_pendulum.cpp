@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     }
     PendulumExperimentConfig cfg = preset == "paper" ? pendulum_paper_preset() : PendulumExperimentConfig{};
     auto& fit = std::get<LocalModelFitConfig>(cfg.learners);
+    auto& terms = std::get<ClfTermsFitConfig>(cfg.learners);
     auto& pg = std::get<PolicyGradientConfig>(cfg.learners);
     auto& ars = std::get<ArsConfig>(cfg.learners);
     auto& sac = std::get<SacLearnerConfig>(cfg.learners);
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
                 "model's min-norm controller); compare with the true min-norm controller u* in open and closed loop.");
     cli.add("preset", preset, "defaults: ours (structured basis, dt 1 ms, lambda 1e4, fit, 60 s of data) or the "
                               "paper's (500 plain RBFs, dt 0.05, lambda 10, pg, 500 s)", {"default", "paper"})
-        .add("learner", cfg.learner, "learner: fit (local models + exact solve), pg (the paper's), ars, sac",
+        .add("learner", cfg.learner, "learner: terms (learned CLF terms a, b + exact min-norm law), fit (local models + "
+             "exact solve of the penalty loss), pg (the paper's policy gradient), ars, sac",
              pendulum_learner_names())
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
         .add("dt", cfg.dt, "control period of the data (s)", 1e-4, 1.0)
@@ -43,6 +45,9 @@ int main(int argc, char** argv) {
         .add("probe", fit.probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
         .add("theta-ridge", cfg.theta_ridge, "ridge on theta in the fit learner's and the oracle's objective, relative "
              "to mean diag E[Phi'Phi]", 0.0, 1.0)
+        .add("terms-centres", terms.centres, "terms: RBF centres over q", 1, 512)
+        .add("terms-width", terms.width, "terms: RBF width over q (rad)", 1e-3, 100.0)
+        .add("margin", terms.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", 0.0, 100.0)
         .add("sac-scale", sac.scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
         .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
@@ -67,13 +72,14 @@ int main(int argc, char** argv) {
       save_pendulum_controller(policy_file, *r.controller);
     }
     write_pendulum_report(dir, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
-    std::printf("learner %s, basis %s (%d parameters): %ld env steps = %.1f s of data, train %.1f s, eval %.1f s\n",
+    std::printf("learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, eval %.1f s\n",
                 cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,
                 r.eval_seconds);
-    std::printf("%-16s %8s %8s %10s %11s %10s\n", "controller", "R", "R_total", "violation", "stabilized", "converged");
+    std::printf("%-16s %8s %8s %10s %8s %11s %10s %8s\n", "controller", "R", "R_total", "violation", "excess",
+                "stabilized", "converged", "mean_u2");
     const auto row = [](const char* n, const ControllerReport& c) {
-      std::printf("%-16s %8.3f %8.3f %10.3f %11.3f %10.3f\n", n, c.R, c.R_total, c.violation_fraction,
-                  c.stabilized_fraction, c.converged_fraction);
+      std::printf("%-16s %8.3f %8.3f %10.3f %8.4f %11.3f %10.3f %8.2f\n", n, c.R, c.R_total, c.violation_fraction,
+                  c.mean_excess, c.stabilized_fraction, c.converged_fraction, c.mean_u2);
     };
     row("learned", r.learned);
     row("model only", r.model_only);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "minnorm/clf/mechanical_clf_terms.hpp"
 #include "minnorm/io/checkpoint.hpp"
 
 namespace minnorm {
@@ -81,6 +82,17 @@ void describe(A& a, PendulumControllerFile& f) {
   a.field("stabilize_states", f.stabilize_states);
 }
 
+// Version 2's records after version 1's: the controller's kind and, for "clf_terms", its parameters.
+template <class A>
+void describe_v2(A& a, PendulumControllerFile& f) {
+  a.field("controller", f.controller);
+  if (f.controller != "clf_terms") return;
+  a.field("terms_centres", f.terms.centres);
+  a.field("terms_width", f.terms.width);
+  a.field("terms_theta", f.terms.theta);
+  a.field("terms_margin", f.terms.margin);
+}
+
 // Refuses what no saved controller can contain, naming the record and its value.
 void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
   if (f.basis != "rbf" && f.basis != "structured") r.fail("basis '", f.basis.substr(0, 40), "', expected rbf or structured");
@@ -94,6 +106,20 @@ void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
   finite("centres", f.centres), finite("whitening", f.whitening), finite("theta", f.theta);
   finite("clf_P", f.P), finite("clf_S", f.S);
   if (f.centres.cwiseAbs().maxCoeff() > 10) r.fail("a centre lies outside the unit ball's neighbourhood (|z| > 10)");
+  if (f.controller != "policy" && f.controller != "clf_terms")
+    r.fail("controller '", f.controller.substr(0, 40), "', expected policy or clf_terms");
+  if (f.controller == "clf_terms") {
+    const auto& t = f.terms;
+    const int k = static_cast<int>(t.centres.rows());
+    if (k < 1 || k > MechanicalClfTerms<4>::kMaxCentres)
+      r.fail("terms have ", k, " centres, expected 1 to ", MechanicalClfTerms<4>::kMaxCentres);
+    const int expect = MechanicalClfTerms<4>(RbfBasis<2>(Matrix<2, 2>::Identity(), t.centres, 1.0)).num_params();
+    if (t.theta.size() != expect) r.fail("terms_theta has ", t.theta.size(), " entries, expected ", expect);
+    finite("terms_centres", t.centres), finite("terms_theta", t.theta);
+    if (t.centres.cwiseAbs().maxCoeff() > 100) r.fail("a terms centre lies far outside W^c (|q| > 100 rad)");
+    if (!(t.width > 0 && t.width <= 100)) r.fail("record 'terms_width' = ", t.width, ", expected in (0, 100]");
+    if (!(t.margin >= 0 && t.margin <= 100)) r.fail("record 'terms_margin' = ", t.margin, ", expected in [0, 100]");
+  }
   const auto positive = [&](const char* what, double v, double hi) {
     if (!(v > 0 && v <= hi)) r.fail("record '", what, "' = ", v, ", expected in (0, ", hi, "]");
   };
@@ -119,6 +145,7 @@ void save_pendulum_controller(const std::string& path, const PendulumControllerF
   a.field("format_version", version);
   PendulumControllerFile f = file;
   describe(a, f);
+  describe_v2(a, f);
   w.save(path);
 }
 
@@ -131,10 +158,11 @@ PendulumControllerFile load_pendulum_controller(const std::string& path) {
   if (format != PendulumControllerFile::format)
     r.fail("is a '", format.substr(0, 40), "', not a ", PendulumControllerFile::format);
   a.field("format_version", version);
-  if (version != PendulumControllerFile::version)
-    r.fail("pendulum controller version ", version, ", this build reads version ", PendulumControllerFile::version);
+  if (version != 1 && version != PendulumControllerFile::version)
+    r.fail("pendulum controller version ", version, ", this build reads versions 1 and ", PendulumControllerFile::version);
   PendulumControllerFile f;
   describe(a, f);
+  if (version >= 2) describe_v2(a, f);
   if (!r.at_end()) r.fail("has records after the last expected one");
   check(r, f);
   return f;

@@ -71,6 +71,7 @@ Config learner_config(const PendulumExperimentConfig& cfg) {
   if constexpr (requires { c.threads; }) c.threads = cfg.threads;
   if constexpr (requires { c.solver.threads; }) c.solver.threads = cfg.threads;
   if constexpr (requires { c.theta_ridge; }) c.theta_ridge = cfg.theta_ridge;
+  if constexpr (requires { c.input_limit; }) c.input_limit = cfg.torque_limit;
   if constexpr (requires { c.sac.seed; }) {
     c.sac.seed = derive_seed(cfg.seed, 2);
     c.sac.actor_output_scale = 1e-3;
@@ -148,6 +149,15 @@ ControllerReport open_loop_report(const Ctrl& ctrl, const ModelCtrl& u_star, con
   r.R = e.R, r.R_total = e.R_total;
   r.violation_fraction =
       violation_fraction(ctrl, [&](const State& x, const Input& u) { return u_star.delta(x, u); }, states);
+  double u2 = 0, excess = 0, sigma = 0;
+  for (const auto& x : states) {
+    const Input u = ctrl(x);
+    u2 += u.squaredNorm();
+    excess += std::max(0.0, u_star.delta(x, u));
+    sigma += u_star.clf().sigma(x);
+  }
+  r.mean_u2 = states.empty() ? 0 : u2 / states.size();
+  r.mean_excess = sigma > 0 ? excess / sigma : 0;
   return r;
 }
 
@@ -264,6 +274,19 @@ std::shared_ptr<PendulumControllerFile> controller_file(const PendulumExperiment
   return f;
 }
 
+// The terms controller's parameters as a file's record, and back.
+PendulumControllerFile::Terms terms_record(const ClfTermsController<ModelCtrl>& c) {
+  PendulumControllerFile::Terms t;
+  t.centres = c.terms().q_rbf().centres(), t.width = c.terms().q_rbf().width();
+  t.theta = c.theta(), t.margin = c.margin();
+  return t;
+}
+ClfTermsController<ModelCtrl> terms_controller(const PendulumControllerFile& f, const ModelCtrl& u_m) {
+  const auto& t = f.terms;
+  auto terms = std::make_shared<const MechanicalClfTerms<4>>(RbfBasis<2>(Matrix<2, 2>::Identity(), t.centres, t.width));
+  return {u_m, std::move(terms), t.theta, f.torque_limit, t.margin};
+}
+
 // ---- Training ----------------------------------------------------------------------------------------------
 
 template <class L, class Policy>
@@ -315,7 +338,12 @@ PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Set
   res.wall_seconds = since(t0) - eval_time;
   res.env_steps = learner.env_steps();
   res.data_seconds = res.env_steps * cfg.dt;
-  if constexpr (LinearLearner<L>) {
+  if constexpr (std::is_same_v<std::remove_cvref_t<decltype(final_ctrl)>, ClfTermsController<ModelCtrl>>) {
+    res.controller = controller_file(cfg, s, policy, VectorX::Zero(policy.num_params()), res.env_steps);
+    res.controller->controller = "clf_terms";
+    res.controller->terms = terms_record(final_ctrl);
+    res.num_params = final_ctrl.terms().num_params();
+  } else if constexpr (LinearLearner<L>) {
     res.theta = learner.theta();
     res.controller = controller_file(cfg, s, policy, res.theta, res.env_steps);
   }
@@ -410,8 +438,14 @@ PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, 
     const Batches batches = sample_batches(cfg, s.region);
     const double L = cfg.torque_limit;
     const auto t0 = Clock::now();
-    evaluate(cfg, s, policy, batches,
-             [&](const State& x) -> Input { return policy.act(x, file.theta).cwiseMax(-L).cwiseMin(L); }, res);
+    if (file.controller == "clf_terms") {
+      const auto ctrl = terms_controller(file, s.u_m);
+      res.num_params = ctrl.terms().num_params();
+      evaluate(cfg, s, policy, batches, [&](const State& x) -> Input { return ctrl(x).cwiseMax(-L).cwiseMin(L); }, res);
+    } else {
+      evaluate(cfg, s, policy, batches,
+               [&](const State& x) -> Input { return policy.act(x, file.theta).cwiseMax(-L).cwiseMin(L); }, res);
+    }
     res.eval_seconds = since(t0);
     return res;
   });

@@ -19,6 +19,7 @@
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/core/types.hpp"
 #include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/clf_terms_fit.hpp"
 #include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/policy_gradient.hpp"
 #include "minnorm/learn/sac_learner.hpp"
@@ -33,7 +34,7 @@ namespace minnorm {
 // entry here (its configuration, the CLI's choices and the comparison follow). Each is a template over the problem.
 template <template <class> class... Ls>
 struct LearnerList {};
-using PendulumLearners = LearnerList<LocalModelFit, PolicyGradient, Ars, SacLearner>;
+using PendulumLearners = LearnerList<ClfTermsFit, LocalModelFit, PolicyGradient, Ars, SacLearner>;
 
 // The pendulum's learning problem with plain RBFs (the structured basis changes the policy, not any Config).
 using PendulumRbfProblem = PenaltyProblem<ResidualPolicy<MinNormController<DoublePendulum, QuadraticClf<4>>, RbfPolicy<4, 2>>,
@@ -60,7 +61,7 @@ struct PendulumExperimentConfig {
   // Defaults chosen from measurements (README "Why these defaults"): the structured basis (RBFs times the
   // components of u_m and b_m' / ||b_m||^2) at dt 1 ms and lambda 1e4 stabilizes; plain RBFs at dt 0.05 and
   // lambda 10 (the paper's setup, preset "paper") do not.
-  std::string learner = "fit";       // a name of PendulumLearners
+  std::string learner = "terms";     // a name of PendulumLearners
   std::string basis = "structured";  // rbf | structured
   double dt = 0.001;                 // control period of the data (s)
   int epochs = 1200;                 // 1200 x 50 one-step transitions = 60 s of data at dt 1 ms
@@ -96,6 +97,10 @@ PendulumExperimentConfig pendulum_paper_preset();
 
 struct ControllerReport {
   double R = 0, R_total = 0, violation_fraction = 0, stabilized_fraction = 0, converged_fraction = 0;
+  // Over the evaluation states: mean ||u||^2, and the mean CLF excess of the true plant E[max(0, Vdot + sigma)] /
+  // E[sigma] (a controller that meets the condition with equality violates "Vdot + sigma <= 1e-9" on about half of
+  // its states by rounding; the excess says by how much).
+  double mean_u2 = 0, mean_excess = 0;
 };
 
 struct CurvePoint {
@@ -131,7 +136,7 @@ struct PendulumResult {
   VectorX theta;  // linear learners (empty for SAC)
   // Largest |q_learned(t) - q_u*(t)| over t <= 5 s and both joints, from each figure start (rad).
   std::array<double, 4> figure_max_q_deviation{};
-  // The learned controller as a file's contents (linear learners; the metrics filled by the evaluation).
+  // The learned controller as a file's contents (linear learners and terms; the metrics filled by the evaluation).
   std::shared_ptr<PendulumControllerFile> controller;
   // For the CSV outputs.
   std::vector<Vector<4>> eval_states;
@@ -163,7 +168,18 @@ PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg);
 // metrics, so a reload can show that it reproduces them. Saved and loaded by experiments/pendulum_controller_file.hpp.
 struct PendulumControllerFile {
   static constexpr const char* format = "minnorm pendulum controller";
-  static constexpr int version = 1;
+  static constexpr int version = 2;  // 2 added `controller` and `terms`; version 1 files are read as "policy"
+
+  // "policy": u = u_m + delta_u(x, theta). "clf_terms": the min-norm law of the learned CLF terms
+  // (learn/clf_terms_fit.hpp), with its parameters in `terms`; theta is then all zeros (the basis fields still
+  // describe the run's policy basis, on which the oracle is computed).
+  std::string controller = "policy";
+  struct Terms {  // clf/mechanical_clf_terms.hpp
+    Eigen::Matrix<double, Eigen::Dynamic, 2> centres;  // RBF centres over q (rad), one per row
+    double width = 0;                                  // rad
+    VectorX theta;
+    double margin = 0;
+  } terms;
 
   std::string basis;                 // rbf | structured
   Eigen::Matrix<double, Eigen::Dynamic, 4> centres;  // whitened coordinates, one per row

@@ -51,6 +51,10 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("data_seconds", r.data_seconds).set("env_steps", static_cast<long long>(r.env_steps));
   j.set("wall_seconds", r.wall_seconds).set("eval_seconds", r.eval_seconds);
   j.set("oracle_seconds", r.oracle_seconds).set("closed_loop_seconds", r.closed_loop_seconds);
+  j.set("mean_u2", r.learned.mean_u2).set("mean_u2_true_min_norm", r.true_min_norm.mean_u2);
+  j.set("mean_u2_model_only", r.model_only.mean_u2).set("mean_u2_oracle", r.oracle.mean_u2);
+  j.set("mean_excess", r.learned.mean_excess).set("mean_excess_true_min_norm", r.true_min_norm.mean_excess);
+  j.set("mean_excess_model_only", r.model_only.mean_excess).set("mean_excess_oracle", r.oracle.mean_excess);
   j.set("paper_R", 0.044);
   return j;
 }
