@@ -1,19 +1,18 @@
-// Perturbed starts near the gait's post-impact state, for training and for evaluating walks from more than
-// the one published state (FACTS 6: policies trained from that state alone are brittle to about 0.025 rad
-// and 0.1 rad/s). Joint angles (torso and the four leg joints) get N(0, sq^2), velocities N(0, sv^2); the hip
-// is then placed so the stance toe is on the ground (x = 0, z = 0) and the hip velocity is projected so the
-// stance toe does not move, J_stance qdot = 0.
+// Perturbed starts near the gait's post-impact state, for training and for evaluating walks from more than the one
+// published state (in a feasibility experiment made for this project, SAC policies trained from that state alone walked
+// only 3 to 5 steps from 3 of 4 starts perturbed by about 0.025 rad and 0.1 rad/s). Joint angles (torso and the four
+// leg joints) get N(0, sq^2), velocities N(0, sv^2); the hip is then placed so the stance toe is on the ground (x = 0,
+// z = 0) and the hip velocity is projected so the stance toe does not move, J_stance qdot = 0.
 //
-// The swing toe. On the gait's post-impact state it is at the ground (z = +1.5 mm: it was the stance toe a
-// moment ago), so a perturbation of the swing-leg angles puts it below the ground about a third of the time
-// (6 of seeds 1..20 at 0.025 rad, by up to 1.5 cm). That is not a physical state: Bullet resolves the
-// interpenetration in the first 1 ms period with a ground force of about 2.4e5 N at 1.5 cm, which throws
-// the whole robot upward (hip 4 m/s), and any input within the 150 N m box changes the velocity after that
-// period by 0.1 rad/s against a jump of 12 rad/s: every controller falls from there (measured in
-// docs/rabbit_walks.md). So by default the swing toe is lifted onto the ground when the draw puts it below:
-// the smallest change of the swing hip and knee angles (Gauss-Newton on z_swing_toe(q1L, q2L) = 0) that does
-// it. The stance toe, the hip and every velocity stay as drawn; draws with the swing toe above the ground
-// are unchanged, bit for bit.
+// The swing toe. On the gait's post-impact state it is at the ground (z = +1.5 mm: it was the stance toe a moment ago),
+// so a perturbation of the swing-leg angles puts it below the ground about a third of the time (6 of seeds 1..20 at
+// 0.025 rad, by up to 1.5 cm). That is not a physical state: Bullet resolves the interpenetration in the first 1 ms
+// period with a ground force of about 2.4e5 N at 1.5 cm, which throws the whole robot upward (hip 4 m/s), and any input
+// within the 150 N m box changes the velocity after that period by 0.1 rad/s against a jump of 12 rad/s: every
+// controller falls from there (measured in this project; tests/bullet/perturbed_start_test.cpp checks it). So by
+// default the swing toe is lifted onto the ground when the draw puts it below: the smallest change of the swing hip and
+// knee angles (Gauss-Newton on z_swing_toe(q1L, q2L) = 0) that does it. The stance toe, the hip and every velocity stay
+// as drawn; draws with the swing toe above the ground are unchanged, bit for bit.
 #pragma once
 
 #include <cstdint>

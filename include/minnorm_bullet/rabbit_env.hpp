@@ -1,7 +1,9 @@
 // The RABBIT learning environment (paper section IV-B) on the Bullet plant at mass scale 2: one walking
 // step per episode, u = u_m + S a with u_m the nominal min-norm law (a) on the x1 model and a in [-1, 1]^4,
 // reward -(||u||^2 + lambda max(0, Delta~)) scaled, Delta~ = (V(x_{k+1}) - V(x_k)) / dt + rate V(x_k)
-// measured from the plant at 1 ms (FACTS 1, 6). The learner sees transitions only, never the masses.
+// measured from the plant at 1 ms (Westenbroek et al., CDC 2020). The learner sees transitions only, never the
+// masses. "Feasibility experiment" below: one made for this project in Python before this code (SAC on the
+// pinned-toe hybrid model that rabbit/hybrid_sim.hpp simulates, mass x2, 1 ms, one walking step per episode).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,19 +23,24 @@ namespace minnorm::bullet {
 
 struct RabbitEnvConfig {
   double plant_mass_scale = 2.0;  // the paper's plant: every link twice the model
-  double residual_limit = 40;     // S, N m per joint (FACTS 6: 20 cannot hold the needed residual)
-  double lambda = 1e4;            // above the CLF-QP multiplier 2 ||u*|| / ||b|| (1e4 median, FACTS 6)
+  // S, N m per joint. Feasibility experiment: the ideal residual is u_m itself (law (a) scales with the masses;
+  // peak about 58 N m); clipped to 20 N m it walked 6 steps of 30, to 40 N m 24.
+  double residual_limit = 40;
+  // Above the CLF-QP multiplier 2 ||u*|| / ||b||, along the x2 gait 1.0e4 (median) to 1.5e4 (p99); with lambda
+  // 1,000 every run of the feasibility experiment fell within 3 to 6 steps.
+  double lambda = 1e4;
   // Rewards are multiplied by this: the true-model controller's ||u||^2 (about 4 x 43^2) gives -0.07
   // per 1 ms step, so returns over the gamma = 0.99 horizon stay of order 1 to 10.
   double reward_scale = 1e-5;
   // Per-step floor (after scaling, before the fall penalty): a fall's blow-up makes max(0, Delta~) reach
-  // thousands and would dominate the critic's squared error (FACTS 6).
+  // thousands and would dominate the critic's squared error (feasibility experiment: critic loss 300 to 1,500
+  // in runs with falls, 0.02 to 1 without).
   double reward_floor = -5;
   double fall_penalty = 10;  // subtracted at a fall (terminated)
   double torque_limit = 150;          // the actuator box on the applied u (public code: 150 N m)
   double max_episode_time = 0.8;      // s without a touchdown (the gait's step takes 0.48 s): truncation
   // Starts (reset). With probability chain_prob, after an episode that ended with a step, the next one goes
-  // on from the plant's state as it is (the policy's own post-impact state; FACTS 6 "chaining"). Otherwise:
+  // on from the plant's state as it is (the policy's own post-impact state: "chaining"). Otherwise:
   // the published post-impact state with probability published_start_prob; a post-impact state stored from
   // an earlier training episode (the start buffer, filled at every step switch) with probability
   // buffer_start_prob once it holds any; else a perturbed start (perturbed_start.hpp: angles N(0, start_sq^2),
@@ -48,7 +55,7 @@ struct RabbitEnvConfig {
   // ground for this many 1 ms periods in a row, outside the first 20 periods after a start or a touchdown;
   // 0: only the plant's fall conditions. A point-foot walker whose stance toe lifts is falling (17 of 20 falls
   // of the nominal controller begin so, walk_study), and the blow-up after it is the part of a fall whose
-  // large rewards dominate the critic (FACTS 6).
+  // large rewards dominate the critic (reward_floor).
   int end_on_stance_lift = 0;
   RabbitPlantConfig plant{};
   // The x1 model (default: the built-in one; the apps' --model reads a URDF): the nominal controller's
@@ -64,7 +71,7 @@ inline void use_model_files(RabbitEnvConfig& env, const rabbit::RabbitModelFiles
 }
 
 // Observation, 19 entries: q (7; x from the stance toe), qdot (7), u_m / S (4) and the phase tau.
-// FACTS 6: u_m in the observation made 3 of 3 seeds walk against 2 of 3 with q, qdot alone.
+// Feasibility experiment: u_m in the observation made 3 of 3 seeds walk against 2 of 3 with q, qdot alone.
 inline constexpr int rabbit_obs_dim = 19;
 // Fixed size, so the learned controller builds it on the stack every control period.
 using RabbitObservation = Eigen::Matrix<double, rabbit_obs_dim, 1>;

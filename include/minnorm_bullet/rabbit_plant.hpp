@@ -1,4 +1,4 @@
-// RABBIT as a Bullet btMultiBody (FACTS 3): the "true plant" that the controllers and learners act on.
+// RABBIT as a Bullet btMultiBody: the "true plant" that the controllers and learners act on.
 // Planar chain fixed base -> prismatic x -> prismatic z -> torso -> two legs, plus one geared rotor link
 // per actuated joint (on the fixed base, btMultiBodyGearConstraint ratio -50) so that Bullet reproduces
 // M(q) + diag(I_r N^2). Fixed 1 ms steps, toe spheres on a friction plane. State in and out in the
@@ -21,14 +21,15 @@ using rabbit::U;
 
 struct RabbitPlantConfig {
   // Sequential-impulse iterations of btMultiBodyConstraintSolver. The gear rows need 30 to 50 to
-  // match the reflected inertia (FACTS 3: flight error 3e-7 at 20, 1e-11 at 50); we measured 30.
+  // match the reflected inertia (measured in this project: flight accelerations off a hand-written Lagrangian
+  // model by 3e-7 at 20 iterations, 1e-11 at 50; the gear's violation at a landing 1.5e-4 rad/s at 30).
   int solver_iterations = 30;
   // Bullet steps per 1 ms control period (torques held). Bullet integrates with semi-implicit Euler,
   // first order: at one 1 ms step the O(dt) error biases the walking orbit of law (a) until it falls
   // after about 20 steps, and the Eigen reference simulator does the same with that integrator at 1 ms;
   // at 0.5 ms (2 substeps) both walk.
   int substeps = 2;
-  double friction = 1.0;      // ground-toe Coulomb coefficient (FACTS 2: 0.6 to 1 used)
+  double friction = 1.0;      // ground-toe Coulomb coefficient (not published; public RABBIT code uses 0.6 to 1)
   double restitution = 0.0;   // plastic impacts, as the model's impact map
   double toe_radius = 0.015;  // the sphere centre is the model's toe point; the ground sits at z = -r
   // Contact error reduction (Bullet's m_erp2, used for multibody contacts) and constraint mixing.

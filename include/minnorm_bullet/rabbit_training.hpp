@@ -1,6 +1,7 @@
 // Training the RABBIT residual with SAC (rabbit_env.hpp): the generic loop of learn/sac_train.hpp plus
 // periodic deterministic evaluation walks from several perturbed starts that keep the best policy (training
-// is not monotone, FACTS 6; their plant steps are counted apart), optionally on a second thread, with where
+// is not monotone: in a feasibility experiment made for this project only 4 of 12 SAC runs that had walked
+// still walked at 20,000 steps; their plant steps are counted apart), optionally on a second thread, with where
 // the time went. The final evaluation and the report are in rabbit_report.hpp.
 #pragma once
 
@@ -39,10 +40,13 @@ struct RabbitTrainConfig {
   std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
 };
 
-// train_rabbit's defaults (the recipe of docs/rabbit_walks.md); RabbitTrainConfig{} keeps the older values.
+// train_rabbit's defaults, the recipe of the README's "The headline: `train_rabbit`" (8,000 env steps, starts at
+// the full perturbation, half the stepped episodes chained, 2 updates per env step at batch 128, selection on
+// 8 starts x 10 steps every 1,000 env steps); RabbitTrainConfig{} keeps the older values.
 RabbitTrainConfig default_rabbit_train_config();
 
-// The SAC settings for RABBIT (FACTS 1, 4): 2 x 64 tanh + LayerNorm, residual mean starting near 0.
+// The SAC settings for RABBIT: 2 x 64 tanh + LayerNorm, the paper's networks (Westenbroek et al., CDC 2020,
+// sec. IV-B), the residual's mean starting near 0; batch 128 with 2 updates per env step (rabbit_training.cpp).
 learn::SacConfig rabbit_sac_config(std::uint64_t seed);
 
 struct RabbitCurvePoint {

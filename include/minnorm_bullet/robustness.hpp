@@ -1,4 +1,4 @@
-// Robustness of the RABBIT controllers (issue 6 part 3): steps walked on the Bullet plant across plant mass
+// Robustness of the RABBIT controllers: steps walked on the Bullet plant across plant mass
 // scales and noise, for the nominal controller (law (a) on the x1 model), the true-model controller (law (a)
 // on the plant's own model, x mass) and the learned one (u_m + the SAC residual, trained once at x2).
 // Noise, i.i.d. normal each 1 ms period: sensor noise on what the controller sees, q + N(0, sigma_q^2) on

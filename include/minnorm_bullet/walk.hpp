@@ -60,7 +60,8 @@ struct WalkConfig {
 };
 
 // Why a walk fell, most specific first: the first precursor in the cause window (the stance toe lifted off
-// the ground: Bullet's toe cannot pull, where the pinned reference model's force goes negative, FACTS 2; or
+// the ground: Bullet's toe cannot pull, where the pinned reference model's force goes negative (first_pull_time
+// of rabbit/hybrid_sim.hpp); or
 // the swing toe scuffed the ground without it counting as a step), else the fall condition that ended it.
 enum class FallCause { none, stance_toe_lifted, swing_toe_scuffed, torso_angle, hip_low, knee_angle, stalled, other };
 const char* fall_cause_name(FallCause c);
@@ -87,7 +88,7 @@ struct WalkResult {
   double sim_seconds = 0, wall_seconds = 0;
   double distance = 0, mean_speed = 0;  // hip x travelled; distance / sim time
   double tracking_error_rms = 0;        // sqrt(mean ||y||^2) over periods, rad
-  double torque_rms = 0;                // sqrt(mean ||u||^2 / 4) over periods (FACTS 2), N m
+  double torque_rms = 0;                // sqrt(mean ||u||^2 / 4) over periods (rms over joints too), N m
   double torque_peak = 0;               // max |u_i|
   double min_stance_fz = std::numeric_limits<double>::infinity();  // between impacts, N
   double max_friction_ratio = 0;        // max |Fx / Fz| on the stance toe between impacts

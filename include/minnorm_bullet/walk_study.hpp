@@ -1,4 +1,4 @@
-// Walks from many perturbed starts, reported as a distribution (issue 15): every controller walks from every
+// Walks from many perturbed starts, reported as a distribution: every controller walks from every
 // start of a list of perturbed_start seeds on the Bullet plant, up to a step cap, and each controller's walks
 // are summarized as how many reach each milestone (e.g. 100 and 1,000 steps), the median steps walked, and
 // why the falls happen (walk.hpp's FallCause). The walks are independent and run on threads with
@@ -20,9 +20,9 @@
 
 namespace minnorm::bullet {
 
-// Seeds of the starts, kept apart (docs/rabbit_walks.md): training episodes draw 64-bit seeds with the top
-// bit set (RabbitEnv::reset); model selection during training uses selection_start_seed + i; the final
-// evaluation and the study use evaluation_start_seed + i.
+// Seeds of the starts, kept apart so that training, model selection and evaluation never share a start: training
+// episodes draw 64-bit seeds with the top bit set (RabbitEnv::reset); model selection during training uses
+// selection_start_seed + i; the final evaluation and the study use evaluation_start_seed + i.
 inline constexpr std::uint64_t selection_start_seed = 100;
 inline constexpr std::uint64_t evaluation_start_seed = 1000;
 std::vector<std::uint64_t> start_seed_range(std::uint64_t first, int count);
@@ -42,7 +42,7 @@ StudyController learned_study_controller(std::string name, const policy::Squashe
 
 struct WalkStudyConfig {
   std::vector<std::uint64_t> start_seeds = start_seed_range(evaluation_start_seed, 20);
-  StartPerturbation perturbation{};  // FACTS 6's 0.025 rad, 0.1 rad/s; the swing toe lifted onto the ground
+  StartPerturbation perturbation{};  // 0.025 rad, 0.1 rad/s (perturbed_start.hpp); the swing toe lifted onto the ground
   int max_steps = 1000;
   std::vector<int> milestones = {100, 1000};  // reported: walks reaching at least this many steps
   int threads = 1;

@@ -1,5 +1,5 @@
-// The btMultiBody construction of RABBIT behind minnorm_bullet/rabbit_plant.hpp (FACTS 3: what was
-// measured to work, and the pitfalls it avoids: silent gear islands, the 100 N s impulse cap, the
+// The btMultiBody construction of RABBIT behind minnorm_bullet/rabbit_plant.hpp (what a Bullet prototype made
+// for this project measured to work, and the pitfalls it avoids: silent gear islands, the 100 N s impulse cap, the
 // 100 rad/s velocity clamp, damping and sleeping on by default, torques cleared after every step).
 #include "minnorm_bullet/rabbit_plant.hpp"
 
@@ -25,7 +25,8 @@ namespace {
 // Bullet link indices. The first seven equal the model's coordinate indices for the physical legs.
 enum Link : int { kLx = 0, kLz = 1, kLtorso = 2, kLfemR = 3, kLtibR = 4, kLfemL = 5, kLtibL = 6, kLrotor0 = 7 };
 constexpr int kNumChainLinks = 7;
-// The sliders only carry the chain (there is no planar joint in btMultiBody, bullet3 issue 1773);
+// The sliders only carry the chain (there is no planar joint in btMultiBody:
+// https://github.com/bulletphysics/bullet3/issues/1773);
 // they need a mass, and 1e-6 kg changes the 32 kg model's accelerations by about 1e-7 relative.
 constexpr double kDummyMass = 1e-6;
 // Rotor links: tiny mass at the pivot (no gravity torque, no coupling), the rotor inertia about y.
@@ -90,7 +91,8 @@ struct RabbitPlant::Impl {
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
-    // The default sequential-impulse solver: the MLCP ones give wrong accelerations here (FACTS 3).
+    // The default sequential-impulse solver: the MLCP ones (Dantzig, Lemke) gave wrong
+    // accelerations here in the prototype.
     solver = std::make_unique<btMultiBodyConstraintSolver>();
     world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
                                                        collision_config.get());
@@ -109,7 +111,7 @@ struct RabbitPlant::Impl {
     const btVector3 dummy_inertia(1e-9, 1e-9, 1e-9);
     body->setupPrismatic(kLx, kDummyMass, dummy_inertia, -1, identity, btVector3(1, 0, 0), zero, zero, true);
     body->setupPrismatic(kLz, kDummyMass, dummy_inertia, kLx, identity, btVector3(0, 0, 1), zero, zero, true);
-    // Planar links: the inertia about y is the model's; x and z only need to be nonzero (FACTS 3),
+    // Planar links: the inertia about y is the model's; x and z only need to be nonzero for Bullet,
     // and with rotation about y only the gyroscopic term vanishes whatever they are.
     const auto inertia = [](const rabbit::Link& l) { return btVector3(l.inertia, l.inertia, l.inertia); };
     const auto& T = model.torso;
@@ -123,12 +125,12 @@ struct RabbitPlant::Impl {
                           true);
     }
     // Rotors on the fixed base: their kinetic energy is exactly 1/2 I_r (N qdot)^2, i.e. M + diag(I_r N^2).
-    // Mounted on the joint's parent link they would add cross terms (1.2 % off the model, FACTS 3).
+    // Mounted on the joint's parent link they would add cross terms (1.2 % off the model in the prototype).
     for (int r = 0; r < num_rotors(); ++r)
       body->setupRevolute(kLrotor0 + r, kRotorMass, btVector3(1e-9, model.rotor_inertia, 1e-9), -1, identity, y_axis,
                           btVector3(0.1 * r, 0, 0), zero, true);
     body->finalizeMultiDof();
-    // Defaults to change (FACTS 3): damping 0.04, velocity clamp 100 rad/s, sleeping.
+    // Bullet's defaults to change: damping 0.04, velocity clamp 100 rad/s, sleeping.
     body->setLinearDamping(0);
     body->setAngularDamping(0);
     body->setMaxCoordinateVelocity(kMaxCoordinateVelocity);
@@ -152,7 +154,7 @@ struct RabbitPlant::Impl {
       colliders.push_back(std::move(col));
     }
     // A gear constraint whose two links both lack a collider gets island -1 and is silently never
-    // solved (FACTS 3): each rotor gets a 1 mm dummy sphere that collides with nothing.
+    // solved (found in the prototype): each rotor gets a 1 mm dummy sphere that collides with nothing.
     rotor_sphere = std::make_unique<btSphereShape>(0.001);
     for (int r = 0; r < num_rotors(); ++r) {
       auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), kLrotor0 + r);
@@ -165,7 +167,7 @@ struct RabbitPlant::Impl {
                                                               zero, zero, btMatrix3x3::getIdentity(),
                                                               btMatrix3x3::getIdentity());
       gear->setGearRatio(-model.gear_ratio);
-      gear->setErp(0);                  // position feedback has no effect on this row (FACTS 3)
+      gear->setErp(0);                  // position feedback had no effect on this row in the prototype
       gear->setMaxAppliedImpulse(1e9);  // the default 100 would cap the coupling
       world->addMultiBodyConstraint(gear.get());
       gears.push_back(std::move(gear));

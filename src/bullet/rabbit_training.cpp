@@ -29,7 +29,7 @@ learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
   c.warmup_steps = 1000;
   c.replay_capacity = 100'000;
   c.actor_output_scale = 1e-3;
-  // Two gradient steps per env step on minibatches of 128 (docs/rabbit_walks.md): the same compute per env step
+  // Two gradient steps per env step on minibatches of 128 (measured in this project): the same compute per env step
   // as one step at SB3's 256 within 10%, and the lever that made 8,000 to 10,000 env steps enough (one step at
   // 256: 1 of 3 seeds walked at 10,000; two at 128: 3 of 3).
   c.batch_size = 128;

@@ -1,8 +1,11 @@
 // Rapidly exponentially stabilizing CLF on the output coordinates eta = (y, ydot) of a relative-degree-2
-// system yddot = mu (Ames, Galloway, Sreenath, Grizzle, IEEE TAC 2014; FACTS 2):
+// system yddot = mu (Ames, Galloway, Sreenath, Grizzle, IEEE TAC 2014):
 // F = [0 I; 0 0], G = [0; I], P_eps = diag(I/eps, I) P diag(I/eps, I), V = eta' P_eps eta,
 // required rate (c3/eps) V, c3 = lambda_min(Q) / lambda_max(P). Default P from the Lyapunov equation
 // of PD gains, A' P + P A = -Q with A = [0 I; -Kp I, -Kd I]; the CARE F' P + P F - P G G' P + Q = 0 is an option.
+// The defaults (Kp 1, Kd 1.8, Q = I, eps 0.07: c3 0.596, rate 8.51 1/s) are the values of public RABBIT code;
+// with the CARE's P (Q = R = I: c3 0.366) law (a) falls within 4 steps even on the nominal plant (measured in
+// this project).
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -17,9 +20,9 @@ namespace minnorm {
 enum class ResClfPSource { lyapunov_pd, care };
 
 struct ResClfConfig {
-  double eps = 0.07;  // public code's value (FACTS 2): a larger eps falls sooner
+  double eps = 0.07;  // public RABBIT code's value: a larger eps falls sooner (measured in this project)
   double kp = 1.0, kd = 1.8;
-  double q_scale = 1.0;  // Q = q_scale I (FACTS 2: Q = I)
+  double q_scale = 1.0;  // Q = q_scale I (public RABBIT code: Q = I)
   ResClfPSource p_source = ResClfPSource::lyapunov_pd;
 };
 

@@ -7,8 +7,8 @@
 // terminates. J = L^-T Q (H = L L') and the upper-triangular R of the active normals, J' N_active = [R; 0],
 // are updated by Givens rotations, never refactored.
 // Sizes: N variables and M constraints as template arguments (Eigen::Dynamic allowed, then given to the
-// constructor); all workspace lives in the solver, so solve() never allocates. The model/data split of
-// STYLE.md: a DenseQp is one problem's workspace; use one per thread.
+// constructor); all workspace lives in the solver, so solve() never allocates. As in Crocoddyl's model/data
+// split, a DenseQp is one problem's workspace (data, not model): use one per thread.
 #pragma once
 
 #include <Eigen/Cholesky>

@@ -1,4 +1,4 @@
-// The learners side by side (issue 6, item 4): policy gradient, ARS and SAC (and the fit learner) on the
+// The learners side by side: policy gradient, ARS and SAC (and the fit learner) on the
 // double pendulum of run_pendulum_experiment, with the same data budget (epochs x rollouts one-step
 // transitions), several training seeds and both bases. Each run records its learning curve: R, R_total
 // against u* on the fixed evaluation states, and the data loss on the fixed test batch, from which

@@ -1,5 +1,5 @@
 // Soft Actor-Critic with automatic temperature (Haarnoja et al. 2018, "SAC: algorithms and
-// applications"), as in FACTS 4 / Stable-Baselines3: twin critics Q1, Q2 with Polyak targets,
+// applications"), as in Stable-Baselines3: twin critics Q1, Q2 with Polyak targets,
 //   y = r + gamma (1 - terminated) (min_i Q'_i(s', a') - alpha log pi(a'|s')),  a' ~ pi(.|s'),
 //   critic loss 1/2 sum_i mean (Q_i(s, a) - y)^2, actor loss mean(alpha log pi(a~|s) - min_i Q_i(s, a~)),
 //   temperature loss -log_alpha mean(log pi + H), H = -dim(A). Networks are batch-major MLPs (nn/).

@@ -1,4 +1,5 @@
-// The online CLF-QP controller for RABBIT (FACTS 2): each call solves min ||u||^2 + p delta^2 subject to
+// The online CLF-QP controller for RABBIT (the RES-CLF of Ames et al., IEEE TAC 2014, as a QP constraint
+// relaxed by a slack delta): each call solves min ||u||^2 + p delta^2 subject to
 // L_f V + L_g V u + rate(eta) <= delta and the torque box |u_j| <= limit, on a model's HZD terms, with the
 // dense active-set QP of control/dense_qp.hpp. What the learned controller is compared against in cost per call.
 #pragma once

@@ -1,4 +1,4 @@
-// The three model-based RES-CLF controllers of RABBIT (FACTS 2), each built on a model of any mass
+// The three model-based RES-CLF controllers of RABBIT (Ames et al., IEEE TAC 2014), each built on a model of any mass
 // scale (nominal x1, true model x2): (a) min-norm over u, the paper's u_m: a = L_f V + (c3/eps) V,
 // b = L_g V, u = argmin ||u||^2 s.t. a + b u <= 0 (box-bounded: exact solver of control/min_norm.hpp);
 // (b) min-norm over mu = yddot, then u = (L_g L_f y)^-1 (mu - L_f^2 y); (c) feedback linearization

@@ -1,4 +1,4 @@
-// The periodic walking gait as virtual constraints (Westervelt et al. 2007, ch. 6; FACTS 2):
+// The periodic walking gait as virtual constraints (Westervelt et al. 2007, ch. 6):
 // phase theta = theta_T + q1R + q2R / 2, tau = (theta - theta_minus) / (theta_plus - theta_minus)
 // (not clamped), desired outputs y_d,i(tau) = sum_k alpha_ik C(5,k) tau^k (1 - tau)^(5-k) for
 // [q1R, q2R, q1L, q2L]; Bezier of degree 5 with first and second derivatives in tau.
@@ -19,7 +19,8 @@ struct Gait {
   Q q_minus, dq_minus;                         // pre-impact state (end of a step)
 };
 
-// The published FROST gait (FACTS 2), also in models/rabbit_gait.txt.
+// The public gait exported by FROST (the RABBIT example of the CBF-CLF-Helper MATLAB toolbox), also in
+// models/rabbit_gait.txt.
 Gait published_gait();
 
 // Phase variable and its rate: theta = c q with c = [0 0 1 1 1/2 0 0].

@@ -1,4 +1,5 @@
-// Reference hybrid simulation of RABBIT in Eigen (FACTS 2 "our own independent simulation"):
+// Reference hybrid simulation of RABBIT in Eigen (ours; it reproduces the table of an independent numpy
+// simulation of the same hybrid model made in this project, tests/rabbit/hybrid_sim_table_test.cpp):
 // RK4 at dt = 1 ms with the controller's torque held over each step, the stance toe pinned
 // (pinned-stance dynamics, plus a projection that removes the round-off drift of the toe),
 // impact when the swing toe crosses z = 0 downward with tau > 0.9 (crossing located by bisection),
@@ -58,7 +59,8 @@ struct HybridSimResult {
   double max_stance_friction_ratio = 0.0;  // max |Fx / Fz| while Fz > 0
   int invalid_impacts = 0;
   // First time the pinned stance toe would pull on the ground (Fz < 0): a contact simulator (Bullet)
-  // lifts the toe there, so near a fall it differs from this pinned model (FACTS 2).
+  // lifts the toe there, so near a fall it differs from this pinned model (measured in this project: in every
+  // falling run the pinned toe starts pulling 0.1 to 0.3 s before the fall).
   double first_pull_time = std::numeric_limits<double>::quiet_NaN();
   int steps_before_pull = -1;  // impacts before first_pull_time (-1: never pulled)
   std::vector<StepRecord> records;

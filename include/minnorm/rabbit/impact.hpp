@@ -1,5 +1,5 @@
 // Rigid, plastic, no-slip impact of the swing toe with the ground, then leg relabelling
-// (Westervelt et al. 2007, sec. 3.4.2; FACTS 2): solve [D, -J^T; J, 0] [dq+; Lambda] = [D dq-; 0],
+// (Westervelt et al. 2007, sec. 3.4.2): solve [D, -J^T; J, 0] [dq+; Lambda] = [D dq-; 0],
 // D = M(q-), J the 2x7 Jacobian of the swing (left) toe; swap legs with the index map
 // [1,2,3,6,7,4,5] (1-based) and re-reference x to the new stance toe.
 #pragma once
@@ -26,7 +26,7 @@ struct ImpactResult {
   bool valid = false;             // Lambda_z > 0, friction_ratio <= mu_max and the old stance toe lifts off
 };
 
-// mu_max: the friction-cone bound of the validity test (2/3 in FACTS 2).
+// mu_max: the friction-cone bound of the validity test, |Lambda_x / Lambda_z| <= mu_max (default 2/3).
 ImpactResult impact(const Model& m, const Q& q_minus, const Q& qdot_minus, double mu_max = 2.0 / 3.0);
 
 }  // namespace minnorm::rabbit

@@ -1,4 +1,4 @@
-// RABBIT five-link planar biped: the physical parameters (FACTS 2; Westervelt, Grizzle et al.,
+// RABBIT five-link planar biped: the physical parameters (Westervelt, Grizzle et al.,
 // "Feedback Control of Dynamic Bipedal Robot Locomotion", 2007, as in FROST five_link_walker.urdf).
 // Coordinates q = [x_hip, z_hip, theta_T, q1R, q2R, q1L, q2L], right leg in stance, x forward, z up,
 // rotations about +y; a point at distance d along a link at absolute angle phi is at
@@ -19,7 +19,7 @@ struct Link {
 struct Model {
   Link torso{12.0, 0.625, 0.24, 1.33}, femur{6.8, 0.4, 0.11, 0.47}, tibia{3.2, 0.4, 0.24, 0.20};
   double gear_ratio = 50.0, rotor_inertia = 3.32e-4, gravity = 9.81, mass_scale = 1.0;
-  // Not from a primary source: public code bounds each joint torque by 100 or 150 N m (FACTS 2).
+  // Not published in a primary source: public RABBIT controller code bounds each joint torque by 100 or 150 N m.
   double torque_limit = 150.0;
 
   // Rotor inertia reflected through the gear onto each actuated joint: I_r N^2 (0.83 at scale 1).

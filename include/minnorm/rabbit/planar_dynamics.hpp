@@ -1,5 +1,6 @@
 // Planar rigid-body dynamics of RABBIT in Eigen: M(q) qddot + h(q, qdot) = B u (+ J^T F in stance),
-// M with the reflected rotor inertia I_r N^2 on the 4 actuated diagonal entries (FACTS 2), h = C qdot + G,
+// M with the reflected rotor inertia I_r N^2 = 3.32e-4 * 50^2 = 0.83 kg m^2 on the 4 actuated diagonal entries
+// (Westervelt et al. 2007; the published gait is periodic only with it), h = C qdot + G,
 // from the projected Newton-Euler equations (sum over links of m Jv^T a + I Jw^T alpha; planar, so
 // no gyroscopic term). Stance: the right toe pinned, J qddot + Jdot qdot = 0 (Westervelt et al. 2007, ch. 3).
 #pragma once

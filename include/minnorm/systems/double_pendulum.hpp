@@ -1,5 +1,6 @@
-// Fully actuated double pendulum with point masses at the rod ends, upright at x = 0
-// (Westenbroek et al. IV-A; dynamics as in FACTS 1): M(q) qdd + C(q, qd) qd + G(q) = u,
+// Fully actuated double pendulum with point masses at the ends of massless rods, upright at x = 0
+// (Westenbroek et al., CDC 2020, sec. IV-A; the dynamics as in the authors' earlier public code
+// HJReachability/learning_feedback_linearization): M(q) qdd + C(q, qd) qd + G(q) = u,
 // state x = (q1, q2, q1d, q2d), q1 from the upward vertical, q2 relative to link 1.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The classic pendulum swing-up, exactly Gym's Pendulum-v1 (FACTS 4): theta = 0 is upright,
+// The classic pendulum swing-up, exactly Gym's Pendulum-v1 (classic_control/pendulum.py): theta = 0 is upright,
 // thdd = 3g/(2l) sin th + 3/(m l^2) u, g = 10, m = l = 1, dt = 0.05, |u| <= 2, |thd| <= 8,
 // semi-implicit Euler as Gym (thd first, then th with the new thd); reward -(th^2 + 0.1 thd^2 +
 // 0.001 u^2) on the state before the step (th wrapped to [-pi, pi)); 200-step episodes truncate.
