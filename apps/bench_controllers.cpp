@@ -1,11 +1,11 @@
-// bench_controllers: is the learned controller cheaper than solving the CLF-QP online? (issue 6 part 1; the
+// bench_controllers: is the learned controller cheaper than solving the CLF-QP online? (the
 // paper's premise: CLF controllers must run at 1 kHz or more). Per-call time over the same recorded states
 // (a walk of the x2 Bullet plant under the true-model controller) of
 //   learned     u_m (law (a) on the x1 model, 150 N m box) + 40 N m tanh(MLP 2x64 tanh + LayerNorm), as
 //               train_rabbit trains and simulate_rabbit --controller learned runs it;
 //   true        the true-model (x2) min-norm controller in closed form (and, as a reference, with the box
 //               solved exactly by control/min_norm.hpp);
-//   clf_qp      the online CLF-QP with a slack (FACTS 2): min ||u||^2 + p delta^2 s.t.
+//   clf_qp      the online CLF-QP with a slack (rabbit/clf_qp_controller.hpp): min ||u||^2 + p delta^2 s.t.
 //               L_f V + L_g V u + (c3/eps) V <= delta, |u_j| <= 150 N m, on the x2 model's Lie derivatives,
 //               solved by control/dense_qp.hpp each call (HZD terms + assembly + factor + solve).
 // Calls are timed in batches of consecutive states; the quoted figures are medians and quartiles of the

@@ -1,5 +1,6 @@
 // Times Soft Actor-Critic gradient steps at the RABBIT shapes (batch 256, observation 14, action 4,
-// 2 x 64 tanh + LayerNorm, twin critics) in float and double, against the GEMM floor (FACTS 5),
+// 2 x 64 tanh + LayerNorm, twin critics) in float and double, against the GEMM floor (the time of the update's
+// matrix products at the GEMM rate measured here, and at a reference rate; see facts_gemm),
 // and the pendulum swing-up's environment steps per second with the policy in the loop.
 #include <algorithm>
 #include <cstdio>
@@ -59,15 +60,17 @@ void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
   const double cpu_ups = median(cpu_rates);
   const double flops = sac.flops_per_update(), gflops = ups * flops / 1e9;
   const auto [gemm, gemm_cpu] = gemm_gflops<S>(9);
-  const double facts_gemm = std::is_same_v<S, float> ? 80.0 : 40.0;  // FACTS 5 (Eigen 3.4, one core)
+  // Reference GEMM rate (GFLOP/s, 64x256x64) measured for this project with Eigen 3.4 on one core of the 2-core
+  // machine kind it is developed on, -O3 -march=native; facts_floor_ms and ratio_to_facts_floor_cpu use it.
+  const double facts_gemm = std::is_same_v<S, float> ? 80.0 : 40.0;
   const double floor_ms = flops / (gemm * 1e9) * 1e3, floor_cpu_ms = flops / (gemm_cpu * 1e9) * 1e3;
   const double facts_floor_ms = flops / (facts_gemm * 1e9) * 1e3;
   std::printf("%-6s updates_per_s %6.0f (median wall clock; best %.0f)  ms_per_update %.3f  flops_per_update %.1f M  "
               "achieved %.1f GFLOP/s\n", name, ups, best, 1e3 / ups, flops / 1e6, gflops);
   std::printf("%-6s updates_per_cpu_s %6.0f (median, per second of this thread's CPU time)  achieved %.1f GFLOP/s\n",
               name, cpu_ups, cpu_ups * flops / 1e9);
-  std::printf("%-6s gemm_64x256x64 %.1f GFLOP/s wall, %.1f per CPU s (FACTS 5: %.0f)  floor_ms %.3f (FACTS %.3f)  "
-              "ratio_to_floor %.2f wall, %.2f CPU, %.2f vs FACTS floor (CPU)\n",
+  std::printf("%-6s gemm_64x256x64 %.1f GFLOP/s wall, %.1f per CPU s (reference %.0f)  floor_ms %.3f (reference %.3f)  "
+              "ratio_to_floor %.2f wall, %.2f CPU, %.2f vs reference floor (CPU)\n",
               name, gemm, gemm_cpu, facts_gemm, floor_cpu_ms, facts_floor_ms, (1e3 / ups) / floor_ms,
               (1e3 / cpu_ups) / floor_cpu_ms, (1e3 / cpu_ups) / facts_floor_ms);
   io::Json j;

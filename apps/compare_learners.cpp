@@ -1,5 +1,5 @@
 // compare_learners: policy gradient, ARS and SAC (and the fit learner) on the double pendulum with the same
-// data budget, several training seeds and both bases (issue 6, item 4); learning curves of R_total and of
+// data budget, several training seeds and both bases; learning curves of R_total and of
 // the loss gap to the oracle (median and spread over the seeds) in compare_learners.csv / .svg.
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // robustness_rabbit: how many steps (cap 100) the nominal, true-model and learned RABBIT controllers walk on
-// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise (issue 6 part 3). The learned
+// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise. The learned
 // residual is trained once at x2 by the library's train_rabbit (its defaults) or loaded with --policy.
 // Writes robustness.csv (one row per mass, noise level and seed), robustness.svg (heat maps of the mean
 // steps over seeds) and summary.json. Walks run on --threads threads with identical results for any count.

@@ -1,6 +1,6 @@
 // simulate_rabbit: walk the Bullet RABBIT plant (any mass scale) with a model-based RES-CLF controller
-// built on the nominal (x1) or the true (x plant scale) model, one of the three laws of FACTS 2; write
-// summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip, an animated walk).
+// built on the nominal (x1) or the true (x plant scale) model, one of the three laws of rabbit/controllers.hpp;
+// write summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip, an animated walk).
 #include <cstdio>
 
 #include "minnorm/io/cli.hpp"
@@ -32,7 +32,10 @@ int main(int argc, char** argv) {
         .add("policy", policy_file, "policy.ckpt of train_rabbit (with --controller learned)")
         .add("residual-limit", residual_limit, "residual bound S the policy was trained with (train_rabbit's)", 1e-3,
              150.0)
-        .add("law", law, "control law (FACTS 2: a, b, c)", {"min-norm", "min-norm-yddot", "pd"})
+        .add("law", law,
+             "control law: min-norm = (a) min-norm over u (the paper's u_m), min-norm-yddot = (b) min-norm over "
+             "yddot, pd = (c) feedback linearization plus PD",
+             {"min-norm", "min-norm-yddot", "pd"})
         .add("mass-scale", mass_scale, "plant mass scale (masses, inertias, rotor)", 0.1, 10.0)
         .add("steps", steps, "walking steps to simulate", 1, 100000)
         .add("torque-limit", torque_limit, "per-joint torque bound in N m, 0 = none (public code: 150)", 0.0, 1e4)

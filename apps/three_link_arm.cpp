@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
     train_learner(fit, epochs, rng);
     const auto learned = fit.controller();
 
-    // Stabilized: V(T) < ratio V0 on the true arm, the controller updated every 0.1 ms (FACTS 1: u* chatters at 1 ms).
+    // Stabilized: V(T) < ratio V0 on the true arm, the controller updated every 0.1 ms (on the double pendulum u*
+    // chatters when held for 1 ms, measured in this project: median V(10 s) / V0 2.4; V(4 s) / V0 0.005 at 0.1 ms).
     Rng eval_rng(20200421);
     const auto x0 = region.sample(eval_rng, starts);
     const auto report = [&](const char* name, const auto& ctrl) {

@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
     cli.add("env-steps", env_steps, "training environment steps (1 ms each)", 1L, 10'000'000L)
         .add("seed", seed, "seed of the networks, the exploration and the training starts", 0L,
              std::numeric_limits<long>::max())
-        .add("lambda", ec.lambda, "penalty weight on max(0, Delta~) (FACTS 6: above the CLF-QP multiplier 1e4)", 0.0, 1e9)
+        .add("lambda", ec.lambda,
+             "penalty weight on max(0, Delta~); above the CLF-QP multiplier 2 ||u*|| / ||b|| (about 1e4 along "
+             "the x2 gait), else the reward's optimum accepts CLF violations",
+             0.0, 1e9)
         .add("residual-limit", ec.residual_limit, "bound S of the learned residual per joint, N m", 1e-3, 150.0)
         .add("torque-limit", ec.torque_limit,
              "actuator box |u_j| <= limit, N m: the learned u is clipped to it by construction, and the nominal "

@@ -1,5 +1,5 @@
 // walk_study: long walks of the RABBIT controllers on the x2 Bullet plant from many perturbed starts, reported as
-// distributions (issue 15): per controller, how many starts reach 100 and 1,000 steps, the median steps and why
+// distributions: per controller, how many starts reach 100 and 1,000 steps, the median steps and why
 // the falls happen. Controllers: learned (one per --policy file, train_rabbit's policy.ckpt), nominal (law (a) on
 // the x1 model) and true (law (a) on the exact x2 model). Starts: perturbed_start seeds first-seed ..
 // first-seed + starts - 1 (1000+ by default, disjoint from training and model selection). Writes summary.json,
