@@ -96,7 +96,7 @@ if(MINNORM_BUILD_APPS)
   endforeach()
 endif()
 
-# Issue 14: bad input is refused before any work with one line (exit 2), write errors exit 1 naming the path.
+# Bad input is refused before any work with one line (exit 2), write errors exit 1 naming the path.
 # minnorm_app_test(NAME n APP app EXPECTED code [PATTERN regex] [ABSENT paths] [EXISTS paths] [MAX_SECONDS s]
 #                  [SCRIPT s.cmake] [VARS -Dk=v...] ARGS args...): runs in a fresh work folder (relative paths
 # in ABSENT / EXISTS and in ARGS are inside it).
@@ -123,19 +123,19 @@ function(minnorm_app_test)
 endfunction()
 if(MINNORM_BUILD_APPS)
   set(sac_tiny --updates 1 --repeats 1 --env-steps 1 --scalar float)
-  # 4: --json is checked before the run, its folders are made, the program is named without its folder.
+  # --json is checked before the run, its folders are made, the program is named without its folder.
   minnorm_app_test(NAME bench_sac_json_unwritable APP bench_sac EXPECTED 2
     PATTERN "^bench_sac: error: --json: cannot write '/proc/minnorm_no_such_file'" ARGS ${sac_tiny} --json /proc/minnorm_no_such_file)
   minnorm_app_test(NAME bench_sac_json_folders APP bench_sac EXPECTED 0 EXISTS a/b/figures.json
     ARGS ${sac_tiny} --json a/b/figures.json)
   minnorm_app_test(NAME train_swingup_program_name APP train_swingup EXPECTED 2
     PATTERN "^train_swingup: error: unknown flag '--bogus'" ARGS --bogus)
-  # 2: a write error is exit 1 with the path.
+  # A write error is exit 1 with the path.
   if(EXISTS /dev/full)
     minnorm_app_test(NAME bench_sac_json_full APP bench_sac EXPECTED 1
       PATTERN "^bench_sac: error: cannot write '/dev/full'" ARGS ${sac_tiny} --json /dev/full)
   endif()
-  # 3: checkpoints are read with a bound.
+  # Checkpoints are read with a bound.
   minnorm_app_test(NAME simulate_rabbit_policy_directory APP simulate_rabbit EXPECTED 2 ABSENT out
     PATTERN "--policy: checkpoint '/': is a directory" ARGS --controller learned --policy / --out out)
   if(EXISTS /dev/zero)
@@ -144,7 +144,7 @@ if(MINNORM_BUILD_APPS)
     minnorm_app_test(NAME simulate_rabbit_gait_dev_zero APP simulate_rabbit EXPECTED 2 ABSENT out
       PATTERN "^simulate_rabbit: error: /dev/zero: larger than the 16 MB limit" ARGS --gait /dev/zero --out out)
   endif()
-  # 6: list flags parse like single ones, with ranges, before any work (1e308 used to train, then exit 3).
+  # List flags parse like single ones, with ranges, before any work (1e308 used to train, then exit 3).
   set(n 0)
   foreach(case "1e308|1e308 is out of range" "0x10|'0x10' is not a valid number" " 1e-3|' 1e-3' is not a valid number"
                "1e-3,0.001|0.001 is listed twice")
@@ -155,7 +155,7 @@ if(MINNORM_BUILD_APPS)
     minnorm_app_test(NAME robustness_rabbit_q_levels_${n} APP robustness_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
       PATTERN "--q-levels: ${pattern}" ARGS --q-levels ${value} --out out)
   endforeach()
-  # 7: repeated flags, a flag where a value belongs, repeated list entries.
+  # Repeated flags, a flag where a value belongs, repeated list entries.
   minnorm_app_test(NAME compare_learners_repeated_learner APP compare_learners EXPECTED 2 ABSENT out
     PATTERN "--learners: 'fit' is listed twice" ARGS --learners fit,fit --out out)
   minnorm_app_test(NAME simulate_rabbit_repeated_flag APP simulate_rabbit EXPECTED 2 ABSENT out
@@ -164,7 +164,7 @@ if(MINNORM_BUILD_APPS)
     PATTERN "--epochs is given more than once" ARGS --epochs 1 --epochs=2 --out out)
   minnorm_app_test(NAME simulate_rabbit_flag_as_value APP simulate_rabbit EXPECTED 2 ABSENT --quiet
     PATTERN "--out needs a value, got the flag '--quiet'" ARGS --steps 1 --out --quiet)
-  # 5: lambda is refused outside the range --help prints, before any folder exists; its top end trains.
+  # lambda is refused outside the range --help prints, before any folder exists; its top end trains.
   minnorm_app_test(NAME train_pendulum_lambda_range APP train_pendulum EXPECTED 2 ABSENT out
     PATTERN "--lambda" ARGS --lambda 1e9 --out out)
   minnorm_app_test(NAME train_pendulum_lambda_max APP train_pendulum EXPECTED 0 EXISTS out/summary.json
@@ -179,10 +179,10 @@ if(MINNORM_BUILD_APPS)
     PATTERN "needs --policy" ARGS --controllers learned --out out)
   minnorm_app_test(NAME reproduce_paper_bad_flag APP reproduce_paper EXPECTED 2 ABSENT docs
     PATTERN "--walk-starts" ARGS --walk-starts 0 --out docs)
-  # 10: a usage error creates no output folder.
+  # A usage error creates no output folder.
   minnorm_app_test(NAME simulate_rabbit_usage_no_folder APP simulate_rabbit EXPECTED 2 ABSENT out
     PATTERN "--controller learned needs --policy FILE" ARGS --controller learned --out out)
-  # 1 and item 2: every RABBIT app reads --model; the issue's 100,000-element files are refused quickly
+  # Every RABBIT app reads --model; model files of 100,000 elements (links or attributes) are refused quickly
   # (measured 0.3 to 0.6 s; the bound leaves room for a busy machine).
   foreach(app simulate_rabbit train_rabbit robustness_rabbit bench_rabbit bench_controllers)
     minnorm_app_test(NAME ${app}_model_missing APP ${app} EXPECTED 2 ABSENT out
@@ -205,7 +205,7 @@ if(MINNORM_BUILD_APPS AND TARGET simulate_rabbit AND NOT simulate_rabbit_SKIPPED
     COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DMODELS=${PROJECT_SOURCE_DIR}/models
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_model_flag -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_model_flag.cmake)
 endif()
-# 2: an interrupted run (killed) leaves the previous run's outputs as they were.
+# An interrupted run (killed) leaves the previous run's outputs as they were.
 if(MINNORM_BUILD_APPS AND TARGET train_swingup)
   add_test(NAME apps/train_swingup_interrupted
     COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:train_swingup> "-DFIRST=--env-steps;1500;--quiet"

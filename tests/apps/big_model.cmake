@@ -1,6 +1,6 @@
-# Writes the issue's two 100,000-element URDF files into DIR, then runs expect_exit.cmake with CMD plus
-# "--model <DIR>/<KIND>.urdf" (KIND: links or attributes). File writes are chunked: CMake's string(APPEND)
-# over the whole 2 MB took minutes.
+# Writes a 100,000-element URDF file into DIR (KIND links: 100,000 <link>s; attributes: a <robot> with 100,000
+# attributes), then runs expect_exit.cmake with CMD plus "--model <DIR>/<KIND>.urdf". File writes are chunked:
+# CMake's string(APPEND) over the whole 2 MB took minutes.
 cmake_policy(VERSION 3.20)
 file(MAKE_DIRECTORY ${DIR})
 set(file ${DIR}/${KIND}.urdf)

@@ -16,7 +16,7 @@ using minnorm::rabbit::Q;
 using minnorm::rabbit::U;
 
 namespace {
-// The published post-impact state (FACTS 2), lifted far above the ground for flight tests.
+// The published post-impact state (rabbit::published_gait()), lifted far above the ground for flight tests.
 Q gait_q0() {
   Q q;
   q << -0.161463255651884, 0.739782734886561, 0.152681626367748, 2.44507104015569, 0.658106151373543,
@@ -69,8 +69,8 @@ void flight_dynamics_match(double scale, int iterations) {
               iterations, worst);
 }
 
-// Without the rotor links Bullet is far from the model with M + diag(I_r N^2) (FACTS 3: 450 %):
-// the test above would fail without them, so it does test the rotors.
+// Without the rotor links Bullet is far from the model with M + diag(I_r N^2) (450 % off in this project's Bullet
+// prototype): the test above would fail without them, so it does test the rotors.
 void rotors_matter() {
   const auto model = minnorm::rabbit::default_model(1.0);
   RabbitPlantConfig cfg;

@@ -1,8 +1,9 @@
 // label: slow
-// Long walks on the Bullet plant against FACTS 2 and the Eigen reference simulator (rabbit/hybrid_sim.hpp):
+// Long walks on the Bullet plant against the reference table (an independent numpy simulation made for this
+// project) and the Eigen reference simulator (rabbit/hybrid_sim.hpp):
 // 100 steps with the nominal law on the x1 plant and with the true-model law on the x2 plant, torque rms
 // within 20% of the reference's; and on the x2 plant with the nominal model, each law falls after about
-// as many steps as in the reference simulation (FACTS 2: 2, 5, 10 to 11). The nominal x1 walk settles to a
+// as many steps as in the reference simulation (2, 5, 10 to 11). The nominal x1 walk settles to a
 // periodic gait: its state on the pre-impact Poincare section (walk.hpp) changes by less than 1e-2 from
 // step to step over the last 5 steps and on 90% of the steps after the first 20.
 #include <cstdio>
@@ -66,7 +67,7 @@ void nominal_on_heavy_plant(rabbit::Law law) {
   CHECK(e.fell);
   CHECK_MSG(std::abs(b.steps_walked - e.steps) <= 2,
             rabbit::law_name(law) << ": Bullet " << b.steps_walked << " steps, reference " << e.steps);
-  // Fall times agree closely; the reference's pinned toe can pull on the ground (FACTS 2), so a falling
+  // Fall times agree closely; the reference's pinned toe can pull on the ground (Fz < 0), so a falling
   // robot there keeps touching down with its swing toe after its stance toe would have lifted.
   CHECK_MSG(std::abs(b.fall_time - e.fall_time) < 0.3, "fall times " << b.fall_time << " vs " << e.fall_time);
   std::printf("nominal law %s on the x2 plant: Bullet falls after %d steps (%.2f s), reference after %d (%.2f s; its "

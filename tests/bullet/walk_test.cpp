@@ -1,5 +1,5 @@
 // Contact sanity and a short closed-loop walk on the Bullet plant: standing in double support carries
-// the weight with no slip; the nominal min-norm law (FACTS 2 law a) walks at mass scale 1 with a
+// the weight with no slip; the nominal min-norm law (law (a) of rabbit/controllers.hpp) walks at mass scale 1 with a
 // positive stance force, relabelling the legs at each touchdown, at the reference's speed and torque.
 #include "minnorm_bullet/walk.hpp"
 
@@ -78,7 +78,8 @@ void short_walk() {
   CHECK_MSG(r.min_stance_fz > 50, "stance force down to " << r.min_stance_fz << " N between impacts");
   CHECK_MSG(r.max_friction_ratio < 0.6, "|Fx/Fz| up to " << r.max_friction_ratio);
   CHECK_MSG(r.mean_speed > 0.7 && r.mean_speed < 0.9, "speed " << r.mean_speed);
-  // FACTS 2 reference (pinned toe, RK4): 21.5 N m rms over 50 steps; 20% either side.
+  // Reference (an independent numpy simulation made for this project, pinned toe, RK4): 21.5 N m rms over 50
+  // steps; 20% either side.
   CHECK_MSG(std::abs(r.torque_rms - 21.5) < 0.2 * 21.5, "torque rms " << r.torque_rms);
   CHECK_MSG(r.tracking_error_rms < 0.1, "||y|| rms " << r.tracking_error_rms);
   CHECK(static_cast<int>(r.samples.size()) == static_cast<int>(std::lround(r.sim_seconds / bullet::RabbitPlant::dt)));

@@ -1,4 +1,4 @@
-// RES-CLF: c3 = 0.596 and rate 8.51 1/s for the default (FACTS 2), 0.366 / 5.23 with the CARE;
+// RES-CLF: c3 = 0.596 and rate 8.51 1/s for the default (public RABBIT code's gains), 0.366 / 5.23 with the CARE;
 // P solves its equation; V = eta' P_eps eta and its gradient; Vdot through yddot = mu equals the
 // derivative along eta' = F eta + G mu; under the PD law mu = -(Kp/eps^2) y - (Kd/eps) ydot,
 // Vdot <= -(c3/eps) V (the RES property); bad configs throw.

@@ -1,4 +1,4 @@
-// URDF subset reader: models/rabbit.urdf gives exactly the FACTS 2 model (and the toe radius);
+// URDF subset reader: models/rabbit.urdf gives exactly rabbit::Model's values (and the toe radius);
 // broken files are refused with "file:line:" and the element in the message: missing attribute,
 // unknown element, bad number, unterminated tag, missing <axis>, mismatched tags, unsupported joint
 // type, asymmetric legs; the gait reader refuses bad gait files the same way. Parsing is linear: files of

@@ -1,6 +1,6 @@
-// SAC: contract (shapes, bounds, validation), the gradients of one update against finite
-// differences of the FACTS 4 losses, terminated vs truncated storage, determinism, and a tiny
-// one-step task it must solve (reward -(a - 0.5)^2, every step terminates, so Q = r exactly).
+// SAC: contract (shapes, bounds, validation), the gradients of one update against finite differences of the losses of
+// learn/sac.hpp (Haarnoja et al. 2018), terminated vs truncated storage, determinism, and a tiny one-step task it must
+// solve (reward -(a - 0.5)^2, every step terminates, so Q = r exactly).
 #include "check.hpp"
 #include "minnorm/learn/sac_train.hpp"
 #include "nn/fd.hpp"

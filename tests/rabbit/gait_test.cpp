@@ -26,7 +26,7 @@ int main() {
   CHECK_NEAR(bezier(lin, 0.3).y(2), 0.3, 1e-15);
   CHECK_NEAR(bezier(lin, 0.3).dy(1), 1.0, 1e-14);
   CHECK_NEAR(bezier(lin, 0.3).ddy(0), 0.0, 1e-13);
-  // Phase on the published orbit (FACTS 2: runs 0.049 to 1.039).
+  // Phase on the published orbit: tau runs 0.049 to 1.039 (it is not clamped).
   CHECK_NEAR(phase_tau(g, g.q0), 0.049, 1e-3);
   CHECK_NEAR(phase_tau(g, g.q_minus), 1.039, 2e-3);
   CHECK_NEAR(phase_theta(g.q0), g.q0(2) + g.q0(3) + 0.5 * g.q0(4), 1e-15);

@@ -1,5 +1,6 @@
 // label: slow
-// The FACTS 2 reference table, 50 steps per row, from our Eigen hybrid simulator: (a) walks at
+// The reference table (an independent numpy simulation of the same hybrid model made for this project),
+// 50 steps per row, from our Eigen hybrid simulator: (a) walks at
 // (1,1) and (2,2) and falls at (1,2); (b) and (c) walk at (1,1) and fall at (1,2), (c) later than (b)
 // and (b) later than (a) (reference: 2, 5, 10-11 steps; our counts of steps before the pinned toe
 // first pulls are checked against them within a step or so).

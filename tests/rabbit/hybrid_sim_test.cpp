@@ -1,7 +1,7 @@
-// Reference hybrid simulator, quick runs (FACTS 2 table): the nominal min-norm law on the nominal
-// plant walks 20 steps, settles (post-impact change shrinking below 1e-3) at about 0.798 m/s with
-// torque rms 21.5 N m; the same law on the x2 plant falls within a few steps; the true-model law on
-// the x2 plant walks with twice the torque. The full 50-step table is in hybrid_sim_table_test (slow).
+// Reference hybrid simulator, quick runs (rows of the reference table, rabbit/hybrid_sim.hpp): the nominal min-norm law
+// on the nominal plant walks 20 steps, settles (post-impact change shrinking below 1e-3) at about 0.798 m/s with torque
+// rms 21.5 N m; the same law on the x2 plant falls within a few steps; the true-model law on the x2 plant walks with
+// twice the torque. The full 50-step table is in hybrid_sim_table_test (slow).
 #include "check.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/hybrid_sim.hpp"

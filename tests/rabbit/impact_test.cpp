@@ -1,6 +1,6 @@
-// Impact: the published pre-impact state maps to the published post-impact state (FACTS 2) within
+// Impact: the published pre-impact state maps to the published post-impact state (FROST's gait) within
 // 1e-3; the landing toe stops; the impact is valid (friction cone, lift-off); without the rotor
-// inertia the knee velocity is very different (FACTS 2: 4.08 rad/s instead of -0.55).
+// inertia the knee velocity is very different (4.08 rad/s instead of -0.55).
 #include "check.hpp"
 #include "minnorm/rabbit/gait.hpp"
 #include "minnorm/rabbit/impact.hpp"

@@ -19,7 +19,7 @@ int main() {
   files.load();
   const rabbit::Model model = files.model(1.0);
   rabbit::ControllerConfig cc;
-  cc.torque_limit = 150;  // FACTS 2: the public code's bound
+  cc.torque_limit = 150;  // the bound of public RABBIT controller code
   const rabbit::RabbitController ctrl(model, files.gait, cc);
   bullet::RabbitPlant plant(model);
   plant.set_state(files.gait.q0, files.gait.dq0);
