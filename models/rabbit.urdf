@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- RABBIT five-link planar biped (Westervelt, Grizzle et al., "Feedback Control of Dynamic Bipedal
-     Robot Locomotion", 2007; parameters as in FROST five_link_walker.urdf; FACTS 2).
+     Robot Locomotion", 2007; parameters as in FROST five_link_walker.urdf).
      Read by include/minnorm/io/urdf.hpp, which accepts only the subset used here.
      Conventions: every joint rotates about +y (axis 0 1 0); at joint angle 0 every link points along
      its parent's +z, so URDF joint angles are exactly the model's q1, q2 (q1 = pi: leg straight down).
