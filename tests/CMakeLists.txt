@@ -36,6 +36,14 @@ minnorm_concept_test(missing_member_refused ControlAffineSystem system.cpp)
 minnorm_concept_test(learner_missing_member_refused Learner learner.cpp)
 minnorm_concept_test(policy_missing_member_refused LinearInParameters linear_policy.cpp)
 
+# The repository stands alone: no file points outside it (to notes, folders or a tracker a reader does not have)
+# or to a docs/ path, markdown link target or README section that does not exist; and that check can fail.
+add_test(NAME repo/no_outside_pointers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/no_outside_pointers.cmake)
+add_test(NAME repo/no_outside_pointers_catches
+  COMMAND ${CMAKE_COMMAND} -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/repo_plants
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/no_outside_pointers_catches.cmake)
+
 # Packaging cannot rot: install to a scratch prefix, then configure and build a consumer with
 # find_package, and another with add_subdirectory.
 add_test(NAME packaging/find_package
