@@ -1,7 +1,8 @@
 // three_link_arm: "your own system, in one file" (README). A planar three-link arm, fully actuated, balanced
 // upright with an unknown payload at its tip: the model has none, the true plant carries --payload kg. Write the
-// dynamics (ControlAffineSystem), take the CLF from PD gains, learn u = u_m + delta_u(x, theta) from transitions with
-// LocalModelFit on the structured basis (the double pendulum's recipe), and count the starts that converge.
+// dynamics (ControlAffineSystem), take the CLF from PD gains, learn from transitions (ClfTermsFit: the CLF terms a and
+// b, then the exact min-norm law; or LocalModelFit: u = u_m + delta_u(x, theta) on the structured basis), and count
+// the starts that converge.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,15 +65,22 @@ static_assert(ControlAffineSystem<ThreeLinkArm>);
 
 int main(int argc, char** argv) {
   return io::run_app("three_link_arm", [&] {
-    double payload = 1.0, lambda = 1e4, level = 1.0, horizon = 4.0, ratio = 0.1, rate = 0.0;
-    std::string sigma = "decrease";
+    double payload = 1.0, lambda = 1e4, level = 1.0, horizon = 4.0, ratio = 0.1, rate = 0.0, control_dt = 1e-4;
+    std::string sigma = "decrease", learner = "fit";
     int epochs = 1200, centres = 16, starts = 50, threads = 2;
+    ClfTermsFitConfig terms_cfg;
+    terms_cfg.centres = 48;  // over q in 3-D: 45 parameters each
     std::uint64_t seed = 1;
     io::Cli cli("three_link_arm", "Learn a controller that balances a three-link arm upright with an unknown payload\n"
                                   "at its tip, from one-step transitions (README, \"Your own system\").");
     cli.add("payload", payload, "payload at the tip of the true arm, unknown to the model (kg)", 0.0, 100.0)
+        .add("learner", learner, "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: as u*, it does not stabilize this arm)",
+             {"terms", "fit"})
+        .add("terms-centres", terms_cfg.centres, "terms: RBF centres over q", 1, 512)
+        .add("terms-width", terms_cfg.width, "terms: RBF width over q (rad)", 1e-3, 100.0)
+        .add("margin", terms_cfg.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", 0.0, 100.0)
         .add("epochs", epochs, "training epochs of 50 one-step transitions (1 ms each)", 1, 1000000)
-        .add("centres", centres, "RBF centres (18 parameters each)", 1, 2000)
+        .add("centres", centres, "fit: RBF centres (18 parameters each)", 1, 2000)
         .add("lambda", lambda, "penalty weight lambda", 1e-6, 1e8)
         .add("sigma", sigma, "required decrease: rate V (exponential) or x'Qx (decrease, the PD loop's own)",
              {"decrease", "exponential"})
@@ -80,6 +88,7 @@ int main(int argc, char** argv) {
         .add("level", level, "level c of the region W^c = {V <= c}", 1e-3, 100.0)
         .add("starts", starts, "closed-loop starts, uniform in W^c", 1, 100000)
         .add("horizon", horizon, "stabilized: V(horizon) < ratio V(x0) (s)", 1e-3, 1e3)
+        .add("control-dt", control_dt, "closed loop: the controller is updated every control-dt (s)", 1e-6, 0.1)
         .add("ratio", ratio, "stabilized: V(horizon) < ratio V(x0)", 1e-12, 1.0)
         .add("threads", threads, "worker threads", 1, 256)
         .add("seed", seed, "random seed (training data and RBF centres)");
@@ -97,35 +106,47 @@ int main(int argc, char** argv) {
     using Structure = MinNormStructure<decltype(u_m)>;
     const ResidualPolicy policy(u_m, RbfPolicy<6, 3, Structure>(RbfBasis<6>(region, centres, 1.5, seed), Structure{u_m}));
     const SimulatedPlant<ThreeLinkArm> plant(truth, 0.001, 2);  // the learner sees only its transitions
-    LocalModelFitConfig cfg;
-    cfg.quad_states = 8000;
-    cfg.solver.threads = threads;
+    const auto problem = make_penalty_problem(policy, plant, clf, region, lambda);
     Rng rng(seed);
-    LocalModelFit fit(make_penalty_problem(policy, plant, clf, region, lambda), cfg, rng);
-    train_learner(fit, epochs, rng);
-    const auto learned = fit.controller();
-
-    // Stabilized: V(T) < ratio V0 on the true arm, the controller updated every 0.1 ms (on the double pendulum u*
-    // chatters when held for 1 ms, measured in this project: median V(10 s) / V0 2.4; V(4 s) / V0 0.005 at 0.1 ms).
-    Rng eval_rng(20200421);
-    const auto x0 = region.sample(eval_rng, starts);
-    const auto report = [&](const char* name, const auto& ctrl) {
-      auto r = closed_loop_ratios(truth, ctrl, clf, x0, {horizon}, 1e-4, threads);
-      const double share = share_below(r, 0, ratio);
-      std::vector<double> v;
-      for (const auto& ri : r) v.push_back(std::isfinite(ri[0]) ? ri[0] : HUGE_VAL);
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      std::printf("%-14s stabilized %.2f  median V(T)/V0 %.3g\n", name, share, v[v.size() / 2]);
+    const auto train = [&](auto& l) {
+      train_learner(l, epochs, rng);
+      return std::pair{l.controller(), l.env_steps()};
     };
-    const auto model_only = [&](const Vector<6>& x) { return u_m.act(x); };
-    const auto true_min_norm = [&](const Vector<6>& x) { return u_star.act(x); };
-    const auto err = controller_errors(learned, true_min_norm, region.sample(eval_rng, 1000));
-    std::printf("%d parameters, %ld transitions (%.0f s of data); R_total against u* %.3f\n", policy.num_params(),
-                fit.env_steps(), fit.env_steps() * plant.dt(), err.R_total);
-    std::printf("stabilized: V(%g s) < %g V(x0) on the true arm, from %d starts uniform in W^c\n", horizon, ratio, starts);
-    report("learned", learned);
-    report("model-only", model_only);
-    report("true min-norm", true_min_norm);
+    const auto run = [&](const auto& learned, long env_steps, int params) {
+      // Stabilized: V(T) < ratio V0 on the true arm, the controller updated every 0.1 ms (on the double pendulum u*
+      // chatters when held for 1 ms, measured in this project: median V(10 s) / V0 2.4; V(4 s) / V0 0.005 at 0.1 ms).
+      Rng eval_rng(20200421);
+      const auto x0 = region.sample(eval_rng, starts);
+      const auto report = [&](const char* name, const auto& ctrl) {
+        auto r = closed_loop_ratios(truth, ctrl, clf, x0, {horizon}, control_dt, threads);
+        const double share = share_below(r, 0, ratio);
+        std::vector<double> v;
+        for (const auto& ri : r) v.push_back(std::isfinite(ri[0]) ? ri[0] : HUGE_VAL);
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        std::printf("%-14s stabilized %.2f  median V(T)/V0 %.3g\n", name, share, v[v.size() / 2]);
+      };
+      const auto model_only = [&](const Vector<6>& x) { return u_m.act(x); };
+      const auto true_min_norm = [&](const Vector<6>& x) { return u_star.act(x); };
+      const auto err = controller_errors(learned, true_min_norm, region.sample(eval_rng, 1000));
+      std::printf("%s: %d parameters, %ld transitions (%.0f s of data); R_total against u* %.3f\n", learner.c_str(),
+                  params, env_steps, env_steps * plant.dt(), err.R_total);
+      std::printf("stabilized: V(%g s) < %g V(x0) on the true arm, from %d starts uniform in W^c\n", horizon, ratio, starts);
+      report("learned", learned);
+      report("model-only", model_only);
+      report("true min-norm", true_min_norm);
+    };
+    if (learner == "terms") {
+      ClfTermsFit terms(problem, terms_cfg, rng);
+      const auto [ctrl, steps] = train(terms);
+      run(ctrl, steps, terms.terms()->num_params());
+    } else {
+      LocalModelFitConfig cfg;
+      cfg.quad_states = 8000;
+      cfg.solver.threads = threads;
+      LocalModelFit fit(problem, cfg, rng);
+      const auto [ctrl, steps] = train(fit);
+      run(ctrl, steps, policy.num_params());
+    }
     return 0;
   });
 }

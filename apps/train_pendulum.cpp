@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
         .add("terms-width", terms.width, "terms: RBF width over q (rad)", 1e-3, 100.0)
         .add("margin", terms.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", 0.0, 100.0)
         .add("sac-scale", sac.scale, "SAC residual range (N m)", 1e-6, 1e4)
+        .add("measurement-noise", cfg.measurement_noise, "std of normal noise on every coordinate of the next state "
+             "the learner measures (rad, rad/s)", 0.0, 1.0)
         .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
         .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")

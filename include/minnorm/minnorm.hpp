@@ -10,8 +10,10 @@
 #include "minnorm/core/rk4.hpp"
 #include "minnorm/core/types.hpp"
 
+#include "minnorm/clf/mechanical_clf_terms.hpp"
 #include "minnorm/clf/pd_lyapunov_clf.hpp"
 #include "minnorm/clf/quadratic_clf.hpp"
+#include "minnorm/control/clf_terms_controller.hpp"
 #include "minnorm/control/min_norm.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/loss/penalty_loss.hpp"
@@ -22,6 +24,7 @@
 #include "minnorm/policy/structured_basis.hpp"
 
 #include "minnorm/learn/ars.hpp"
+#include "minnorm/learn/clf_terms_fit.hpp"
 #include "minnorm/learn/learner.hpp"
 #include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/oracle.hpp"

@@ -299,7 +299,10 @@ PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Set
   const Batches batches = sample_batches(cfg, s.region);
   Rng rng(cfg.seed);
   const auto t0 = Clock::now();
-  L learner(Problem{policy, s.plant, s.clf, s.region, cfg.lambda}, learner_config<typename L::Config>(cfg), rng);
+  MINNORM_REQUIRE(cfg.measurement_noise >= 0 && std::isfinite(cfg.measurement_noise), "measurement_noise is ",
+                  cfg.measurement_noise, ", expected finite and >= 0");
+  const Plant measured = s.plant.with_measurement_noise(cfg.measurement_noise, derive_seed(cfg.seed, 3));
+  L learner(Problem{policy, measured, s.clf, s.region, cfg.lambda}, learner_config<typename L::Config>(cfg), rng);
   // Learning-curve points: every `every` epochs; a learner whose answer costs a solve (`solves_on_demand`) gets a
   // few, spaced by doubling the data back from the end (about one extra final solve in all).
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));

@@ -86,6 +86,9 @@ struct PendulumExperimentConfig {
   double stabilize_T = 4.0, stabilize_ratio = 0.1;
   double converge_T = 10.0, converge_ratio = 1e-3;
   double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit: plant saturates, controllers clipped
+  // Normal noise of this std on every coordinate of the next state the learners measure (rad, rad/s); the
+  // evaluation's own transitions (test losses, oracle) stay exact.
+  double measurement_noise = 0;
   int threads = 2;                   // rollouts, solves and evaluations (results do not depend on it)
   bool progress = true;
   PendulumEvaluation evaluation = PendulumEvaluation::full;

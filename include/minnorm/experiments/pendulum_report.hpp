@@ -37,6 +37,7 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("oracle_states", cfg.oracle_states);
   j.set("max_abs_learned_input", r.max_abs_learned_input);
   if (std::isfinite(cfg.torque_limit)) j.set("torque_limit", cfg.torque_limit);
+  j.set("measurement_noise", cfg.measurement_noise);
   j.set("R_model_only", r.model_only.R).set("R_total_model_only", r.model_only.R_total);
   j.set("violation_fraction_model_only", r.model_only.violation_fraction);
   j.set("stabilized_fraction_model_only", r.model_only.stabilized_fraction);
