@@ -9,6 +9,7 @@
 
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/rk4.hpp"
+#include "minnorm/rabbit/controllers.hpp"
 
 namespace minnorm::rabbit {
 
@@ -118,6 +119,20 @@ HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Cont
   res.torque_rms = samples > 0 ? std::sqrt(sum_u2 / (4.0 * samples)) : 0.0;
   res.y_rms = samples > 0 ? std::sqrt(sum_y2 / samples) : 0.0;
   return res;
+}
+
+GaitDesign gait_design(const Model& model, const Gait& gait) {
+  const RabbitController law_a(model, gait);
+  HybridSimConfig cfg;
+  cfg.max_steps = 1;
+  cfg.max_time = 5.0;
+  const HybridSimResult r =
+      simulate_hybrid(model, gait, [&](const Q& q, const Q& v) { return law_a.act(q, v); }, gait.q0, gait.dq0, cfg);
+  GaitDesign d;
+  d.step_length = gait.q_minus(0) - gait.q0(0);
+  d.step_time = r.records.empty() ? std::nan("") : r.records.front().t;
+  d.speed = d.step_length / d.step_time;
+  return d;
 }
 
 }  // namespace minnorm::rabbit

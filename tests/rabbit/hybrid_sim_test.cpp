@@ -2,6 +2,7 @@
 // plant walks 20 steps, settles (post-impact change shrinking below 1e-3) at about 0.798 m/s with
 // torque rms 21.5 N m; the same law on the x2 plant falls within a few steps; the true-model law on
 // the x2 plant walks with twice the torque. The full 50-step table is in hybrid_sim_table_test (slow).
+// The gait's design step, time and speed (gait_design).
 #include "check.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/hybrid_sim.hpp"
@@ -56,5 +57,15 @@ int main() {
   const HybridSimResult a11_5 = run(1, 1, Law::min_norm_u, 5);
   CHECK_NEAR(a22.torque_rms, 2.0 * a11_5.torque_rms, 1e-6 * a11_5.torque_rms);
   CHECK_NEAR(a22.mean_speed, a11_5.mean_speed, 1e-9);
+
+  // The gait's design: the published orbit's 0.361 m step over the 0.482 s of law (a)'s first step from the
+  // published start; the same on the x2 model (uniform mass scaling leaves the zero dynamics as they are).
+  const GaitDesign d = gait_design(default_model(1), published_gait());
+  std::cout << "design: step " << d.step_length << " m in " << d.step_time << " s, " << d.speed << " m/s\n";
+  CHECK_NEAR(d.step_length, 0.3609, 1e-4);
+  CHECK_NEAR(d.step_time, 0.482, 2e-3);
+  CHECK_NEAR(d.speed, d.step_length / d.step_time, 1e-12);
+  CHECK_NEAR(d.speed, 0.75, 5e-3);
+  CHECK_NEAR(gait_design(default_model(2), published_gait()).step_time, d.step_time, 1e-9);
   return minnorm_test::report();
 }

@@ -71,4 +71,14 @@ using SampleCallback = std::function<void(const HybridSample&)>;
 HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Controller& control, const Q& q0,
                                 const Q& qdot0, const HybridSimConfig& cfg = {}, const SampleCallback& on_sample = {});
 
+// What the gait was designed to walk at. The step length is the published orbit's: the landing toe's x from
+// the old stance toe, gait.q_minus(0) - gait.q0(0) (0.361 m for models/rabbit_gait.txt). The gait file has
+// no time, so the step time is that of the first step of law (a) (no torque bound) on `model` from the
+// published start (gait.q0, gait.dq0), on the orbit the virtual constraints define (0.482 s; any uniform
+// mass scale gives the same; NaN if it falls first). speed = step_length / step_time (0.748 m/s).
+struct GaitDesign {
+  double step_length = 0, step_time = 0, speed = 0;
+};
+GaitDesign gait_design(const Model& model, const Gait& gait);
+
 }  // namespace minnorm::rabbit
