@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -39,6 +40,23 @@ struct Quartiles {
 inline Quartiles quartiles(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return {sorted_quantile(v, 0.25), sorted_quantile(v, 0.5), sorted_quantile(v, 0.75)};
+}
+
+// Mean, extremes and quartiles of a sample (all NaN for an empty one).
+struct Spread {
+  double mean = std::nan(""), min = std::nan(""), q1 = std::nan(""), median = std::nan(""), q3 = std::nan(""),
+         max = std::nan("");
+};
+inline Spread spread(std::vector<double> v) {
+  Spread s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  s.min = v.front(), s.max = v.back();
+  s.q1 = sorted_quantile(v, 0.25), s.median = sorted_quantile(v, 0.5), s.q3 = sorted_quantile(v, 0.75);
+  return s;
 }
 
 }  // namespace minnorm
