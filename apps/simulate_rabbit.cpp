@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
     bar.update(r.steps_walked);
     bar.finish();
 
-    io::Json j = bullet::walk_summary(r, plant_model.total_mass());
+    const rabbit::GaitDesign design = rabbit::gait_design(files.model(1.0), gait);
+    io::Json j = bullet::walk_summary(r, plant_model.total_mass(), design);
     j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
                                                                                       ctrl_model.mass_scale);
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
                 "(after step 20: median %.2g, p90 %.2g, max %.2g)\n",
                 r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
                 r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
+    std::printf("%s\n", bullet::gait_metrics_line(r, design).c_str());
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

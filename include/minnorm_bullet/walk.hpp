@@ -1,9 +1,11 @@
 // Closed-loop walking on the Bullet plant: a controller (any (q, qdot) -> u, evaluated every 1 ms and
 // held, as in the reference simulator rabbit/hybrid_sim.hpp) in the loop, step counting, fall and stall
-// detection, and the metrics of simulate_rabbit (speed, ||y|| rms, torque rms / peak, periodicity).
+// detection, and the metrics of simulate_rabbit (speed, ||y|| rms, torque rms / peak, periodicity, step
+// times and lengths, torque smoothness).
 // Shared by simulate_rabbit, bench_rabbit and the learners' evaluation walks.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include "minnorm/clf/res_clf.hpp"
+#include "minnorm/core/periodicity.hpp"
+#include "minnorm/core/statistics.hpp"
 #include "minnorm/rabbit/hzd.hpp"
 #include "minnorm/rabbit/walking_controller.hpp"
 #include "minnorm_bullet/rabbit_plant.hpp"
@@ -57,6 +61,7 @@ struct WalkConfig {
   int contact_grace_periods = 20;
   int lift_periods = 2;        // the stance toe off the ground this many periods in a row counts as lifted
   double cause_window = 0.5;   // s before the fall in which a precursor counts (about one step)
+  double torque_cut_hz = 50;   // WalkResult::torque_power_above: the share of the torque's power above this
 };
 
 // Why a walk fell, most specific first: the first precursor in the cause window (the stance toe lifted off
@@ -101,14 +106,33 @@ struct WalkResult {
   // Poincare-section figure: the same norm between consecutive steps' states on the pre-impact section
   // (WalkConfig::section_toe_height), one entry per step from the second section crossing on.
   std::vector<double> pre_impact_change;
+  // The same section's change to two steps back, ||x_k - x_{k-2}||, one entry per crossing from the third on:
+  // beside pre_impact_change it tells period one from period two (core/periodicity.hpp).
+  std::vector<double> pre_impact_change2;
+  // One entry per step walked: its time (from the walk's start or the previous touchdown to its touchdown),
+  // and its length (the new stance toe's world x at touchdown minus the previous stance toe's).
+  std::vector<double> step_durations, step_lengths;
+  // Smoothness of the applied torque (after the box), per physical joint (the labels swap at touchdown):
+  // the mean over periods and the four joints of |u_k - u_{k-1}|, N m per 1 ms period; and the share of
+  // the torque's power above torque_cut_hz (WalkConfig's), each joint's mean removed, summed over the
+  // joints (core/spectrum.hpp). NaN with fewer than two periods.
+  double torque_change_mean = std::numeric_limits<double>::quiet_NaN();
+  double torque_power_above = std::numeric_limits<double>::quiet_NaN();
+  double torque_cut_hz = 50;
   std::vector<WalkSample> samples;
   // Last entries of post_impact_change: the periodicity reached (inf if fewer than n steps).
   double final_post_impact_change(int n = 5) const;
   // Max of the last n entries of pre_impact_change (inf if fewer than n).
   double final_pre_impact_change(int n = 5) const;
   // Quantile p in [0, 1] of pre_impact_change after the first `skip` entries (the transient from the
-  // start); inf if none are left.
-  double pre_impact_change_quantile(double p, int skip = 20) const;
+  // start); inf if none are left. lag = 2: of pre_impact_change2 over the same crossings (after the first
+  // skip + 1).
+  double pre_impact_change_quantile(double p, int skip = 20, int lag = 1) const;
+  // Period one, two or neither from the lag-1 and lag-2 changes over those crossings (unknown if fewer
+  // than 4 are left), with tolerance tol on the section's change (core/periodicity.hpp).
+  PeriodCheck period(int skip = 20, double tol = 0.01) const;
+  Spread step_time_spread() const { return spread(step_durations); }
+  Spread step_length_spread() const { return spread(step_lengths); }
 };
 
 // Walks from the plant's current state. `clf` and `gait` only measure (y, V); the controller decides.

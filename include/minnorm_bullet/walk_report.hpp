@@ -12,6 +12,7 @@
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm/rabbit/hybrid_sim.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 #include "minnorm_bullet/walk.hpp"
 
@@ -26,9 +27,24 @@ namespace minnorm::bullet {
 //                             toe descends through 2 cm, interpolated between the two bracketing samples).
 //   pre_impact_change_median, _p90, _max   the same section figure over all steps after the first 20.
 // A figure that cannot be formed (too few steps) is null.
-// What a walk came to: steps, the fall (time, reason, cause), speed, tracking and torque, simulated time.
-io::Json walk_outcome(const WalkResult& r);
-io::Json walk_summary(const WalkResult& r, double plant_total_mass);
+// What a walk came to: steps, the fall (time, reason, cause), speed, tracking and torque, simulated time,
+// and the gait metrics (gait_metrics_json).
+io::Json walk_outcome(const WalkResult& r, const rabbit::GaitDesign& design);
+io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design);
+
+// The gait metrics of a walk, set on j:
+//   design_speed, design_step_length, design_step_time   the gait's (rabbit::gait_design)
+//   speed_ratio                       mean_speed / design_speed
+//   step_time_*, step_length_*        mean, min, q1, median, q3, max over the steps walked (s, m)
+//   pre_impact_change_median          median change of the Poincare-section state to the step before, and
+//   pre_impact_change2_median         to two steps before, over the steps after the first 20
+//   period                            "one", "two", "neither" or "unknown" from those (tolerance 0.01;
+//                                     unknown with fewer than 4 steps after the first 20)
+//   torque_change_mean                mean |u_k - u_{k-1}| over 1 ms periods and joints, N m
+//   torque_power_above_<cut>hz        share of the torque's power above the cut (50 Hz: _above_50hz)
+void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesign& design);
+// One line for the console: speed against the design, steps, periodicity, torque smoothness.
+std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& design);
 
 // log.csv: every `every`-th period (every = 1: one row per ms).
 void write_walk_log(const std::string& path, const WalkResult& r, int every);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "minnorm/io/json.hpp"
+#include "minnorm/rabbit/hybrid_sim.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/rabbit_env.hpp"
 #include "minnorm_bullet/walk.hpp"
@@ -66,6 +67,14 @@ struct WalkDistribution {
   std::array<int, fall_cause_count> causes{};  // falls by FallCause
   // Torque rms and speed: medians over the walks that reached the first milestone (walking, not falling).
   double torque_rms_median = 0, speed_median = 0, tracking_error_rms_median = 0;
+  // Gait metrics (walk_report.hpp's gait_metrics_json), medians over the same walks: the speed against the
+  // design's, each walk's mean step time and length, its Poincare changes to the steps k-1 and k-2, its
+  // torque smoothness; and the walks of each period class (core/periodicity.hpp), over all walks.
+  rabbit::GaitDesign design{};
+  double speed_ratio_median = 0, step_time_mean_median = 0, step_length_mean_median = 0;
+  double pre_impact_change_median = 0, pre_impact_change2_median = 0;
+  double torque_change_mean_median = 0, torque_power_above_median = 0, torque_cut_hz = 50;
+  std::array<int, 4> periods{};  // by Period: unknown, one, two, neither
   double sim_seconds = 0;  // total simulated time
   std::vector<int> steps;  // per start, in start order
 };
@@ -80,7 +89,10 @@ std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
                                                    const std::vector<StudyWalk>& walks);
 
 // JSON of one distribution: walks, reached_<m> for every milestone, median/min/max steps, falls by cause,
-// torque rms / speed / tracking medians, steps per start.
+// torque rms / speed / tracking medians, steps per start; then the gait metrics: design_speed,
+// speed_ratio_median, step_time_mean_median, step_length_mean_median, pre_impact_change_median,
+// pre_impact_change2_median, torque_change_mean_median, torque_power_above_<cut>hz_median and "periods"
+// (walks per class: one, two, neither, unknown).
 io::Json distribution_json(const WalkDistribution& d);
 // One line: "learned: 1000 steps from 18/20 (100: 19/20), median 1000; falls: 1 torso angle, 1 stance toe lifted".
 std::string distribution_line(const WalkDistribution& d);

@@ -214,7 +214,7 @@ void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const 
   j.set("time_seconds", time);
   io::Json dist;
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
-    io::Json m = walk_outcome(ev.first_walk(static_cast<int>(k)));
+    io::Json m = walk_outcome(ev.first_walk(static_cast<int>(k)), ev.distributions[k].design);
     m.set("distribution", distribution_json(ev.distributions[k]));
     j.set(ev.controllers[k].name, m);
   }

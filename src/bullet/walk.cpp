@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "minnorm/core/require.hpp"
+#include "minnorm/core/spectrum.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
 namespace minnorm::bullet {
@@ -53,28 +54,45 @@ const char* fall_cause_name(FallCause c) {
 double WalkResult::final_post_impact_change(int n) const { return max_of_last(post_impact_change, n); }
 double WalkResult::final_pre_impact_change(int n) const { return max_of_last(pre_impact_change, n); }
 
-double WalkResult::pre_impact_change_quantile(double p, int skip) const {
+namespace {
+// The lag-1 or lag-2 section changes of the crossings after the first skip + 1 (entry i of the lag-l
+// sequence belongs to crossing i + l).
+std::vector<double> section_changes(const WalkResult& r, int skip, int lag) {
+  MINNORM_REQUIRE(skip >= 0 && (lag == 1 || lag == 2), "section changes: skip ", skip, ", lag ", lag);
+  const std::vector<double>& c = lag == 1 ? r.pre_impact_change : r.pre_impact_change2;
+  const int from = std::max(0, skip + 1 - lag);
+  if (static_cast<int>(c.size()) <= from) return {};
+  return {c.begin() + from, c.end()};
+}
+}  // namespace
+
+double WalkResult::pre_impact_change_quantile(double p, int skip, int lag) const {
   MINNORM_REQUIRE(p >= 0 && p <= 1 && skip >= 0, "pre_impact_change_quantile: p ", p, ", skip ", skip);
-  if (static_cast<int>(pre_impact_change.size()) <= skip) return std::numeric_limits<double>::infinity();
-  std::vector<double> v(pre_impact_change.begin() + skip, pre_impact_change.end());
+  std::vector<double> v = section_changes(*this, skip, lag);
+  if (v.empty()) return std::numeric_limits<double>::infinity();
   std::sort(v.begin(), v.end());
   return v[static_cast<size_t>(std::lround(p * static_cast<double>(v.size() - 1)))];
+}
+
+PeriodCheck WalkResult::period(int skip, double tol) const {
+  return classify_period(section_changes(*this, skip, 1), section_changes(*this, skip, 2), tol);
 }
 
 WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
                 const WalkConfig& cfg, const std::function<void(const WalkSample&)>& on_sample) {
   MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1 &&
                       cfg.section_toe_height > 0 && cfg.contact_grace_periods >= 0 && cfg.lift_periods >= 1 &&
-                      cfg.cause_window >= 0,
+                      cfg.cause_window >= 0 && cfg.torque_cut_hz > 0,
                   "walk: max_steps ", cfg.max_steps, ", stall_time ", cfg.stall_time, ", torque_limit ",
                   cfg.torque_limit, ", post_impact_periods ", cfg.post_impact_periods, ", section_toe_height ",
                   cfg.section_toe_height, ", contact_grace_periods ", cfg.contact_grace_periods, ", lift_periods ",
-                  cfg.lift_periods, ", cause_window ", cfg.cause_window);
+                  cfg.lift_periods, ", cause_window ", cfg.cause_window, ", torque_cut_hz ", cfg.torque_cut_hz);
   const auto wall0 = std::chrono::steady_clock::now();
   WalkResult r;
   const double max_time = cfg.max_time > 0 ? cfg.max_time : 1.0 * std::max(cfg.max_steps, 1);
   const double t0 = plant.time(), x0 = plant.hip_x_world();
-  double sum_u2 = 0, sum_y2 = 0, last_step_t = t0;
+  double sum_u2 = 0, sum_y2 = 0, last_step_t = t0, stance_x = plant.stance_origin_x();
+  std::vector<std::vector<double>> torque(4);  // applied torque per physical joint: right hip, knee, left hip, knee
   long n = 0;
   int since_step = -1;  // periods since the last touchdown (-1: none yet)
   int since_contact_reset = 0;  // periods since the start or the last touchdown (for the fall precursors)
@@ -84,8 +102,9 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
   Q q_prev = Q::Zero(), v_prev = Q::Zero();
   // Pre-impact Poincare section (WalkConfig::section_toe_height): at most one crossing per step.
   using State = Eigen::Matrix<double, 14, 1>;
-  bool section_done = false, have_section = false;
-  State section_prev = State::Zero();
+  bool section_done = false;
+  int sections = 0;
+  State section_prev = State::Zero(), section_prev2 = State::Zero();
   const auto swing_toe_z = [&](const Q& q) { return rabbit::toe_position(plant.model(), q, rabbit::Leg::left)(1); };
   while (r.steps_walked < cfg.max_steps && plant.time() - t0 < max_time - 0.5 * RabbitPlant::dt) {
     WalkSample s;
@@ -98,6 +117,8 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
     MINNORM_CHECK_FINITE(u, "walk: controller output at t = ", s.t);
     if (cfg.torque_limit > 0) u = u.cwiseMax(-cfg.torque_limit).cwiseMin(cfg.torque_limit);
     s.u = u;
+    const int right = plant.stance_is_physical_right() ? 0 : 2;  // where the physical right leg's torques are
+    for (int i = 0; i < 4; ++i) torque[static_cast<size_t>(i)].push_back(u((right + i) % 4));
     const rabbit::Outputs o = rabbit::outputs(gait, s.q, s.qdot);
     s.y = o.y;
     s.tau = o.tau;
@@ -141,9 +162,11 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
         State x;
         x.head<7>() = (1 - w) * s.q + w * plant.q();
         x.tail<7>() = (1 - w) * s.qdot + w * plant.qdot();
-        if (have_section) r.pre_impact_change.push_back((x - section_prev).norm());
+        if (sections >= 1) r.pre_impact_change.push_back((x - section_prev).norm());
+        if (sections >= 2) r.pre_impact_change2.push_back((x - section_prev2).norm());
+        section_prev2 = section_prev;
         section_prev = x;
-        have_section = true;
+        ++sections;
         section_done = true;
       }
     }
@@ -152,6 +175,9 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
       since_contact_reset = 0;
       ++r.steps_walked;
       r.step_times.push_back(plant.time());
+      r.step_durations.push_back(plant.time() - last_step_t);
+      r.step_lengths.push_back(plant.stance_origin_x() - stance_x);
+      stance_x = plant.stance_origin_x();
       last_step_t = plant.time();
       since_step = 0;
       section_done = false;
@@ -179,6 +205,14 @@ WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit:
   r.mean_speed = r.sim_seconds > 0 ? r.distance / r.sim_seconds : 0;
   r.torque_rms = n > 0 ? std::sqrt(sum_u2 / (4.0 * n)) : 0;
   r.tracking_error_rms = n > 0 ? std::sqrt(sum_y2 / n) : 0;
+  r.torque_cut_hz = cfg.torque_cut_hz;
+  if (n >= 2) {
+    double sum_du = 0;
+    for (const std::vector<double>& v : torque)
+      for (size_t k = 1; k < v.size(); ++k) sum_du += std::abs(v[k] - v[k - 1]);
+    r.torque_change_mean = sum_du / (4.0 * static_cast<double>(n - 1));
+    r.torque_power_above = power_share_above(torque, RabbitPlant::dt, cfg.torque_cut_hz);
+  }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -16,7 +16,7 @@
 
 namespace minnorm::bullet {
 
-io::Json walk_outcome(const WalkResult& r) {
+io::Json walk_outcome(const WalkResult& r, const rabbit::GaitDesign& design) {
   io::Json j;
   j.set("steps_walked", r.steps_walked)
       .set("fell", r.fell)
@@ -28,11 +28,44 @@ io::Json walk_outcome(const WalkResult& r) {
       .set("torque_rms", r.torque_rms)
       .set("torque_peak", r.torque_peak)
       .set("sim_seconds", r.sim_seconds);
+  gait_metrics_json(j, r, design);
   return j;
 }
 
-io::Json walk_summary(const WalkResult& r, double plant_total_mass) {
-  io::Json j = walk_outcome(r);
+void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesign& design) {
+  j.set("design_speed", design.speed)
+      .set("design_step_length", design.step_length)
+      .set("design_step_time", design.step_time)
+      .set("speed_ratio", r.mean_speed / design.speed);
+  for (const auto& [name, s] :
+       {std::pair{"step_time", r.step_time_spread()}, std::pair{"step_length", r.step_length_spread()}}) {
+    const std::string n = name;
+    j.set(n + "_mean", s.mean).set(n + "_min", s.min).set(n + "_q1", s.q1).set(n + "_median", s.median);
+    j.set(n + "_q3", s.q3).set(n + "_max", s.max);
+  }
+  j.set("pre_impact_change_median", r.pre_impact_change_quantile(0.5))
+      .set("pre_impact_change2_median", r.pre_impact_change_quantile(0.5, 20, 2))
+      .set("period", period_name(r.period().period))
+      .set("torque_change_mean", r.torque_change_mean)
+      .set("torque_power_above_" + io::detail::fmt(r.torque_cut_hz) + "hz", r.torque_power_above);
+}
+
+std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& design) {
+  const Spread st = r.step_time_spread(), sl = r.step_length_spread();
+  const PeriodCheck p = r.period();
+  char b[600];
+  std::snprintf(b, sizeof b,
+                "gait: speed %.3f m/s = %.3f x the design's %.3f m/s; step time %.3f s (%.3f to %.3f), length %.3f m "
+                "(%.3f to %.3f)\nperiod %s (Poincare change after step 20, median: to step k-1 %.2g, to k-2 %.2g); "
+                "torque change %.3g N m per 1 ms, %.3g%% of its power above %g Hz",
+                r.mean_speed, r.mean_speed / design.speed, design.speed, st.mean, st.min, st.max, sl.mean, sl.min,
+                sl.max, period_name(p.period), p.change1, p.change2, r.torque_change_mean,
+                100 * r.torque_power_above, r.torque_cut_hz);
+  return b;
+}
+
+io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design) {
+  io::Json j = walk_outcome(r, design);
   j.set("plant_total_mass", plant_total_mass)
       .set("wall_seconds", r.wall_seconds)
       .set("distance", r.distance)

@@ -75,9 +75,20 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
   return walks;
 }
 
+namespace {
+// The median of the finite values (NaN if none).
+double finite_median(const std::vector<double>& v) {
+  std::vector<double> f;
+  for (double x : v)
+    if (std::isfinite(x)) f.push_back(x);
+  return f.empty() ? std::nan("") : median(f);
+}
+}  // namespace
+
 std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
                                                    const std::vector<StudyController>& controllers,
                                                    const std::vector<StudyWalk>& walks) {
+  const rabbit::GaitDesign design = rabbit::gait_design(cfg.env.base_model, cfg.env.plant.gait);
   std::vector<WalkDistribution> out;
   for (size_t k = 0; k < controllers.size(); ++k) {
     WalkDistribution d;
@@ -85,6 +96,8 @@ std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
     d.milestones = cfg.milestones;
     d.reached.assign(cfg.milestones.size(), 0);
     std::vector<double> steps, torque, speed, track;
+    std::vector<double> ratio, step_time, step_length, change1, change2, du, above;
+    d.design = design;
     for (const StudyWalk& w : walks) {
       if (w.controller != static_cast<int>(k)) continue;
       const WalkResult& r = w.result;
@@ -95,8 +108,16 @@ std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
         if (r.steps_walked >= cfg.milestones[m]) ++d.reached[m];
       if (r.fell) ++d.fell, ++d.causes[static_cast<size_t>(r.fall_cause)];
       const int walking = cfg.milestones.empty() ? 1 : cfg.milestones.front();
-      if (r.steps_walked >= walking)
+      if (r.steps_walked >= walking) {
         torque.push_back(r.torque_rms), speed.push_back(r.mean_speed), track.push_back(r.tracking_error_rms);
+        ratio.push_back(r.mean_speed / design.speed);
+        step_time.push_back(r.step_time_spread().mean), step_length.push_back(r.step_length_spread().mean);
+        change1.push_back(r.pre_impact_change_quantile(0.5));
+        change2.push_back(r.pre_impact_change_quantile(0.5, 20, 2));
+        du.push_back(r.torque_change_mean), above.push_back(r.torque_power_above);
+      }
+      ++d.periods[static_cast<size_t>(r.period().period)];
+      d.torque_cut_hz = r.torque_cut_hz;
       d.sim_seconds += r.sim_seconds;
     }
     if (!steps.empty()) {
@@ -108,6 +129,10 @@ std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
     d.torque_rms_median = torque.empty() ? nan : median(torque);
     d.speed_median = speed.empty() ? nan : median(speed);
     d.tracking_error_rms_median = track.empty() ? nan : median(track);
+    d.speed_ratio_median = finite_median(ratio);
+    d.step_time_mean_median = finite_median(step_time), d.step_length_mean_median = finite_median(step_length);
+    d.pre_impact_change_median = finite_median(change1), d.pre_impact_change2_median = finite_median(change2);
+    d.torque_change_mean_median = finite_median(du), d.torque_power_above_median = finite_median(above);
     out.push_back(d);
   }
   return out;
@@ -125,6 +150,16 @@ io::Json distribution_json(const WalkDistribution& d) {
   j.set("tracking_error_rms_median", d.tracking_error_rms_median).set("sim_seconds", d.sim_seconds);
   std::vector<double> s(d.steps.begin(), d.steps.end());
   j.set("steps_per_start", s);
+  j.set("design_speed", d.design.speed).set("speed_ratio_median", d.speed_ratio_median);
+  j.set("step_time_mean_median", d.step_time_mean_median).set("step_length_mean_median", d.step_length_mean_median);
+  j.set("pre_impact_change_median", d.pre_impact_change_median);
+  j.set("pre_impact_change2_median", d.pre_impact_change2_median);
+  j.set("torque_change_mean_median", d.torque_change_mean_median);
+  j.set("torque_power_above_" + io::detail::fmt(d.torque_cut_hz) + "hz_median", d.torque_power_above_median);
+  io::Json periods;
+  for (Period p : {Period::one, Period::two, Period::neither, Period::unknown})
+    periods.set(period_name(p), d.periods[static_cast<size_t>(p)]);
+  j.set("periods", periods);
   return j;
 }
 
@@ -153,6 +188,13 @@ std::string distribution_line(const WalkDistribution& d) {
     std::snprintf(b, sizeof b, "; torque rms %.1f N m", d.torque_rms_median);
     s += b;
   }
+  if (std::isfinite(d.speed_ratio_median)) {
+    std::snprintf(b, sizeof b, "; speed %.2f x design", d.speed_ratio_median);
+    s += b;
+  }
+  std::snprintf(b, sizeof b, "; period one %d, two %d, neither %d, unknown %d", d.periods[1], d.periods[2],
+                d.periods[3], d.periods[0]);
+  s += b;
   return s;
 }
 

@@ -81,7 +81,9 @@ int main() {
   for (const char* key : {"\"env_steps\"", "\"eval_env_steps\"", "\"eval_start_seed\"", "\"best_policy_env_step\"",
                           "\"time_seconds\"", "\"learned\"", "\"nominal\"", "\"true\"", "\"steps_walked\"",
                           "\"torque_rms\"", "\"distribution\"", "\"reached_2\"", "\"median_steps\"", "\"selection\"",
-                          "\"model\": \"model.urdf\""})
+                          "\"model\": \"model.urdf\"", "\"design_speed\"", "\"speed_ratio\"", "\"step_time_mean\"",
+                          "\"step_length_q3\"", "\"pre_impact_change2_median\"", "\"period\"", "\"torque_change_mean\"",
+                          "\"torque_power_above_50hz\"", "\"speed_ratio_median\"", "\"periods\""})
     CHECK_MSG(j.find(key) != std::string::npos, key << " missing in summary.json");
   std::filesystem::remove_all(dir);
   return minnorm_test::report();

@@ -1,8 +1,10 @@
 // Walks from many starts (minnorm_bullet/walk_study.hpp): one and two threads give the same walks, bit for
 // bit; the distribution counts what the walks did (milestones, median, falls by cause); the nominal controller
 // falls on the x2 plant and its falls carry a cause; seeds of training, selection and evaluation stay apart.
+// The gait metrics of the distribution.
 #include "minnorm_bullet/walk_study.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "check.hpp"
@@ -53,6 +55,17 @@ int main() {
   for (size_t i = 0; i < 3; ++i) CHECK(a[i].result.fall_cause != bullet::FallCause::none);
   // The true-model controller walks from these starts.
   CHECK(d[1].reached[1] == 3);
+  // Its gait metrics: medians over the walks reaching the first milestone; 3 steps are too few for a period.
+  CHECK_NEAR(d[1].design.speed, 0.748, 2e-3);
+  CHECK_MSG(d[1].speed_ratio_median > 0.8 && d[1].speed_ratio_median < 1.3, "speed ratio " << d[1].speed_ratio_median);
+  CHECK(d[1].step_time_mean_median > 0.38 && d[1].step_time_mean_median < 0.52);
+  CHECK(d[1].step_length_mean_median > 0.3 && d[1].step_length_mean_median < 0.4);
+  CHECK(d[1].torque_change_mean_median > 0 && d[1].torque_power_above_median < 0.1);
+  CHECK(std::isnan(d[1].pre_impact_change_median) && d[1].periods[0] == 3);
+  const std::string dj = bullet::distribution_json(d[1]).dump();
+  for (const char* key :
+       {"\"speed_ratio_median\"", "\"torque_power_above_50hz_median\"", "\"periods\"", "\"unknown\": 3"})
+    CHECK_MSG(dj.find(key) != std::string::npos, key << " missing in " << dj);
   // Samples are kept for the first record_starts starts only.
   c.record_starts = 1;
   c.threads = 1;

@@ -1,12 +1,16 @@
 // Contact sanity and a short closed-loop walk on the Bullet plant: standing in double support carries
 // the weight with no slip; the nominal min-norm law (FACTS 2 law a) walks at mass scale 1 with a
 // positive stance force, relabelling the legs at each touchdown, at the reference's speed and torque.
+// The gait metrics (step times and lengths, the k-2 section change, torque smoothness per physical joint)
+// agree with the recorded samples.
 #include "minnorm_bullet/walk.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
 #include "check.hpp"
+#include "minnorm/core/spectrum.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
@@ -105,6 +109,37 @@ void short_walk() {
   for (size_t k = 1; k < sec.size() && k <= r.pre_impact_change.size(); ++k)
     CHECK_NEAR((sec[k] - sec[k - 1]).norm(), r.pre_impact_change[k - 1], 1e-12);
   CHECK_MSG(worst_z < 1e-5, "interpolated section states are " << worst_z << " m off the section height");
+  CHECK(r.pre_impact_change2.size() == 10);
+  for (size_t k = 2; k < sec.size() && k - 2 < r.pre_impact_change2.size(); ++k)
+    CHECK_NEAR((sec[k] - sec[k - 2]).norm(), r.pre_impact_change2[k - 2], 1e-12);
+  // 12 steps leave none after the first 20 for the period; with no transient skipped, the medians are the
+  // vectors' (the first k-2 entry belongs to the third crossing, the k-1 entries from the second on).
+  CHECK(r.period().period == Period::unknown);
+  CHECK(r.period(0).change2 == median(r.pre_impact_change2));
+  CHECK(r.period(0).change1 == median(r.pre_impact_change));
+  CHECK(r.period(1).change1 == median(std::vector<double>(r.pre_impact_change.begin() + 1, r.pre_impact_change.end())));
+
+  // Steps: one time and length each, the times adding up to the last touchdown, lengths near the gait's.
+  CHECK(r.step_durations.size() == 12 && r.step_lengths.size() == 12);
+  double total = 0;
+  for (double d : r.step_durations) total += d;
+  CHECK_NEAR(total, r.step_times.back(), 1e-9);
+  for (double l : r.step_lengths) CHECK_MSG(l > 0.33 && l < 0.37, "step length " << l);
+  CHECK(r.step_time_spread().min > 0.38 && r.step_time_spread().max < 0.5);
+  // Torque smoothness from the samples, per physical joint: the walk starts with the physical right leg in
+  // stance and the labels swap at every touchdown.
+  std::vector<std::vector<double>> phys(4);
+  for (const bullet::WalkSample& s : r.samples) {
+    const int right = s.step % 2 == 0 ? 0 : 2;
+    for (int i = 0; i < 4; ++i) phys[static_cast<size_t>(i)].push_back(s.u((right + i) % 4));
+  }
+  double du = 0;
+  for (const auto& v : phys)
+    for (size_t k = 1; k < v.size(); ++k) du += std::abs(v[k] - v[k - 1]);
+  CHECK_NEAR(r.torque_change_mean, du / (4.0 * static_cast<double>(r.samples.size() - 1)), 1e-9);
+  CHECK_NEAR(r.torque_power_above, power_share_above(phys, bullet::RabbitPlant::dt, 50), 1e-12);
+  CHECK_MSG(r.torque_change_mean > 0.05 && r.torque_change_mean < 5, "torque change " << r.torque_change_mean);
+  CHECK_MSG(r.torque_power_above > 0 && r.torque_power_above < 0.05, "power above 50 Hz " << r.torque_power_above);
   std::printf("12 steps: %.3f m/s, torque rms %.2f N m, ||y|| rms %.4f, min stance Fz %.0f N, |Fx/Fz| <= %.2f\n",
               r.mean_speed, r.torque_rms, r.tracking_error_rms, r.min_stance_fz, r.max_friction_ratio);
 }
