@@ -1,6 +1,7 @@
 // simulate_rabbit: walk the Bullet RABBIT plant (any mass scale) with a model-based RES-CLF controller
 // built on the nominal (x1) or the true (x plant scale) model, one of the three laws of FACTS 2; write
 // summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip, an animated walk).
+// Optional seeded sensor and actuator noise (--q-noise, --qdot-noise, --u-noise; walk.hpp's noisy_controller).
 #include <cstdio>
 
 #include "minnorm/io/cli.hpp"
@@ -20,7 +21,8 @@ int main(int argc, char** argv) {
     double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07, anim_start = 0, anim_seconds = 4;
     int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
         substeps = bullet::RabbitPlantConfig{}.substeps;
-    long seed = -1;
+    long seed = -1, noise_seed = 0;
+    bullet::NoiseLevel noise;
     bool quiet = false;
     rabbit::RabbitModelFiles files;
     io::Cli cli("simulate_rabbit",
@@ -39,6 +41,11 @@ int main(int argc, char** argv) {
         .add("eps", eps, "RES-CLF eps", 1e-3, 1.0)
         .add("seed", seed, "perturb the start (0.025 rad, 0.1 rad/s normal) with this seed; -1 = none", -1L,
              std::numeric_limits<long>::max())
+        .add("q-noise", noise.sigma_q, "sensor noise std on every coordinate of q the controller sees, rad (x, z: m)",
+             0.0, 1.0)
+        .add("qdot-noise", noise.sigma_qdot, "sensor noise std on every coordinate of qdot, rad/s (m/s)", 0.0, 100.0)
+        .add("u-noise", noise.sigma_u, "actuator noise std added to the torque before the box, N m", 0.0, 1e4)
+        .add("noise-seed", noise_seed, "seed of the sensor and actuator noise", 0L, std::numeric_limits<long>::max())
         .add("iterations", iterations, "Bullet solver iterations", 1, 1000)
         .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)
         .add("animation-start", anim_start, "walk_animation.svg: sim time of its first frame, s", 0.0, 1e6)
@@ -88,9 +95,11 @@ int main(int argc, char** argv) {
     wc.torque_limit = torque_limit;
     io::ProgressBar bar(steps, "walk", !quiet);
     bullet::LearnedRabbitController<float>::Workspace learned_ws;
+    const bullet::WalkController control = bullet::noisy_controller(
+        [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, noise,
+        static_cast<std::uint64_t>(noise_seed));
     const auto r = bullet::walk(
-        plant, [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, gait,
-        ctrl.clf(), wc,
+        plant, control, gait, ctrl.clf(), wc,
         [&](const bullet::WalkSample& s) {
           if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
         });
@@ -104,6 +113,8 @@ int main(int argc, char** argv) {
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
     j.set("torque_limit", torque_limit).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
+    j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
+    j.set("noise_seed", noise_seed);
     j.set("model", files.model_path).set("gait", files.gait_path);
     j.write(outputs.path("summary.json"));
     const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms

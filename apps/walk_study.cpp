@@ -4,6 +4,7 @@
 // the x1 model) and true (law (a) on the exact x2 model). Starts: perturbed_start seeds first-seed ..
 // first-seed + starts - 1 (1000+ by default, disjoint from training and model selection). Writes summary.json,
 // walks.csv and walks.svg. The walks run on --threads threads; every thread count gives the same numbers.
+// Optional seeded sensor and actuator noise (--q-noise, --qdot-noise, --u-noise; walk.hpp's noisy_controller).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
     rabbit::RabbitModelFiles files;
     double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
     int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    long first_seed = static_cast<long>(bullet::evaluation_start_seed);
+    long first_seed = static_cast<long>(bullet::evaluation_start_seed), noise_seed = 0;
+    bullet::NoiseLevel noise;
     bool raw_starts = false, quiet = false, curve = false;
     io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
                               "the distribution of steps walked per controller (with why the falls happen).");
@@ -40,6 +42,12 @@ int main(int argc, char** argv) {
         .add_switch("curve", curve, "the policies are train_rabbit --snapshots files (<run>/snapshots/policy_<env "
                     "step>.ckpt): also write curve.csv/.svg, walks to the cap against env steps per run")
         .add_switch("raw-starts", raw_starts, "keep draws that put the swing toe below the ground (not lifted)")
+        .add("q-noise", noise.sigma_q, "sensor noise std on every coordinate of q the controllers see, rad (x, z: m)",
+             0.0, 1.0)
+        .add("qdot-noise", noise.sigma_qdot, "sensor noise std on every coordinate of qdot, rad/s (m/s)", 0.0, 100.0)
+        .add("u-noise", noise.sigma_u, "actuator noise std added to the torque before the box, N m", 0.0, 1e4)
+        .add("noise-seed", noise_seed, "seed of the noise (each start draws its own stream from it)", 0L,
+             std::numeric_limits<long>::max())
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
         .add("residual-limit", residual_limit, "residual bound S the policies were trained with, N m", 1e-3, 150.0)
         .add("torque-limit", torque_limit, "actuator box, N m", 1.0, 1e4)
@@ -56,6 +64,8 @@ int main(int argc, char** argv) {
     sc.milestones = {std::min(100, steps), steps};
     if (sc.milestones[0] == sc.milestones[1]) sc.milestones.pop_back();
     sc.threads = threads;
+    sc.noise = noise;
+    sc.noise_seed = static_cast<std::uint64_t>(noise_seed);
     sc.env.plant_mass_scale = mass_scale;
     sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
@@ -105,6 +115,8 @@ int main(int argc, char** argv) {
     j.set("starts", starts).set("first_seed", first_seed).set("steps", steps).set("sq", sq).set("sv", sv);
     j.set("swing_toe_lifted", !raw_starts).set("mass_scale", mass_scale).set("residual_limit", residual_limit);
     j.set("torque_limit", torque_limit).set("threads", threads).set("wall_seconds", wall);
+    j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
+    j.set("noise_seed", noise_seed);
     int lifted = 0;
     for (const auto& w : walks) lifted += w.controller == 0 && w.start_state.raw_swing_toe_z < 0;
     j.set("starts_with_swing_toe_below_ground", lifted);

@@ -200,7 +200,31 @@ if(MINNORM_BUILD_APPS)
       ARGS --out out)
   endforeach()
 endif()
+if(MINNORM_BUILD_APPS)
+  # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
+  set(n 0)
+  foreach(case "q-noise|-0.01|-0.01 is out of range" "qdot-noise|nan|'nan' is not finite"
+               "u-noise|inf|'inf' is not finite" "q-noise|2|2 is out of range" "noise-seed|-1|-1 is out of range")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 flag)
+    list(GET case 1 value)
+    list(GET case 2 pattern)
+    math(EXPR n "${n} + 1")
+    foreach(app simulate_rabbit walk_study)
+      minnorm_app_test(NAME ${app}_noise_flag_${n} APP ${app} EXPECTED 2 ABSENT out MAX_SECONDS 10
+        PATTERN "^${app}: error: --${flag}: ${pattern}" ARGS --${flag} ${value} --out out)
+    endforeach()
+  endforeach()
+  minnorm_app_test(NAME walk_study_u_noise_negative APP walk_study EXPECTED 2 ABSENT out
+    PATTERN "--u-noise: -1 is out of range" ARGS --u-noise -1 --out out)
+  minnorm_app_test(NAME simulate_rabbit_qdot_noise_negative APP simulate_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--qdot-noise: -0.5 is out of range" ARGS --qdot-noise -0.5 --out out)
+endif()
 if(MINNORM_BUILD_APPS AND TARGET simulate_rabbit AND NOT simulate_rabbit_SKIPPED)
+  add_test(NAME apps/simulate_rabbit_noise_flags
+    COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_noise_flags
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_noise_flags.cmake)
   add_test(NAME apps/simulate_rabbit_model_flag
     COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DMODELS=${PROJECT_SOURCE_DIR}/models
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_model_flag -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_model_flag.cmake)

@@ -1,9 +1,10 @@
 // Robustness of the RABBIT controllers (issue 6 part 3): steps walked on the Bullet plant across plant mass
 // scales and noise, for the nominal controller (law (a) on the x1 model), the true-model controller (law (a)
 // on the plant's own model, x mass) and the learned one (u_m + the SAC residual, trained once at x2).
-// Noise, i.i.d. normal each 1 ms period: sensor noise on what the controller sees, q + N(0, sigma_q^2) on
-// every coordinate of q (m for x, z; rad for angles) and qdot + N(0, sigma_qdot^2); actuator noise on what
-// the plant gets, u + N(0, sigma_u^2) before the 150 N m box. Every walk starts from the published gait state.
+// Noise (walk.hpp's NoiseLevel and noisy_controller), i.i.d. normal each 1 ms period: sensor noise on what the
+// controller sees, q + N(0, sigma_q^2) on every coordinate of q (m for x, z; rad for angles) and qdot +
+// N(0, sigma_qdot^2); actuator noise on what the plant gets, u + N(0, sigma_u^2) before the 150 N m box.
+// Every walk starts from the published gait state.
 // Determinism: a walk's noise comes from a seed derived from its grid cell (mass, noise level, seed index),
 // never from a shared generator, and results are stored by job index, so any thread count gives the same
 // results; the three controllers of a cell see the same noise sequence. A noiseless cell is deterministic:
@@ -29,11 +30,6 @@ inline constexpr int robust_controller_count = 3;
 inline const char* robust_controller_name(RobustController c) {
   return c == RobustController::nominal ? "nominal" : c == RobustController::true_model ? "true" : "learned";
 }
-
-struct NoiseLevel {
-  double sigma_q = 0, sigma_qdot = 0, sigma_u = 0;  // rad (m), rad/s (m/s), N m
-  bool noiseless() const { return sigma_q == 0 && sigma_qdot == 0 && sigma_u == 0; }
-};
 
 struct RobustnessConfig {
   std::vector<double> mass_scales = {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0};
@@ -63,20 +59,6 @@ inline std::uint64_t robustness_walk_seed(const RobustnessConfig& c, int mass_in
       (static_cast<long long>(mass_index) * static_cast<long long>(c.noises.size()) + noise_index) * c.seeds +
       seed_index);
   return derive_seed(c.seed, cell);
-}
-
-// A controller seen through the noise: u = inner(q + n_q, qdot + n_qdot) + n_u, drawing 18 normals a period.
-inline WalkController noisy_controller(WalkController inner, const NoiseLevel& n, std::uint64_t seed) {
-  if (n.noiseless()) return inner;
-  auto rng = std::make_shared<Rng>(seed);
-  return [inner = std::move(inner), n, rng](const Q& q, const Q& qdot) {
-    Q qn = q, vn = qdot;
-    for (int i = 0; i < 7; ++i) qn(i) += n.sigma_q * standard_normal(*rng);
-    for (int i = 0; i < 7; ++i) vn(i) += n.sigma_qdot * standard_normal(*rng);
-    U u = inner(qn, vn);
-    for (int i = 0; i < 4; ++i) u(i) += n.sigma_u * standard_normal(*rng);
-    return u;
-  };
 }
 
 // One walk of the study (any thread; builds its own plant and controller).

@@ -1,7 +1,7 @@
 // Closed-loop walking on the Bullet plant: a controller (any (q, qdot) -> u, evaluated every 1 ms and
 // held, as in the reference simulator rabbit/hybrid_sim.hpp) in the loop, step counting, fall and stall
 // detection, and the metrics of simulate_rabbit (speed, ||y|| rms, torque rms / peak, periodicity, step
-// times and lengths, torque smoothness).
+// times and lengths, torque smoothness), and sensor and actuator noise on a controller (noisy_controller).
 // Shared by simulate_rabbit, bench_rabbit and the learners' evaluation walks.
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "minnorm/clf/res_clf.hpp"
 #include "minnorm/core/periodicity.hpp"
+#include "minnorm/core/random.hpp"
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/rabbit/hzd.hpp"
 #include "minnorm/rabbit/walking_controller.hpp"
@@ -37,6 +38,31 @@ WalkController as_walk_controller(std::shared_ptr<C> c) {
   } else {
     return [c = std::move(c)](const Q& q, const Q& qdot) -> U { return c->act(q, qdot); };
   }
+}
+
+// Sensor and actuator noise, i.i.d. normal each 1 ms period, standard deviations: on what the controller
+// sees, q + N(0, sigma_q^2) on every coordinate of q (m for x, z; rad for the angles) and qdot +
+// N(0, sigma_qdot^2); on what the plant gets, u + N(0, sigma_u^2), before walk's torque box. The plant's
+// state, the recorded samples and the measured y and V stay exact.
+struct NoiseLevel {
+  double sigma_q = 0, sigma_qdot = 0, sigma_u = 0;  // rad (m), rad/s (m/s), N m
+  bool noiseless() const { return sigma_q == 0 && sigma_qdot == 0 && sigma_u == 0; }
+};
+
+// A controller seen through the noise: u = inner(q + n_q, qdot + n_qdot) + n_u, drawing 18 normals a period
+// from its own generator seeded with `seed` (copies of the function share it); the same seed gives the same
+// walk. Noiseless: inner itself, so the walk is the noise-free one bit for bit.
+inline WalkController noisy_controller(WalkController inner, const NoiseLevel& n, std::uint64_t seed) {
+  if (n.noiseless()) return inner;
+  auto rng = std::make_shared<Rng>(seed);
+  return [inner = std::move(inner), n, rng](const Q& q, const Q& qdot) {
+    Q qn = q, vn = qdot;
+    for (int i = 0; i < 7; ++i) qn(i) += n.sigma_q * standard_normal(*rng);
+    for (int i = 0; i < 7; ++i) vn(i) += n.sigma_qdot * standard_normal(*rng);
+    U u = inner(qn, vn);
+    for (int i = 0; i < 4; ++i) u(i) += n.sigma_u * standard_normal(*rng);
+    return u;
+  };
 }
 
 struct WalkConfig {

@@ -49,6 +49,11 @@ struct WalkStudyConfig {
   int threads = 1;
   int record_starts = 0;  // keep the 1 ms samples of the walks from the first this many starts (about 0.3 kB a period)
   RabbitEnvConfig env{};  // plant mass scale and settings, torque box
+  // Sensor and actuator noise of every walk (walk.hpp's noisy_controller; none by default). The walk from
+  // start seed s draws with derive_seed(noise_seed, s): every controller sees the same noise from the same
+  // start, and the numbers do not depend on the thread count.
+  NoiseLevel noise{};
+  std::uint64_t noise_seed = 0;
 };
 
 struct StudyWalk {

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "minnorm/core/parallel.hpp"
+#include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/io/csv.hpp"
@@ -65,7 +66,8 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
     w.controller = b / ns, w.start = b % ns;
     w.start_seed = cfg.start_seeds[static_cast<size_t>(w.start)];
     w.start_state = starts[static_cast<size_t>(w.start)];
-    const WalkController c = controllers[static_cast<size_t>(w.controller)].make();
+    const WalkController c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
+                                              derive_seed(cfg.noise_seed, w.start_seed));
     w.result = rabbit_walk(cfg.env, c, w.start_state.q, w.start_state.qdot, cfg.max_steps, w.start < cfg.record_starts);
     if (progress) {
       const std::lock_guard<std::mutex> lock(mu);

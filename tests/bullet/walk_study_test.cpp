@@ -1,7 +1,8 @@
 // Walks from many starts (minnorm_bullet/walk_study.hpp): one and two threads give the same walks, bit for
 // bit; the distribution counts what the walks did (milestones, median, falls by cause); the nominal controller
 // falls on the x2 plant and its falls carry a cause; seeds of training, selection and evaluation stay apart.
-// The gait metrics of the distribution.
+// The gait metrics of the distribution; noisy walks are the same on one and two threads, differ from the
+// noise-free ones, and zero noise changes nothing.
 #include "minnorm_bullet/walk_study.hpp"
 
 #include <cmath>
@@ -66,6 +67,21 @@ int main() {
   for (const char* key :
        {"\"speed_ratio_median\"", "\"torque_power_above_50hz_median\"", "\"periods\"", "\"unknown\": 3"})
     CHECK_MSG(dj.find(key) != std::string::npos, key << " missing in " << dj);
+  // Noise: the same walks on one and two threads; zero noise with a seed is the noise-free study.
+  bullet::WalkStudyConfig nc = c;
+  nc.noise.sigma_q = 0.002, nc.noise.sigma_u = 1, nc.noise_seed = 9;
+  nc.threads = 1;
+  const auto n1 = bullet::run_walk_study(nc, {cs[1]});
+  nc.threads = 2;
+  const auto n2 = bullet::run_walk_study(nc, {cs[1]});
+  nc.noise = {};
+  const auto n0 = bullet::run_walk_study(nc, {cs[1]});
+  for (size_t i = 0; i < 3; ++i) {
+    CHECK(n1[i].result.torque_rms == n2[i].result.torque_rms);
+    CHECK(n1[i].result.torque_rms != a[3 + i].result.torque_rms);
+    CHECK(n0[i].result.torque_rms == a[3 + i].result.torque_rms);
+    CHECK(n0[i].result.sim_seconds == a[3 + i].result.sim_seconds);
+  }
   // Samples are kept for the first record_starts starts only.
   c.record_starts = 1;
   c.threads = 1;

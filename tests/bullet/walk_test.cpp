@@ -2,11 +2,14 @@
 // the weight with no slip; the nominal min-norm law (FACTS 2 law a) walks at mass scale 1 with a
 // positive stance force, relabelling the legs at each touchdown, at the reference's speed and torque.
 // The gait metrics (step times and lengths, the k-2 section change, torque smoothness per physical joint)
-// agree with the recorded samples.
+// agree with the recorded samples. Noise (noisy_controller): zero noise is the noise-free walk bit for bit;
+// a seed gives the same noisy walk every time, another seed another; the noise reaches what the controller
+// sees and the applied torque, at the standard deviations asked for, never the recorded true state.
 #include "minnorm_bullet/walk.hpp"
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "check.hpp"
@@ -144,6 +147,61 @@ void short_walk() {
               r.mean_speed, r.torque_rms, r.tracking_error_rms, r.min_stance_fz, r.max_friction_ratio);
 }
 
+// Noise: 4-step walks of the nominal law.
+void noise() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = 150;
+  const rabbit::RabbitController ctrl(model, gait, cc);
+  Q q_seen = Q::Zero(), v_seen = Q::Zero();
+  U u_ctrl = U::Zero();
+  const auto run = [&](const bullet::NoiseLevel& n, std::uint64_t seed,
+                       const std::function<void(const bullet::WalkSample&)>& f = {}) {
+    bullet::RabbitPlant plant(model);
+    plant.set_state(gait.q0, gait.dq0);
+    bullet::WalkConfig wc;
+    wc.max_steps = 4;
+    const bullet::WalkController c = bullet::noisy_controller(
+        [&](const Q& q, const Q& v) {
+          q_seen = q, v_seen = v;
+          return u_ctrl = ctrl.act(q, v);
+        },
+        n, seed);
+    return bullet::walk(plant, c, gait, ctrl.clf(), wc, f);
+  };
+  const auto same = [](const bullet::WalkResult& a, const bullet::WalkResult& b) {
+    if (a.samples.size() != b.samples.size()) return false;
+    for (size_t k = 0; k < a.samples.size(); ++k)
+      if (a.samples[k].q != b.samples[k].q || a.samples[k].qdot != b.samples[k].qdot ||
+          a.samples[k].u != b.samples[k].u)
+        return false;
+    return a.torque_rms == b.torque_rms && a.pre_impact_change == b.pre_impact_change;
+  };
+  const bullet::WalkResult clean = run({}, 0);
+  CHECK(same(run({}, 123), clean));  // a seed alone draws nothing
+  const bullet::NoiseLevel n{0.002, 0.02, 1.0};
+  const bullet::WalkResult a = run(n, 5), b = run(n, 5);
+  CHECK(a.steps_walked == 4 && !a.fell);
+  CHECK(same(a, b));
+  CHECK(!same(a, clean));
+  CHECK(!same(run(n, 6), a));
+  // What the noise reaches: the controller sees the recorded (true) state plus noise on every coordinate; the
+  // applied torque is the controller's plus the actuator noise (the box never binds here).
+  double sq = 0, sv = 0, su = 0;
+  long m = 0;
+  run(n, 5, [&](const bullet::WalkSample& s) {
+    sq += (q_seen - s.q).squaredNorm(), sv += (v_seen - s.qdot).squaredNorm(), su += (s.u - u_ctrl).squaredNorm();
+    ++m;
+  });
+  const double md = static_cast<double>(m);
+  std::printf("noise over %ld periods: q %.4f, qdot %.4f, u %.3f N m (std 0.002, 0.02, 1)\n", m,
+              std::sqrt(sq / (7 * md)), std::sqrt(sv / (7 * md)), std::sqrt(su / (4 * md)));
+  CHECK_NEAR(std::sqrt(sq / (7 * md)), 0.002, 1e-4);
+  CHECK_NEAR(std::sqrt(sv / (7 * md)), 0.02, 1e-3);
+  CHECK_NEAR(std::sqrt(su / (4 * md)), 1.0, 0.05);
+}
+
 // A plant that is never stepped by a controller falls and is reported as fallen.
 void falls_without_control() {
   const auto model = rabbit::default_model(1.0);
@@ -162,6 +220,7 @@ void falls_without_control() {
 int main() {
   standing();
   short_walk();
+  noise();
   falls_without_control();
   return minnorm_test::report();
 }
