@@ -1,7 +1,6 @@
-// Period one or two of a hybrid orbit (a walk) from its Poincare-section states x_k, one per step: the
-// change to the step before, ||x_k - x_{k-1}||, beside the change to two steps before, ||x_k - x_{k-2}||.
-// A period-one orbit has both small; a period-two orbit (alternating between two states) a small k-2
-// change while the k-1 change is not; anything else is neither (drifting, chaotic, longer periods).
+// Period one or two of a hybrid orbit (a walk) from its Poincare-section states x_k, one per step: the change
+// ||x_k - x_{k-1}|| beside ||x_k - x_{k-2}||. Period one has both small; period two (alternating between two
+// states) a small k-2 change while the k-1 change is not; anything else is neither (drift, chaos, longer periods).
 #pragma once
 
 #include <cmath>
