@@ -1,12 +1,19 @@
 // Contact sanity and a short closed-loop walk on the Bullet plant: standing in double support carries
 // the weight with no slip; the nominal min-norm law (law (a) of rabbit/controllers.hpp) walks at mass scale 1 with a
 // positive stance force, relabelling the legs at each touchdown, at the reference's speed and torque.
+// The gait metrics (step times and lengths, the k-2 section change, torque smoothness per physical joint)
+// agree with the recorded samples. Noise (noisy_controller): zero noise is the noise-free walk bit for bit;
+// a seed gives the same noisy walk every time, another seed another; the noise reaches what the controller
+// sees and the applied torque, at the standard deviations asked for, never the recorded true state.
 #include "minnorm_bullet/walk.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "check.hpp"
+#include "minnorm/core/spectrum.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
@@ -106,8 +113,94 @@ void short_walk() {
   for (size_t k = 1; k < sec.size() && k <= r.pre_impact_change.size(); ++k)
     CHECK_NEAR((sec[k] - sec[k - 1]).norm(), r.pre_impact_change[k - 1], 1e-12);
   CHECK_MSG(worst_z < 1e-5, "interpolated section states are " << worst_z << " m off the section height");
+  CHECK(r.pre_impact_change2.size() == 10);
+  for (size_t k = 2; k < sec.size() && k - 2 < r.pre_impact_change2.size(); ++k)
+    CHECK_NEAR((sec[k] - sec[k - 2]).norm(), r.pre_impact_change2[k - 2], 1e-12);
+  // 12 steps leave none after the first 20 for the period; with no transient skipped, the medians are the
+  // vectors' (the first k-2 entry belongs to the third crossing, the k-1 entries from the second on).
+  CHECK(r.period().period == Period::unknown);
+  CHECK(r.period(0).change2 == median(r.pre_impact_change2));
+  CHECK(r.period(0).change1 == median(r.pre_impact_change));
+  CHECK(r.period(1).change1 == median(std::vector<double>(r.pre_impact_change.begin() + 1, r.pre_impact_change.end())));
+
+  // Steps: one time and length each, the times adding up to the last touchdown, lengths near the gait's.
+  CHECK(r.step_durations.size() == 12 && r.step_lengths.size() == 12);
+  double total = 0;
+  for (double d : r.step_durations) total += d;
+  CHECK_NEAR(total, r.step_times.back(), 1e-9);
+  for (double l : r.step_lengths) CHECK_MSG(l > 0.33 && l < 0.37, "step length " << l);
+  CHECK(r.step_time_spread().min > 0.38 && r.step_time_spread().max < 0.5);
+  // Torque smoothness from the samples, per physical joint: the walk starts with the physical right leg in
+  // stance and the labels swap at every touchdown.
+  std::vector<std::vector<double>> phys(4);
+  for (const bullet::WalkSample& s : r.samples) {
+    const int right = s.step % 2 == 0 ? 0 : 2;
+    for (int i = 0; i < 4; ++i) phys[static_cast<size_t>(i)].push_back(s.u((right + i) % 4));
+  }
+  double du = 0;
+  for (const auto& v : phys)
+    for (size_t k = 1; k < v.size(); ++k) du += std::abs(v[k] - v[k - 1]);
+  CHECK_NEAR(r.torque_change_mean, du / (4.0 * static_cast<double>(r.samples.size() - 1)), 1e-9);
+  CHECK_NEAR(r.torque_power_above, power_share_above(phys, bullet::RabbitPlant::dt, 50), 1e-12);
+  CHECK_MSG(r.torque_change_mean > 0.05 && r.torque_change_mean < 5, "torque change " << r.torque_change_mean);
+  CHECK_MSG(r.torque_power_above > 0 && r.torque_power_above < 0.05, "power above 50 Hz " << r.torque_power_above);
   std::printf("12 steps: %.3f m/s, torque rms %.2f N m, ||y|| rms %.4f, min stance Fz %.0f N, |Fx/Fz| <= %.2f\n",
               r.mean_speed, r.torque_rms, r.tracking_error_rms, r.min_stance_fz, r.max_friction_ratio);
+}
+
+// Noise: 4-step walks of the nominal law.
+void noise() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = 150;
+  const rabbit::RabbitController ctrl(model, gait, cc);
+  Q q_seen = Q::Zero(), v_seen = Q::Zero();
+  U u_ctrl = U::Zero();
+  const auto run = [&](const bullet::NoiseLevel& n, std::uint64_t seed,
+                       const std::function<void(const bullet::WalkSample&)>& f = {}) {
+    bullet::RabbitPlant plant(model);
+    plant.set_state(gait.q0, gait.dq0);
+    bullet::WalkConfig wc;
+    wc.max_steps = 4;
+    const bullet::WalkController c = bullet::noisy_controller(
+        [&](const Q& q, const Q& v) {
+          q_seen = q, v_seen = v;
+          return u_ctrl = ctrl.act(q, v);
+        },
+        n, seed);
+    return bullet::walk(plant, c, gait, ctrl.clf(), wc, f);
+  };
+  const auto same = [](const bullet::WalkResult& a, const bullet::WalkResult& b) {
+    if (a.samples.size() != b.samples.size()) return false;
+    for (size_t k = 0; k < a.samples.size(); ++k)
+      if (a.samples[k].q != b.samples[k].q || a.samples[k].qdot != b.samples[k].qdot ||
+          a.samples[k].u != b.samples[k].u)
+        return false;
+    return a.torque_rms == b.torque_rms && a.pre_impact_change == b.pre_impact_change;
+  };
+  const bullet::WalkResult clean = run({}, 0);
+  CHECK(same(run({}, 123), clean));  // a seed alone draws nothing
+  const bullet::NoiseLevel n{0.002, 0.02, 1.0};
+  const bullet::WalkResult a = run(n, 5), b = run(n, 5);
+  CHECK(a.steps_walked == 4 && !a.fell);
+  CHECK(same(a, b));
+  CHECK(!same(a, clean));
+  CHECK(!same(run(n, 6), a));
+  // What the noise reaches: the controller sees the recorded (true) state plus noise on every coordinate; the
+  // applied torque is the controller's plus the actuator noise (the box never binds here).
+  double sq = 0, sv = 0, su = 0;
+  long m = 0;
+  run(n, 5, [&](const bullet::WalkSample& s) {
+    sq += (q_seen - s.q).squaredNorm(), sv += (v_seen - s.qdot).squaredNorm(), su += (s.u - u_ctrl).squaredNorm();
+    ++m;
+  });
+  const double md = static_cast<double>(m);
+  std::printf("noise over %ld periods: q %.4f, qdot %.4f, u %.3f N m (std 0.002, 0.02, 1)\n", m,
+              std::sqrt(sq / (7 * md)), std::sqrt(sv / (7 * md)), std::sqrt(su / (4 * md)));
+  CHECK_NEAR(std::sqrt(sq / (7 * md)), 0.002, 1e-4);
+  CHECK_NEAR(std::sqrt(sv / (7 * md)), 0.02, 1e-3);
+  CHECK_NEAR(std::sqrt(su / (4 * md)), 1.0, 0.05);
 }
 
 // A plant that is never stepped by a controller falls and is reported as fallen.
@@ -128,6 +221,7 @@ void falls_without_control() {
 int main() {
   standing();
   short_walk();
+  noise();
   falls_without_control();
   return minnorm_test::report();
 }
