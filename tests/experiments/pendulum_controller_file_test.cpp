@@ -111,6 +111,27 @@ int main() {
   g = sample();
   g.dt = -1;
   refused(g, "'dt' = -1");
+  {
+    // A controller of learned CLF terms (version 2 records): round trip, and its records checked.
+    PendulumControllerFile t = sample();
+    t.learner = "terms", t.controller = "clf_terms";
+    t.terms.centres = Eigen::Matrix<double, Eigen::Dynamic, 2>::Random(3, 2);
+    t.terms.width = 0.5, t.terms.margin = 0.25;
+    t.terms.theta = VectorX::Random(3 * (2 * 7 + 4));  // per centre: 2 x (2 + 2 + 3) for a, 2 x 2 for b
+    save_pendulum_controller(path, t);
+    const PendulumControllerFile u = load_pendulum_controller(path);
+    CHECK(u.controller == "clf_terms" && u.terms.centres == t.terms.centres && u.terms.theta == t.terms.theta);
+    CHECK(u.terms.width == 0.5 && u.terms.margin == 0.25 && u.theta == t.theta);
+    PendulumControllerFile w = t;
+    w.terms.theta.conservativeResize(50);
+    refused(w, "terms_theta has 50 entries, expected 54");
+    w = t;
+    w.terms.width = 0;
+    refused(w, "'terms_width' = 0");
+    w = t;
+    w.controller = "lookup";
+    refused(w, "controller 'lookup'");
+  }
   fs::remove_all(dir);
   return minnorm_test::report();
 }
