@@ -20,14 +20,18 @@ int main(int argc, char** argv) {
     std::vector<std::string> learners = pendulum_learner_names(), bases = {"rbf", "structured"};
     double data_seconds = 60;
     bool quiet = false;
+    std::string curve = "doubling";
+    cfg.run.curve_closed_loop_starts = 20;
     io::Cli cli("compare_learners",
-                "Policy gradient, ARS, SAC and the fit learner on the double pendulum with the same data budget\n"
+                "The CLF-terms learner, the fit learner, policy gradient, ARS and SAC on the double pendulum with the\n"
+                "same data budget\n"
                 "(one-step transitions), --seeds training seeds and both bases (sharing the RBF centres of\n"
                 "train_pendulum --seed 1, so one oracle per basis). Learning curves of R_total against u* and of\n"
                 "the loss gap to the oracle, loss / oracle_loss - 1 on the same --test-states states; median and\n"
-                "min-max over the seeds. SAC does not use the basis: its runs are shared by both bases.\n"
-                "Defaults: train_pendulum's problem (dt 1 ms, lambda 1e4), 3 seeds x 4 learners x 2 bases (21\n"
-                "trainings) of 60 s of data each, 20 curve points (fit: 4), 20,000 test states, 2 oracles.");
+                "min-max over the seeds; at each point also mean ||u||^2 and, from --closed-loop-starts starts, the\n"
+                "stabilized and converged shares. SAC and terms do not use the basis: their runs are shared.\n"
+                "Defaults: train_pendulum's problem (dt 1 ms, lambda 1e4), 3 seeds, 60 s of data per run, curve\n"
+                "points at 1/8, 1/4, 1/2 and all of the data, 20,000 test states.");
     cli.add_list("learners", learners, "comma-separated, each at most once", pendulum_learner_names())
         .add_list("bases", bases, "comma-separated, each at most once", {"rbf", "structured"})
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
@@ -36,7 +40,11 @@ int main(int argc, char** argv) {
         .add("centres", cfg.run.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", 1, 20000)
         .add("dt", cfg.run.dt, "control period of the data (s)", 1e-4, 1.0)
         .add("lambda", cfg.run.lambda, "penalty weight lambda", 1e-6, 1e8)
-        .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run (fit: 4, by doubling)", 1, 10000)
+        .add("curve", curve, "learning-curve points: doubling (1/8, 1/4, 1/2, all) or even (--curve-points; fit and "
+             "terms: doubling)", {"doubling", "even"})
+        .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run with --curve even", 1, 10000)
+        .add("closed-loop-starts", cfg.run.curve_closed_loop_starts, "closed-loop starts at each curve point (0: none)",
+             0, 100000)
         .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10, 10000000)
         .add("oracle-states", cfg.run.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", 10, 1000000)
@@ -46,6 +54,7 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     cfg.learners = learners;
     cfg.bases = bases;
+    cfg.run.curve_by_doubling = curve == "doubling";
     if (cfg.run.rollouts % 2 != 0)
       throw io::UsageError("--rollouts must be even (pg's antithetic pairs), got " + std::to_string(cfg.run.rollouts));
     cfg.run.epochs = static_cast<int>(std::lround(data_seconds / (cfg.run.rollouts * cfg.run.dt)));
@@ -65,6 +74,13 @@ int main(int argc, char** argv) {
       std::printf("%-6s %-11s %7.3f [%6.3f, %6.3f] %7.3f [%6.3f, %6.3f] %8.1f\n", b.learner.c_str(), b.basis.c_str(),
                   b.R_total.median.back(), b.R_total.min.back(), b.R_total.max.back(), b.loss_gap.median.back(),
                   b.loss_gap.min.back(), b.loss_gap.max.back(), b.median_train_seconds);
+    std::printf("\n%-6s %-11s %8s %8s %8s %8s %10s %10s  (medians over seeds)\n", "", "", "data s", "R", "R_total",
+                "mean_u2", "stabilized", "converged");
+    for (const auto& b : c.bands)
+      for (size_t i = 0; i < b.data_seconds.size(); ++i)
+        std::printf("%-6s %-11s %8.1f %8.3f %8.3f %8.2f %10.2f %10.2f\n", b.learner.c_str(), b.basis.c_str(),
+                    b.data_seconds[i], b.R.median[i], b.R_total.median[i], b.mean_u2.median[i], b.stabilized.median[i],
+                    b.converged.median[i]);
     std::printf("paper (pg): R = %.3f at %.0f s of data\nwrote %s\n", kPaperR, kPaperDataSeconds, out.c_str());
     return 0;
   });

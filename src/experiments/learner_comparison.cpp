@@ -30,7 +30,7 @@ SeedSpread spread(const std::vector<std::vector<double>>& per_seed) {
 
 // Rough relative cost of one run, to start the longest jobs first (the order changes no number).
 double expected_cost(const std::string& learner, const std::string& basis) {
-  const double per_learner = learner == "fit" ? 30 : learner == "sac" ? 10 : learner == "pg" ? 3 : 1;
+  const double per_learner = learner == "fit" ? 30 : learner == "sac" ? 10 : learner == "pg" || learner == "terms" ? 3 : 1;
   return per_learner * (basis == "structured" ? (learner == "fit" ? 4 : 2) : 1);
 }
 
@@ -43,7 +43,7 @@ std::vector<ComparisonBand> comparison_bands(const std::vector<ComparisonRun>& r
     if (used[i]) continue;
     ComparisonBand b;
     b.learner = runs[i].learner, b.basis = runs[i].basis;
-    std::vector<std::vector<double>> R, R_total, gap;
+    std::vector<std::vector<double>> R, R_total, gap, u2, stab, conv;
     std::vector<double> train;
     for (size_t j = i; j < runs.size(); ++j) {
       const ComparisonRun& r = runs[j];
@@ -54,12 +54,18 @@ std::vector<ComparisonBand> comparison_bands(const std::vector<ComparisonRun>& r
         for (const auto& p : r.curve) b.data_seconds.push_back(p.data_seconds);
       MINNORM_REQUIRE(r.curve.size() == b.data_seconds.size(), "comparison_bands: ", r.learner, "/", r.basis, " seed ",
                       r.seed, " has ", r.curve.size(), " curve points, expected ", b.data_seconds.size());
-      R.emplace_back(), R_total.emplace_back(), gap.emplace_back();
-      for (const auto& p : r.curve) R.back().push_back(p.R), R_total.back().push_back(p.R_total), gap.back().push_back(p.loss_gap);
+      R.emplace_back(), R_total.emplace_back(), gap.emplace_back(), u2.emplace_back(), stab.emplace_back();
+      conv.emplace_back();
+      for (const auto& p : r.curve) {
+        R.back().push_back(p.R), R_total.back().push_back(p.R_total), gap.back().push_back(p.loss_gap);
+        u2.back().push_back(p.mean_u2), stab.back().push_back(p.stabilized_fraction);
+        conv.back().push_back(p.converged_fraction);
+      }
       train.push_back(r.train_seconds);
     }
     b.seeds = static_cast<int>(R.size());
     b.R = spread(R), b.R_total = spread(R_total), b.loss_gap = spread(gap);
+    b.mean_u2 = spread(u2), b.stabilized = spread(stab), b.converged = spread(conv);
     b.median_train_seconds = median(train);
     bands.push_back(std::move(b));
   }
@@ -129,7 +135,8 @@ LearnerComparison compare_learners(const LearnerComparisonConfig& cfg) {
     for (const auto& o : out.oracles)
       if (o.basis == r.basis) oracle_loss = o.report.oracle_loss;
     for (const CurvePoint& p : res.curve)
-      r.curve.push_back({p.epoch, p.data_seconds, p.loss, p.loss / oracle_loss - 1, p.R, p.R_total});
+      r.curve.push_back({p.epoch, p.data_seconds, p.loss, p.loss / oracle_loss - 1, p.R, p.R_total, p.mean_u2,
+                         p.stabilized_fraction, p.converged_fraction});
     r.train_seconds = res.wall_seconds;
     r.env_steps = res.env_steps;
   }

@@ -309,7 +309,7 @@ PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Set
   constexpr bool solves_per_point = requires { L::solves_on_demand; };
   const auto on_curve = [&](int e) {
     if (e == cfg.epochs) return true;
-    if (!solves_per_point) return e % every == 0;
+    if (!solves_per_point && !cfg.curve_by_doubling) return e % every == 0;
     for (int k = 1; k <= 3; ++k)
       if (e == cfg.epochs >> k) return true;
     return false;
@@ -326,7 +326,15 @@ PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Set
       const auto clipped = [&](const State& x) { return clip(ctrl(x)); };
       const double loss = controller_data_loss(clipped, s.plant, s.clf, batches.test, cfg.lambda, cfg.threads);
       const auto err = controller_errors(clipped, [&](const State& x) { return s.u_star.act(x); }, batches.eval);
-      res.curve.push_back({e, l.env_steps() * cfg.dt, loss, err.R, err.R_total});
+      CurvePoint point{e, l.env_steps() * cfg.dt, loss, err.R, err.R_total};
+      for (const auto& x : batches.eval) point.mean_u2 += clipped(x).squaredNorm() / batches.eval.size();
+      if (cfg.curve_closed_loop_starts > 0) {
+        const auto n = std::min<size_t>(batches.stabilize.size(), cfg.curve_closed_loop_starts);
+        ControllerReport cl;
+        closed_loop_report(cfg, s, clipped, {batches.stabilize.begin(), batches.stabilize.begin() + n}, true, cl);
+        point.stabilized_fraction = cl.stabilized_fraction, point.converged_fraction = cl.converged_fraction;
+      }
+      res.curve.push_back(point);
       eval_time += since(te);
       char info[96];
       std::snprintf(info, sizeof info, "loss %.3f  R_total %.3f", loss, err.R_total);

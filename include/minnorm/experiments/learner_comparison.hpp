@@ -32,6 +32,7 @@ struct LearnerComparisonConfig {
 struct ComparisonPoint {
   int epoch = 0;
   double data_seconds = 0, loss = 0, loss_gap = 0, R = 0, R_total = 0;
+  double mean_u2 = 0, stabilized_fraction = -1, converged_fraction = -1;  // -1: not measured
 };
 
 struct ComparisonRun {
@@ -50,7 +51,7 @@ struct ComparisonBand {
   std::string learner, basis;
   int seeds = 0;
   std::vector<double> data_seconds;
-  SeedSpread R, R_total, loss_gap;
+  SeedSpread R, R_total, loss_gap, mean_u2, stabilized, converged;
   double median_train_seconds = 0;
 };
 

@@ -47,6 +47,11 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
     k.set("loss_gap_median", b.loss_gap.median.back()).set("loss_gap_min", b.loss_gap.min.back());
     k.set("loss_gap_max", b.loss_gap.max.back()).set("R_median", b.R.median.back());
     k.set("train_seconds_median", b.median_train_seconds);
+    k.set("mean_u2_median", b.mean_u2.median.back());
+    if (b.stabilized.median.back() >= 0) {
+      k.set("stabilized_median", b.stabilized.median.back()).set("stabilized_min", b.stabilized.min.back());
+      k.set("converged_median", b.converged.median.back()).set("converged_min", b.converged.min.back());
+    }
     finals.set(b.learner + "_" + b.basis, k);
   }
   j.set("final", finals);
@@ -56,16 +61,18 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
 inline void write_comparison_csv(const std::string& path, const LearnerComparison& c) {
   io::AtomicFile file(path);
   std::ostream& f = file.stream();
-  f << "learner,basis,seed,epoch,data_seconds,loss,oracle_loss,loss_gap,R,R_total,train_seconds\n";
+  f << "learner,basis,seed,epoch,data_seconds,loss,oracle_loss,loss_gap,R,R_total,train_seconds,mean_u2,stabilized,"
+       "converged\n";
   for (const auto& r : c.runs) {
     double oracle_loss = 0;
     for (const auto& o : c.oracles)
       if (o.basis == r.basis) oracle_loss = o.report.oracle_loss;
     for (const auto& p : r.curve) {
-      char row[256];
-      std::snprintf(row, sizeof row, "%s,%s,%llu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.learner.c_str(), r.basis.c_str(),
-                    static_cast<unsigned long long>(r.seed), p.epoch, p.data_seconds, p.loss, oracle_loss, p.loss_gap, p.R,
-                    p.R_total, r.train_seconds);
+      char row[320];
+      std::snprintf(row, sizeof row, "%s,%s,%llu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.learner.c_str(),
+                    r.basis.c_str(), static_cast<unsigned long long>(r.seed), p.epoch, p.data_seconds, p.loss,
+                    oracle_loss, p.loss_gap, p.R, p.R_total, r.train_seconds, p.mean_u2, p.stabilized_fraction,
+                    p.converged_fraction);
       f << row;
     }
   }

@@ -82,6 +82,10 @@ struct PendulumExperimentConfig {
   int oracle_states = 20000;         // the oracle's fixed batch (as many states as the fit learner probes)
   int test_states = 50000;           // independent batch on which losses and loss_gap are measured
   int curve_points = 20;             // learning-curve evaluations (the fit learner: a few, by doubling)
+  bool curve_by_doubling = false;    // every learner's curve at 1/8, 1/4, 1/2 and all of the data (comparisons)
+  // Closed loop at each curve point from the first this-many closed-loop starts (0: none; it costs a simulation of
+  // converge_T per start); mean ||u||^2 is measured at each point whatever this is.
+  int curve_closed_loop_starts = 0;
   double eval_control_dt = 1e-4;     // closed loop: controller updated every 0.1 ms
   double stabilize_T = 4.0, stabilize_ratio = 0.1;
   double converge_T = 10.0, converge_ratio = 1e-3;
@@ -109,6 +113,8 @@ struct ControllerReport {
 struct CurvePoint {
   int epoch;
   double data_seconds, loss, R, R_total;
+  double mean_u2 = 0;
+  double stabilized_fraction = -1, converged_fraction = -1;  // -1: not measured (curve_closed_loop_starts 0)
 };
 
 struct PendulumTrajectory {
