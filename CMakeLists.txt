@@ -2,7 +2,7 @@
 # Core: header-only INTERFACE target minnorm::minnorm (Eigen only).
 # Compiled (Eigen only): minnorm::rabbit (src/rabbit), minnorm::experiments (src/experiments).
 # Optional: minnorm::bullet, the compiled Bullet plant for RABBIT (src/bullet). All four install and export
-# (find_package(minnorm CONFIG COMPONENTS bullet)), with the apps and models/ (README, "Installing").
+# (find_package(minnorm CONFIG COMPONENTS bullet)), with the apps and models/ (docs/architecture.md, "Installing").
 cmake_minimum_required(VERSION 3.20)
 project(minnorm VERSION 0.1.0 LANGUAGES CXX)
 

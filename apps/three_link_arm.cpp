@@ -1,4 +1,4 @@
-// three_link_arm: "your own system, in one file" (README). A planar three-link arm, fully actuated, balanced
+// three_link_arm: "your own system, in one file" (docs/tutorial.md). A planar three-link arm, fully actuated, balanced
 // upright with an unknown payload at its tip: the model has none, the true plant carries --payload kg. Write the
 // dynamics (ControlAffineSystem), take the CLF from PD gains, learn from transitions (ClfTermsFit: the CLF terms a and
 // b, then the exact min-norm law; or LocalModelFit: u = u_m + delta_u(x, theta) on the structured basis), and count
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     terms_cfg.centres = 48;  // over q in 3-D: 45 parameters each
     std::uint64_t seed = 1;
     io::Cli cli("three_link_arm", "Learn a controller that balances a three-link arm upright with an unknown payload\n"
-                                  "at its tip, from one-step transitions (README, \"Your own system\").");
+                                  "at its tip, from one-step transitions (docs/tutorial.md).");
     cli.add("payload", payload, "payload at the tip of the true arm, unknown to the model (kg)", 0.0, 100.0)
         .add("learner", learner, "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: as u*, it does not stabilize this arm)",
              {"terms", "fit"})

@@ -275,7 +275,7 @@ if(MINNORM_BUILD_APPS AND TARGET train_swingup)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/smoke.cmake)
 endif()
 
-# "Your own system": the three-link arm example learns a controller for its unknown payload (README).
+# "Your own system": the three-link arm example learns a controller for its unknown payload (docs/tutorial.md).
 if(MINNORM_BUILD_APPS AND TARGET three_link_arm)
   add_test(NAME apps/three_link_arm_stabilizes
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:three_link_arm>;--epochs;1000;--starts;50" -DMIN_LEARNED=0.9

@@ -40,7 +40,7 @@ struct RabbitTrainConfig {
   std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
 };
 
-// train_rabbit's defaults, the recipe of the README's "The headline: `train_rabbit`" (8,000 env steps, starts at
+// train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (8,000 env steps, starts at
 // the full perturbation, half the stepped episodes chained, 2 updates per env step at batch 128, selection on
 // 8 starts x 10 steps every 1,000 env steps); RabbitTrainConfig{} keeps the older values.
 RabbitTrainConfig default_rabbit_train_config();

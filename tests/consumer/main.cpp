@@ -1,4 +1,4 @@
-// A user's program (the README's example, with a smaller budget): include the umbrella header, learn a residual
+// A user's program (the README's C++ example, with a smaller budget): include the umbrella header, learn a residual
 // for the double pendulum with the default learner, and exit 0 when the loss fell below the model-only controller's.
 #include <minnorm/minnorm.hpp>
 

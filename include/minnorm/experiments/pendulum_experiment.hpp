@@ -58,7 +58,7 @@ enum class PendulumEvaluation {
 };
 
 struct PendulumExperimentConfig {
-  // Defaults chosen from measurements (README "Defaults, and why"): the structured basis (RBFs times the
+  // Defaults chosen from measurements (docs/measurements.md, "Defaults, and why"): the structured basis (RBFs times the
   // components of u_m and b_m' / ||b_m||^2) at dt 1 ms and lambda 1e4 stabilizes; plain RBFs at dt 0.05 and
   // lambda 10 (the paper's setup, preset "paper") do not.
   std::string learner = "terms";     // a name of PendulumLearners
