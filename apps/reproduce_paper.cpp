@@ -31,12 +31,13 @@ const char* compiler() {
 io::Json report_json(const ControllerReport& c) {
   io::Json j;
   j.set("R", c.R).set("R_total", c.R_total).set("violated", c.violation_fraction);
+  j.set("mean_u2", c.mean_u2).set("mean_excess", c.mean_excess);
   return j.set("stabilized", c.stabilized_fraction).set("converged", c.converged_fraction);
 }
 std::string md_row(const std::string& name, const ControllerReport& c) {
   char b[200];
-  std::snprintf(b, sizeof b, "| %s | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(), c.R, c.R_total,
-                c.violation_fraction, c.stabilized_fraction, c.converged_fraction);
+  std::snprintf(b, sizeof b, "| %s | %.3f | %.3f | %.2f | %.4f | %.3f | %.3f | %.3f |\n", name.c_str(), c.R, c.R_total,
+                c.mean_u2, c.mean_excess, c.violation_fraction, c.stabilized_fraction, c.converged_fraction);
   return b;
 }
 // One pendulum run: its report folder, its JSON entry and its Markdown table.
@@ -66,7 +67,8 @@ std::string pendulum_md(const std::string& title, const PendulumExperimentConfig
                 title.c_str(), cfg.learner.c_str(), cfg.basis.c_str(), p.r.num_params, cfg.dt, cfg.lambda,
                 p.r.data_seconds, p.r.loss_gap, p.r.figure_max_q_deviation[0], p.r.figure_max_q_deviation[1],
                 p.r.figure_max_q_deviation[2], p.r.figure_max_q_deviation[3], p.seconds);
-  return head + std::string("| controller | R | R_total | violated | stabilized | converged |\n| --- | --- | --- | --- | --- | --- |\n") +
+  return head + std::string("| controller | R | R_total | mean u^2 | mean excess | violated | stabilized | converged |\n"
+                            "| --- | --- | --- | --- | --- | --- | --- | --- |\n") +
          md_row("learned", p.r.learned) + md_row("oracle", p.r.oracle) + md_row("model only u_m", p.r.model_only) +
          md_row("true min-norm u*", p.r.true_min_norm) + "\n";
 }

@@ -1,4 +1,4 @@
-// The pendulum experiment under a torque limit: no learned action exceeds it (fit, pg and SAC, over the
+// The pendulum experiment under a torque limit: no learned action exceeds it (terms, fit, pg and SAC, over the
 // evaluation and test states), while without the limit the same runs do exceed it (so the limit binds);
 // u* and u_m are the bounded min-norm controllers; the same seed gives the same numbers, and so do
 // 1 and 2 threads; the learners are listed by name and unknown ones refused; a saved controller re-evaluates to
@@ -23,7 +23,7 @@ static PendulumExperimentConfig small(const std::string& learner, double limit) 
 
 int main() {
   const double limit = 1.5;
-  for (const std::string learner : {"fit", "pg", "sac"}) {
+  for (const std::string learner : {"terms", "fit", "pg", "sac"}) {
     const PendulumResult free = run_pendulum_experiment(small(learner, INFINITY));
     CHECK_MSG(free.max_abs_learned_input > limit, learner << ": unlimited max |u| " << free.max_abs_learned_input);
     const PendulumResult r = run_pendulum_experiment(small(learner, limit));
@@ -53,12 +53,33 @@ int main() {
   }
   CHECK_THROWS(run_pendulum_experiment(small("fit", -1.0)));
   CHECK_THROWS(run_pendulum_experiment(small("sgd", INFINITY)));
-  CHECK((pendulum_learner_names() == std::vector<std::string>{"fit", "pg", "ars", "sac"}));
+  CHECK((pendulum_learner_names() == std::vector<std::string>{"terms", "fit", "pg", "ars", "sac"}));
   CHECK(pendulum_learner_uses_basis("fit") && !pendulum_learner_uses_basis("sac"));
+  CHECK(!pendulum_learner_uses_basis("terms"));
+  {
+    // The default learner (terms) at the defaults' shape on a small budget: its controller is saved as learned CLF
+    // terms, and the saved file's re-evaluation gives the same numbers.
+    PendulumExperimentConfig c;
+    CHECK(c.learner == "terms");
+    c.centres = 8, c.epochs = 60, c.eval_states = 200, c.stabilize_states = 4, c.oracle_states = 300;
+    c.test_states = 500, c.stabilize_T = 0.5, c.converge_T = 1.0, c.progress = false;
+    std::get<ClfTermsFitConfig>(c.learners).centres = 16;
+    const PendulumResult r = run_pendulum_experiment(c);
+    CHECK(r.env_steps == 3000 && r.controller && r.num_params == 16 * 18);
+    CHECK(r.controller && r.controller->controller == "clf_terms" && r.controller->terms.theta.size() == 16 * 18);
+    CHECK(r.learned.mean_u2 > 0 && r.true_min_norm.mean_excess < 1e-12 && r.model_only.mean_excess > 0.1);
+    if (r.controller) {
+      const PendulumResult again = evaluate_pendulum_controller(*r.controller, c);
+      CHECK(again.learned.R == r.learned.R && again.learned.R_total == r.learned.R_total);
+      CHECK(again.learned.stabilized_fraction == r.learned.stabilized_fraction && again.loss == r.loss);
+      CHECK(again.learned.mean_u2 == r.learned.mean_u2 && again.learned.mean_excess == r.learned.mean_excess);
+    }
+  }
   {
     // The defaults' shape (structured basis, dt 1 ms) on a small budget; the saved controller's re-evaluation
     // gives the same numbers.
     PendulumExperimentConfig c;
+    c.learner = "fit";
     c.centres = 8, c.epochs = 60, c.eval_states = 200, c.stabilize_states = 4, c.oracle_states = 300;
     c.test_states = 500, c.stabilize_T = 0.5, c.converge_T = 1.0, c.progress = false;
     const PendulumResult r = run_pendulum_experiment(c);
