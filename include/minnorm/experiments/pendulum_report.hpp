@@ -74,12 +74,13 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
     csv.close();
   }
   {
-    io::CsvWriter csv((out / "learning_curve.csv").string(), {"epoch", "data_seconds", "loss", "R", "R_total"});
+    io::CsvWriter csv((out / "learning_curve.csv").string(),
+                      {"epoch", "data_seconds", "loss", "R", "R_total", "mean_u2"});
     io::Series loss{"learned", {}, {}}, oracle{"oracle", {}, {}}, rt{"learned", {}, {}}, rto{"oracle", {}, {}},
         rtm{"model only", {}, {}};
     oracle.dashed = rto.dashed = rtm.dashed = true;
     for (const auto& p : r.curve) {
-      csv.row({static_cast<double>(p.epoch), p.data_seconds, p.loss, p.R, p.R_total});
+      csv.row({static_cast<double>(p.epoch), p.data_seconds, p.loss, p.R, p.R_total, p.mean_u2});
       loss.x.push_back(p.data_seconds), loss.y.push_back(p.loss);
       rt.x.push_back(p.data_seconds), rt.y.push_back(p.R_total);
     }
@@ -91,9 +92,12 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
       rtm.x = {x0, x1}, rtm.y = {r.model_only.R_total, r.model_only.R_total};
     }
     io::Figure fig;
-    fig.title = "train_pendulum: " + cfg.learner + ", " + cfg.basis + " basis";
-    fig.panels.push_back({"data loss on the test states", "seconds of data", "loss", {loss, oracle}});
-    fig.panels.push_back({"R_total against u*", "seconds of data", "R_total", {rt, rto, rtm}});
+    fig.title = "train_pendulum: " + cfg.learner +
+                (pendulum_learner_uses_basis(cfg.learner) ? ", " + cfg.basis + " basis" : std::string());
+    // Log axes: the learners' errors span two decades and more (R_total 0.006 to 1).
+    fig.panels.push_back({"data loss on the test states (log)", "seconds of data", "loss", {loss, oracle}});
+    fig.panels.push_back({"R_total against u* (log)", "seconds of data", "R_total", {rt, rto, rtm}});
+    for (auto& panel : fig.panels) panel.log_y = true;
     io::write_svg((out / "learning_curve.svg").string(), fig);
   }
   {
