@@ -47,6 +47,13 @@ double violation_fraction(const Ctrl& u, const Delta& delta, const std::vector<S
   return states.empty() ? 0.0 : static_cast<double>(bad) / static_cast<double>(states.size());
 }
 
+// A closed loop has diverged once the state is not finite or absurdly large: past |x_i| = 1e12 the terms of V and of
+// the dynamics overflow soon, and a controller would be asked for its input at an infinite a or b.
+template <class State>
+bool diverged(const State& x) {
+  return !(x.cwiseAbs().maxCoeff() <= 1e12);  // false for NaN too
+}
+
 // Closed loop with the input held for control_dt (one RK4 step each); records every record_every steps.
 template <ControlAffineSystem System, class Ctrl>
   requires Controller<Ctrl, typename System::State, typename System::Input>
@@ -57,7 +64,7 @@ std::vector<std::pair<double, typename System::State>> simulate_closed_loop(cons
   const int steps = static_cast<int>(std::round(T / control_dt));
   for (int k = 0; k <= steps; ++k) {
     if (k % record_every == 0 || k == steps) traj.emplace_back(k * control_dt, x);
-    if (k == steps || !x.allFinite()) break;
+    if (k == steps || diverged(x)) break;
     const typename System::Input u = ctrl(x);
     x = rk4_step([&](const typename System::State& s) -> typename System::State { return sys.dynamics(s, u); }, x,
                  control_dt);
@@ -66,7 +73,7 @@ std::vector<std::pair<double, typename System::State>> simulate_closed_loop(cons
 }
 
 // V(x(t_k)) / V(x0) at each of the times t_k (ascending) from each start, one simulation per start (NaN once the
-// state is no longer finite). threads > 1 needs a ctrl that is safe to call concurrently.
+// loop has diverged). threads > 1 needs a ctrl that is safe to call concurrently.
 template <ControlAffineSystem System, class Ctrl, class C>
   requires Controller<Ctrl, typename System::State, typename System::Input> && Clf<C, System::nx>
 std::vector<std::vector<double>> closed_loop_ratios(const System& sys, const Ctrl& ctrl, const C& clf,
@@ -83,12 +90,12 @@ std::vector<std::vector<double>> closed_loop_ratios(const System& sys, const Ctr
     long k = 0;
     for (size_t j = 0; j < times.size(); ++j) {
       const long until = std::lround(times[j] / control_dt);
-      for (; k < until && x.allFinite(); ++k) {
+      for (; k < until && !diverged(x); ++k) {
         const typename System::Input u = ctrl(x);
         x = rk4_step([&](const typename System::State& s) -> typename System::State { return sys.dynamics(s, u); }, x,
                      control_dt);
       }
-      if (x.allFinite()) out[i][j] = clf.value(x) / V0;
+      if (!diverged(x)) out[i][j] = clf.value(x) / V0;
     }
   });
   return out;
