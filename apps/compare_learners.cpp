@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> learners = pendulum_learner_names(), bases = {"rbf", "structured"};
     double data_seconds = 60;
     bool quiet = false;
+    using R = PendulumRanges;
     io::Cli cli("compare_learners",
                 "Policy gradient, ARS, SAC and the fit learner on the double pendulum with the same data budget\n"
                 "(one-step transitions), --seeds training seeds and both bases (sharing the RBF centres of\n"
@@ -32,14 +33,17 @@ int main(int argc, char** argv) {
         .add_list("bases", bases, "comma-separated, each at most once", {"rbf", "structured"})
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
         .add("data-seconds", data_seconds, "data budget per run (s): epochs = this / (rollouts x dt)", 0.0, 1e6)
-        .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", 2, 1000000)
-        .add("centres", cfg.run.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", 1, 20000)
-        .add("dt", cfg.run.dt, "control period of the data (s)", 1e-4, 1.0)
-        .add("lambda", cfg.run.lambda, "penalty weight lambda", 1e-6, 1e8)
+        .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", R::rollouts.lo,
+             R::rollouts.hi)
+        .add("centres", cfg.run.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)",
+             R::centres.lo, R::centres.hi)
+        .add("dt", cfg.run.dt, "control period of the data (s)", R::dt.lo, R::dt.hi)
+        .add("lambda", cfg.run.lambda, "penalty weight lambda", R::lambda.lo, R::lambda.hi)
         .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run (fit: 4, by doubling)", 1, 10000)
         .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10, 10000000)
         .add("oracle-states", cfg.run.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
-        .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", 10, 1000000)
+        .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", R::eval_states.lo,
+             R::eval_states.hi)
         .add("threads", cfg.threads, "runs in parallel (the numbers do not depend on it)", 1, 256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
@@ -48,8 +52,16 @@ int main(int argc, char** argv) {
     cfg.bases = bases;
     if (cfg.run.rollouts % 2 != 0)
       throw io::UsageError("--rollouts must be even (pg's antithetic pairs), got " + std::to_string(cfg.run.rollouts));
-    cfg.run.epochs = static_cast<int>(std::lround(data_seconds / (cfg.run.rollouts * cfg.run.dt)));
-    if (cfg.run.epochs < 1) throw io::UsageError("--data-seconds: less than one epoch of data");
+    // In double first: the quotient can exceed any int (858993 s at 2 rollouts of 0.1 ms is 4.3e9 epochs).
+    const double epochs = std::round(data_seconds / (cfg.run.rollouts * cfg.run.dt));
+    if (epochs < 1) throw io::UsageError("--data-seconds: less than one epoch of data");
+    if (epochs > R::epochs.hi) {
+      std::ostringstream os;
+      os << "--data-seconds: " << data_seconds << " s at --rollouts " << cfg.run.rollouts << " and --dt " << cfg.run.dt
+         << " is " << epochs << " epochs, more than " << R::epochs.hi << " (train_pendulum --epochs' limit)";
+      throw io::UsageError(os.str());
+    }
+    cfg.run.epochs = static_cast<int>(epochs);
     cfg.progress = !quiet;
     const auto dir = io::prepare_out_dir(out);
     const LearnerComparison c = compare_learners(cfg);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     auto& sac = std::get<SacLearnerConfig>(cfg.learners);
     std::string out = "out/pendulum";
     bool quiet = false;
+    using R = PendulumRanges;
     io::Cli cli("train_pendulum",
                 "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the half-size\n"
                 "model's min-norm controller); compare with the true min-norm controller u* in open and closed loop.");
@@ -33,34 +34,40 @@ int main(int argc, char** argv) {
              "exact solve of the penalty loss), pg (the paper's policy gradient), ars, sac",
              pendulum_learner_names())
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
-        .add("dt", cfg.dt, "control period of the data (s)", 1e-4, 1.0)
-        .add("epochs", cfg.epochs, "training epochs", 1, 1000000)
-        .add("rollouts", cfg.rollouts, "one-step rollouts per epoch (even for pg)", 2, 1000000)
-        .add("centres", cfg.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", 1, 20000)
-        .add("width", cfg.width, "RBF width in centre spacings", 1e-3, 100.0)
-        .add("lambda", cfg.lambda, "penalty weight lambda", 1e-6, 1e8)
+        .add("dt", cfg.dt, "control period of the data (s)", R::dt.lo, R::dt.hi)
+        .add("epochs", cfg.epochs, "training epochs", R::epochs.lo, R::epochs.hi)
+        .add("rollouts", cfg.rollouts, "one-step rollouts per epoch (even for pg)", R::rollouts.lo, R::rollouts.hi)
+        .add("centres", cfg.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)", R::centres.lo,
+             R::centres.hi)
+        .add("width", cfg.width, "RBF width in centre spacings", R::width.lo, R::width.hi)
+        .add("lambda", cfg.lambda, "penalty weight lambda", R::lambda.lo, R::lambda.hi)
         .add("noise", pg.noise, "probing noise std s (pg, N m)", 1e-9, 1e3)
         .add("step", pg.step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
         .add("ars-step", ars.step, "ARS step alpha", 1e-9, 1e3)
         .add("probe", fit.probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
         .add("theta-ridge", cfg.theta_ridge, "ridge on theta in the fit learner's and the oracle's objective, relative "
-             "to mean diag E[Phi'Phi]", 0.0, 1.0)
-        .add("terms-centres", terms.centres, "terms: RBF centres over q", 1, 512)
-        .add("terms-width", terms.width, "terms: RBF width over q (rad)", 1e-3, 100.0)
-        .add("margin", terms.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", 0.0, 100.0)
+             "to mean diag E[Phi'Phi]", R::theta_ridge.lo, R::theta_ridge.hi)
+        .add("terms-centres", terms.centres, "terms: RBF centres over q", R::terms_centres.lo, R::terms_centres.hi)
+        .add("terms-width", terms.width, "terms: RBF width over q (rad)", R::terms_width.lo, R::terms_width.hi)
+        .add("margin", terms.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", R::margin.lo, R::margin.hi)
         .add("sac-scale", sac.scale, "SAC residual range (N m)", 1e-6, 1e4)
         .add("measurement-noise", cfg.measurement_noise, "std of normal noise on every coordinate of the next state "
              "the learner measures (rad, rad/s)", 0.0, 1.0)
-        .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", 1e-6, 1e9)
+        .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", R::torque_limit.lo,
+             R::torque_limit.hi)
         .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("seed", cfg.seed, "random seed (training data and RBF centres)")
         .add("oracle-states", cfg.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("test-states", cfg.test_states, "states on which losses and loss_gap are measured", 10, 10000000)
-        .add("stabilize-states", cfg.stabilize_states, "closed-loop starts (stabilized and converged shares)", 1, 100000)
-        .add("evaluate", evaluate_file, "re-evaluate a saved controller (policy.ckpt of a run) instead of training")
+        .add("stabilize-states", cfg.stabilize_states, "closed-loop starts (stabilized and converged shares)",
+             R::stabilize_states.lo, R::stabilize_states.hi)
+        .add("evaluate", evaluate_file, "re-evaluate a saved controller (policy.ckpt of a run) with its own settings "
+             "instead of training (takes only --out, --quiet, --threads, --oracle-states, --test-states)")
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
+    // The file fixes the controller and the settings it was learned and evaluated with.
+    cli.only_with("evaluate", {"out", "quiet", "threads", "oracle-states", "test-states"});
     if (cfg.learner == "pg" && cfg.rollouts % 2 != 0)
       throw io::UsageError("--rollouts must be even for pg (antithetic pairs), got " + std::to_string(cfg.rollouts));
     cfg.progress = !quiet;
@@ -68,6 +75,7 @@ int main(int argc, char** argv) {
     if (!evaluate_file.empty()) io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
     const auto dir = io::prepare_out_dir(out);
     const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
+    if (!evaluate_file.empty()) cfg = pendulum_config_of(file, cfg);  // report the file's settings, not the defaults
     std::string policy_file;
     if (evaluate_file.empty() && r.controller) {
       policy_file = (dir / "policy.ckpt").string();

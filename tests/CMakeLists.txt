@@ -208,6 +208,20 @@ if(MINNORM_BUILD_APPS)
       ARGS --out out)
   endforeach()
 endif()
+# Hostile input found by trying many inputs: each refused with one line and exit 2 before any work (or accepted).
+if(MINNORM_BUILD_APPS)
+  # --evaluate takes its settings from the file: an empty value, or a training flag beside it, is refused.
+  minnorm_app_test(NAME train_pendulum_evaluate_empty APP train_pendulum EXPECTED 2 ABSENT out out/pendulum
+    PATTERN "^train_pendulum: error: --evaluate: empty value$" ARGS --evaluate= --out out)
+  minnorm_app_test(NAME train_pendulum_evaluate_training_flag APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--epochs does not apply with --evaluate" ARGS --evaluate /nonexistent.ckpt --epochs 7 --out out)
+  minnorm_app_test(NAME train_pendulum_evaluate_learner_flag APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--learner does not apply with --evaluate" ARGS --learner sac --evaluate /nonexistent.ckpt --out out)
+  # The data budget's epoch count is computed in double and bounded (it overflowed an int and ran 0 s of data).
+  minnorm_app_test(NAME compare_learners_data_seconds_overflow APP compare_learners EXPECTED 2 ABSENT out
+    MAX_SECONDS 10 PATTERN "--data-seconds: 858993 s at --rollouts 2 and --dt 0.0001 is 4.29497e\\+09 epochs"
+    ARGS --data-seconds 858993.4596 --rollouts 2 --dt 0.0001 --out out)
+endif()
 if(MINNORM_BUILD_APPS)
   # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
   set(n 0)

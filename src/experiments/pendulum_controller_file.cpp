@@ -2,11 +2,14 @@
 // description of the records (describe) serves both directions, so save and load cannot disagree.
 #include "minnorm/experiments/pendulum_controller_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "minnorm/clf/mechanical_clf_terms.hpp"
 #include "minnorm/io/checkpoint.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
 
 namespace minnorm {
 
@@ -93,11 +96,16 @@ void describe_v2(A& a, PendulumControllerFile& f) {
   a.field("terms_margin", f.terms.margin);
 }
 
-// Refuses what no saved controller can contain, naming the record and its value.
+// Refuses what no training run can have saved, naming the record and its value: shapes and kinds, and every
+// setting within the range train_pendulum's flag for it accepts (PendulumRanges); the CLF, the model and the plant
+// are the double pendulum's (the trainer has no flags for them).
 void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
-  if (f.basis != "rbf" && f.basis != "structured") r.fail("basis '", f.basis.substr(0, 40), "', expected rbf or structured");
+  using R = PendulumRanges;
+  if (f.basis != "rbf" && f.basis != "structured")
+    r.fail("record 'basis' is '", io::shorten(f.basis, 40), "', expected rbf or structured");
   const int K = static_cast<int>(f.centres.rows());
-  if (K < 1 || K > 100000) r.fail("has ", K, " centres, expected 1 to 100000");
+  if (!R::centres.contains(K))
+    r.fail("record 'centres' has ", K, " centres, expected ", R::centres.lo, " to ", R::centres.hi);
   const int P = (f.basis == "rbf" ? 2 : 8) * K;
   if (f.theta.size() != P) r.fail("theta has ", f.theta.size(), " entries, expected ", P, " for ", K, " ", f.basis, " centres");
   const auto finite = [&](const char* what, const auto& m) {
@@ -106,32 +114,57 @@ void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
   finite("centres", f.centres), finite("whitening", f.whitening), finite("theta", f.theta);
   finite("clf_P", f.P), finite("clf_S", f.S);
   if (f.centres.cwiseAbs().maxCoeff() > 10) r.fail("a centre lies outside the unit ball's neighbourhood (|z| > 10)");
+  const auto in = [&](const char* what, auto v, const auto& range) {
+    if (!range.contains(v)) r.fail("record '", what, "' = ", v, ", expected in [", range.lo, ", ", range.hi, "]");
+  };
+  in("width_spacings", f.width_spacings, R::width);
+  in("dt", f.dt, R::dt);
+  in("lambda", f.lambda, R::lambda);
+  in("theta_ridge", f.theta_ridge, R::theta_ridge);
+  if (!std::isinf(f.torque_limit)) in("torque_limit", f.torque_limit, R::torque_limit);
+  in("eval_states", f.eval_states, R::eval_states);
+  in("stabilize_states", f.stabilize_states, R::stabilize_states);
+  // The width in whitened units is the configured one times the centres' mean spacing, as the trainer computes it.
+  const double spacing = RbfBasis<4>(f.whitening, f.centres, 1.0).spacing();
+  const double width = f.width_spacings * spacing;
+  if (!(std::abs(f.width - width) <= 1e-9 * width))
+    r.fail("record 'width' = ", f.width, ", expected ", width, " (width_spacings x the spacing of ", K, " centres)");
   if (f.controller != "policy" && f.controller != "clf_terms")
-    r.fail("controller '", f.controller.substr(0, 40), "', expected policy or clf_terms");
+    r.fail("record 'controller' is '", io::shorten(f.controller, 40), "', expected policy or clf_terms");
   if (f.controller == "clf_terms") {
     const auto& t = f.terms;
     const int k = static_cast<int>(t.centres.rows());
-    if (k < 1 || k > MechanicalClfTerms<4>::kMaxCentres)
-      r.fail("terms have ", k, " centres, expected 1 to ", MechanicalClfTerms<4>::kMaxCentres);
+    if (!R::terms_centres.contains(k))
+      r.fail("record 'terms_centres' has ", k, " centres, expected ", R::terms_centres.lo, " to ", R::terms_centres.hi);
     const int expect = MechanicalClfTerms<4>(RbfBasis<2>(Matrix<2, 2>::Identity(), t.centres, 1.0)).num_params();
     if (t.theta.size() != expect) r.fail("terms_theta has ", t.theta.size(), " entries, expected ", expect);
     finite("terms_centres", t.centres), finite("terms_theta", t.theta);
     if (t.centres.cwiseAbs().maxCoeff() > 100) r.fail("a terms centre lies far outside W^c (|q| > 100 rad)");
-    if (!(t.width > 0 && t.width <= 100)) r.fail("record 'terms_width' = ", t.width, ", expected in (0, 100]");
-    if (!(t.margin >= 0 && t.margin <= 100)) r.fail("record 'terms_margin' = ", t.margin, ", expected in [0, 100]");
+    in("terms_width", t.width, R::terms_width);
+    in("terms_margin", t.margin, R::margin);
   }
-  const auto positive = [&](const char* what, double v, double hi) {
-    if (!(v > 0 && v <= hi)) r.fail("record '", what, "' = ", v, ", expected in (0, ", hi, "]");
-  };
-  positive("width", f.width, 100), positive("width_spacings", f.width_spacings, 100), positive("clf_level", f.level, 1e6);
-  positive("dt", f.dt, 10), positive("lambda", f.lambda, 1e12);
   if (!(f.structure_floor >= 0 && f.structure_floor < 1e6)) r.fail("record 'structure_floor' = ", f.structure_floor);
-  if (!(f.theta_ridge >= 0 && f.theta_ridge <= 1)) r.fail("record 'theta_ridge' = ", f.theta_ridge, ", expected in [0, 1]");
-  if (!(f.torque_limit > 0)) r.fail("record 'torque_limit' = ", f.torque_limit, ", expected > 0 (stored 0 for none)");
-  if (f.substeps < 1 || f.substeps > 100000) r.fail("record 'substeps' = ", f.substeps, ", expected 1 to 100000");
-  for (const auto* p : {&f.model, &f.plant})
-    for (double v : {p->m1, p->m2, p->l1, p->l2, p->g})
-      if (!(v > 1e-6 && v < 1e6)) r.fail("a mass, length or gravity of the model or plant is ", v, ", expected in (1e-6, 1e6)");
+  if (f.substeps < 1 || f.substeps > 1000) r.fail("record 'substeps' = ", f.substeps, ", expected 1 to 1000");
+  if (f.env_steps < 0) r.fail("record 'env_steps' = ", f.env_steps, ", expected >= 0");
+  const auto names = pendulum_learner_names();
+  if (std::find(names.begin(), names.end(), f.learner) == names.end())
+    r.fail("record 'learner' is '", io::shorten(f.learner, 40), "', not a pendulum learner");
+  const QuadraticClf<4> clf = double_pendulum_clf();
+  if (f.P != clf.P()) r.fail("record 'clf_P' is not the double pendulum's CLF (the only one this build evaluates)");
+  if (f.S != clf.S()) r.fail("record 'clf_S' is not the double pendulum's CLF (the only one this build evaluates)");
+  if (f.level != clf.level()) r.fail("record 'clf_level' = ", f.level, ", expected ", clf.level());
+  if (f.whitening != EllipsoidSampler<4>(clf.P(), clf.level()).whitening())
+    r.fail("record 'whitening' is not that of the double pendulum's region W^c");
+  const auto same = [&](const char* who, const DoublePendulumParams& p, const DoublePendulumParams& want) {
+    const std::pair<const char*, double> got[] = {{"m1", p.m1}, {"m2", p.m2}, {"l1", p.l1}, {"l2", p.l2}, {"g", p.g}};
+    const double expect[] = {want.m1, want.m2, want.l1, want.l2, want.g};
+    for (int i = 0; i < 5; ++i)
+      if (got[i].second != expect[i])
+        r.fail("record '", who, "_", got[i].first, "' = ", got[i].second, ", expected ", expect[i], " (the ", who,
+               " train_pendulum learns for)");
+  };
+  same("model", f.model, DoublePendulum::half_model().params());
+  same("plant", f.plant, DoublePendulum::truth().params());
 }
 
 }  // namespace
@@ -156,7 +189,7 @@ PendulumControllerFile load_pendulum_controller(const std::string& path) {
   int version = 0;
   a.field("format", format);
   if (format != PendulumControllerFile::format)
-    r.fail("is a '", format.substr(0, 40), "', not a ", PendulumControllerFile::format);
+    r.fail("is a '", io::shorten(format, 40), "', not a ", PendulumControllerFile::format);
   a.field("format_version", version);
   if (version != 1 && version != PendulumControllerFile::version)
     r.fail("pendulum controller version ", version, ", this build reads versions 1 and ", PendulumControllerFile::version);

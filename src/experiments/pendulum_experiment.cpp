@@ -420,13 +420,19 @@ PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg) {
   });
 }
 
-PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, const PendulumExperimentConfig& base) {
-  PendulumExperimentConfig cfg = base;
+PendulumExperimentConfig pendulum_config_of(const PendulumControllerFile& file,
+                                            const PendulumExperimentConfig& evaluation) {
+  PendulumExperimentConfig cfg = evaluation;
   cfg.basis = file.basis, cfg.centres = static_cast<int>(file.centres.rows()), cfg.width = file.width_spacings;
   cfg.dt = file.dt, cfg.lambda = file.lambda, cfg.torque_limit = file.torque_limit, cfg.substeps = file.substeps;
   cfg.theta_ridge = file.theta_ridge;
   cfg.learner = file.learner, cfg.seed = file.seed;
   cfg.eval_states = file.eval_states, cfg.stabilize_states = file.stabilize_states;  // so the saved metrics reproduce
+  return cfg;
+}
+
+PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, const PendulumExperimentConfig& base) {
+  const PendulumExperimentConfig cfg = pendulum_config_of(file, base);
   const Setup s = make_setup(cfg, DoublePendulum(file.model), DoublePendulum(file.plant));
   MINNORM_REQUIRE(s.clf.P() == file.P && s.clf.S() == file.S && s.clf.level() == file.level,
                   "the controller file's CLF is not the double pendulum's (this build evaluates only that one)");
@@ -435,6 +441,7 @@ PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, 
                     " entries, its basis ", policy.num_params());
     PendulumResult res;
     res.num_params = policy.num_params();
+    res.trained = false;
     res.theta = file.theta;
     res.env_steps = file.env_steps;
     res.data_seconds = file.env_steps * file.dt;

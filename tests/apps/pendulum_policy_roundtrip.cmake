@@ -1,7 +1,9 @@
 # train_pendulum (small budget) writes policy.ckpt; train_pendulum --evaluate on it must reproduce the saved run's R,
-# R_total, violation, stabilized and converged shares exactly; bad files are refused with one line and exit 2.
+# R_total, violation, stabilized and converged shares exactly and report the file's settings (not the flags'
+# defaults: the training run uses others); bad files are refused with one line and exit 2.
 file(REMOVE_RECURSE ${OUT})
-set(small --epochs 60 --centres 8 --oracle-states 300 --test-states 2000 --stabilize-states 4 --quiet)
+set(small --epochs 60 --centres 8 --oracle-states 300 --test-states 2000 --stabilize-states 4 --quiet
+          --basis rbf --dt 0.002 --seed 7 --lambda 100 --width 2)
 execute_process(COMMAND ${TRAIN} ${small} --out ${OUT}/train RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "train_pendulum failed (${rc})\n${out}\n${err}")
@@ -24,6 +26,19 @@ foreach(k R R_total violation_fraction stabilized_fraction converged_fraction lo
     message(FATAL_ERROR "${k}: the training run says ${a}, its re-evaluation ${b}")
   endif()
   message(STATUS "${k}: ${a} == ${b}")
+endforeach()
+foreach(k learner basis seed centres width dt lambda theta_ridge stabilize_states num_params env_steps)
+  string(JSON a GET "${train}" ${k})
+  string(JSON b GET "${eval}" ${k})
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${k}: the training run used ${a}, its re-evaluation reports ${b}")
+  endif()
+endforeach()
+foreach(k epochs rollouts noise measurement_noise)  # training-only: not in the file
+  string(JSON t TYPE "${eval}" ${k})
+  if(NOT t STREQUAL "NULL")
+    message(FATAL_ERROR "${k}: the re-evaluation reports a ${t}, expected null (the file does not hold it)")
+  endif()
 endforeach()
 # Bad files: a directory, a text file, a missing file: one line on stderr, exit 2 (truncated and corrupt copies: the
 # unit test tests/experiments/pendulum_controller_file_test.cpp).

@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include "check.hpp"
+#include "minnorm/clf/mechanical_clf_terms.hpp"
 #include "minnorm/experiments/pendulum_controller_file.hpp"
 #include "minnorm/io/checkpoint.hpp"
+#include "minnorm/systems/double_pendulum_clf.hpp"
 
 using namespace minnorm;
 namespace fs = std::filesystem;
@@ -31,16 +33,18 @@ static void dump(const std::string& p, const std::string& s) {
 }
 static bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// A file a training run could have saved: the double pendulum's CLF, region, model and plant; settings in range.
 static PendulumControllerFile sample() {
   PendulumControllerFile f;
+  const QuadraticClf<4> clf = double_pendulum_clf();
   f.basis = "structured";
   f.centres = Eigen::Matrix<double, Eigen::Dynamic, 4>::Random(5, 4) * 0.5;
-  f.width = 0.7, f.width_spacings = 1.5;
-  f.whitening = Matrix<4, 4>::Identity() * 0.3;
+  f.whitening = EllipsoidSampler<4>(clf.P(), clf.level()).whitening();
+  f.width_spacings = 1.5, f.width = 1.5 * RbfBasis<4>(f.whitening, f.centres, 1.0).spacing();
   f.structure_floor = 1e-3;
   f.theta = VectorX::Random(40);
-  f.P = Matrix<4, 4>::Identity(), f.S = Matrix<4, 4>::Identity(), f.level = 2;
-  f.model = {0.5, 0.5, 0.5, 0.5, 9.81}, f.plant = {1, 1, 1, 1, 9.81};
+  f.P = clf.P(), f.S = clf.S(), f.level = clf.level();
+  f.model = DoublePendulum::half_model().params(), f.plant = DoublePendulum::truth().params();
   f.dt = 0.001, f.lambda = 1e4, f.torque_limit = std::numeric_limits<double>::infinity(), f.theta_ridge = 1e-5;
   f.substeps = 10;
   f.learner = "fit", f.seed = 7, f.env_steps = 60000;
@@ -104,13 +108,59 @@ int main() {
   refused(g, "record 'plant_m1' entry (0, 0) is 1e+300");
   g = sample();
   g.plant.m1 = 1e7;  // finite and within the checkpoint's bound, but no pendulum
-  refused(g, "is 1e+07, expected in (1e-6, 1e6)");
+  refused(g, "record 'plant_m1' = 1e+07, expected 1");
   g = sample();
   g.basis = "wavelets";
-  refused(g, "basis 'wavelets'");
+  refused(g, "record 'basis' is 'wavelets'");
   g = sample();
   g.dt = -1;
   refused(g, "'dt' = -1");
+  // Every setting within the range of the trainer's flag for it (valid checksums: these used to be accepted
+  // and then exhaust memory, evaluate nothing, or end in a non-finite value).
+  const auto setting = [&](const std::function<void(PendulumControllerFile&)>& change, const std::string& what) {
+    PendulumControllerFile h = sample();
+    change(h);
+    refused(h, what);
+  };
+  setting([](auto& h) { h.eval_states = 2000000000; }, "record 'eval_states' = 2000000000, expected in [10, 1000000]");
+  setting([](auto& h) { h.eval_states = -1; }, "record 'eval_states' = -1");
+  setting([](auto& h) { h.eval_states = 0; }, "record 'eval_states' = 0");
+  setting([](auto& h) { h.stabilize_states = 100000000; }, "record 'stabilize_states' = 100000000");
+  setting([](auto& h) { h.stabilize_states = 0; }, "record 'stabilize_states' = 0, expected in [1, 100000]");
+  setting([](auto& h) { h.plant.l1 = 0.0039; }, "record 'plant_l1' = 0.0039, expected 1");
+  setting([](auto& h) { h.model.g = 1; }, "record 'model_g' = 1, expected 9.81");
+  setting([](auto& h) { h.dt = 10; }, "record 'dt' = 10, expected in [0.0001, 1]");
+  setting([](auto& h) { h.width = 1e-300; }, "record 'width' = 1e-300, expected");
+  setting([](auto& h) { h.width_spacings = 1e-300; }, "record 'width_spacings' = 1e-300");
+  setting([](auto& h) { h.lambda = 1e9; }, "record 'lambda' = 1e+09");
+  setting([](auto& h) { h.torque_limit = 1e-9; }, "record 'torque_limit' = 1e-09");
+  setting([](auto& h) { h.learner = "sgd"; }, "record 'learner' is 'sgd'");
+  setting([](auto& h) { h.env_steps = -5; }, "record 'env_steps' = -5");
+  setting([](auto& h) { h.level = 3; }, "record 'clf_level' = 3");
+  setting([](auto& h) { h.P(0, 0) += 1; }, "record 'clf_P' is not the double pendulum's CLF");
+  setting([](auto& h) { h.whitening *= 2; }, "record 'whitening'");
+  {
+    // 100,000 centres (the trainer's flag stops at 20,000): refused by the count, before any work on them.
+    PendulumControllerFile h = sample();
+    h.basis = "rbf";
+    h.centres = Eigen::Matrix<double, Eigen::Dynamic, 4>::Zero(100000, 4);
+    h.theta = VectorX::Zero(200000);
+    refused(h, "record 'centres' has 100000 centres, expected 1 to 20000");
+  }
+  {
+    PendulumControllerFile h = sample();
+    h.controller = "clf_terms";
+    h.terms.centres = Eigen::Matrix<double, Eigen::Dynamic, 2>::Zero(4, 2);
+    h.terms.width = 1e-300;
+    h.terms.theta = VectorX::Zero(MechanicalClfTerms<4>(RbfBasis<2>(Matrix<2, 2>::Identity(), h.terms.centres, 1.0))
+                                      .num_params());
+    refused(h, "record 'terms_width' = 1e-300, expected in [0.001, 100]");
+  }
+  {
+    // The sample itself loads (the cases above fail for their own reason).
+    save_pendulum_controller(path, sample());
+    CHECK(error_of([&] { load_pendulum_controller(path); }).empty());
+  }
   fs::remove_all(dir);
   return minnorm_test::report();
 }

@@ -57,6 +57,24 @@ enum class PendulumEvaluation {
   none,   // train only (benchmarks)
 };
 
+// An inclusive range of a setting.
+template <class T>
+struct SettingRange {
+  T lo, hi;
+  constexpr bool contains(T v) const { return v >= lo && v <= hi; }  // false for NaN
+};
+// The ranges train_pendulum's (and compare_learners') flags accept. A saved controller file outside them is
+// refused by its loader (experiments/pendulum_controller_file.hpp), so a re-evaluation runs only what a
+// training run could have.
+struct PendulumRanges {
+  static constexpr SettingRange<double> dt{1e-4, 1.0}, width{1e-3, 100.0}, lambda{1e-6, 1e8};
+  static constexpr SettingRange<double> theta_ridge{0.0, 1.0}, torque_limit{1e-6, 1e9};
+  static constexpr SettingRange<double> terms_width{1e-3, 100.0}, margin{0.0, 100.0};
+  static constexpr SettingRange<int> epochs{1, 1000000}, rollouts{2, 1000000};
+  static constexpr SettingRange<int> centres{1, 20000}, terms_centres{1, 512};
+  static constexpr SettingRange<int> eval_states{10, 1000000}, stabilize_states{1, 100000};
+};
+
 struct PendulumExperimentConfig {
   // Defaults chosen from measurements (README "Defaults, and why"): the structured basis (RBFs times the
   // components of u_m and b_m' / ||b_m||^2) at dt 1 ms and lambda 1e4 stabilizes; plain RBFs at dt 0.05 and
@@ -141,6 +159,8 @@ struct PendulumResult {
   std::array<double, 4> figure_max_q_deviation{};
   // The learned controller as a file's contents (linear learners and terms; the metrics filled by the evaluation).
   std::shared_ptr<PendulumControllerFile> controller;
+  // False for a saved controller re-evaluated: its training-only settings (epochs, rollouts, noise) are not known.
+  bool trained = true;
   // For the CSV outputs.
   std::vector<Vector<4>> eval_states;
   std::vector<Vector<2>> u_hat, u_star, u_model;
@@ -204,6 +224,11 @@ struct PendulumControllerFile {
   ControllerReport metrics;
   int eval_states = 0, stabilize_states = 0;
 };
+
+// The settings of the run that saved `file` (basis, centres, width, dt, lambda, torque limit, ridge, substeps, learner,
+// seed, evaluation states), with `evaluation`'s for the rest (oracle and test batches, threads, progress).
+PendulumExperimentConfig pendulum_config_of(const PendulumControllerFile& file,
+                                            const PendulumExperimentConfig& evaluation);
 
 // Re-evaluates a saved controller exactly as the run that saved it (cfg: the evaluation settings, which must
 // match the file's problem: basis, centres, width, dt, lambda, torque limit; the learner is not run).

@@ -19,8 +19,13 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   io::Json j;
   j.set("learner", cfg.learner).set("basis", cfg.basis).set("seed", static_cast<unsigned long long>(cfg.seed));
   j.set("rbf", cfg.centres).set("centres", cfg.centres).set("width", cfg.width).set("num_params", r.num_params).set("lambda", cfg.lambda);
-  j.set("noise", std::get<PolicyGradientConfig>(cfg.learners).noise).set("theta_ridge", cfg.theta_ridge);
-  j.set("dt", cfg.dt).set("epochs", cfg.epochs).set("rollouts", cfg.rollouts).set("threads", cfg.threads);
+  // A re-evaluated file does not say how it was trained: those settings are null, not the flags' defaults.
+  const auto training = [&](const char* key, auto v) -> io::Json& {
+    return r.trained ? j.set(key, v) : j.set_null(key);
+  };
+  training("noise", std::get<PolicyGradientConfig>(cfg.learners).noise).set("theta_ridge", cfg.theta_ridge);
+  j.set("dt", cfg.dt), training("epochs", cfg.epochs), training("rollouts", cfg.rollouts);
+  j.set("threads", cfg.threads);
   j.set("R", r.learned.R).set("R_total", r.learned.R_total);
   j.set("violation_fraction", r.learned.violation_fraction).set("stabilized_fraction", r.learned.stabilized_fraction);
   j.set("converged_fraction", r.learned.converged_fraction);
@@ -37,7 +42,7 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("oracle_states", cfg.oracle_states);
   j.set("max_abs_learned_input", r.max_abs_learned_input);
   if (std::isfinite(cfg.torque_limit)) j.set("torque_limit", cfg.torque_limit);
-  j.set("measurement_noise", cfg.measurement_noise);
+  training("measurement_noise", cfg.measurement_noise);
   j.set("R_model_only", r.model_only.R).set("R_total_model_only", r.model_only.R_total);
   j.set("violation_fraction_model_only", r.model_only.violation_fraction);
   j.set("stabilized_fraction_model_only", r.model_only.stabilized_fraction);

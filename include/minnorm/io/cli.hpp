@@ -152,6 +152,8 @@ class Cli {
       h += "}";
     }
     flags_.push_back({name, h, target, false, [name, &target, choices](const std::string& v) {
+                        // "--evaluate=" (an unset shell variable) is a mistake, not "the default".
+                        if (v.empty()) throw UsageError("--" + name + ": empty value");
                         if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
                           throw UsageError("--" + name + ": '" + shorten(v) + "' is not one of the allowed values");
                         target = v;
@@ -168,6 +170,7 @@ class Cli {
   // Returns false when --help was printed (the caller should exit 0). Throws UsageError otherwise.
   bool parse(int argc, char** argv) {
     std::set<std::string> seen;
+    given_.clear();
     for (int i = 1; i < argc; ++i) {
       std::string arg = argv[i];
       if (arg == "--help" || arg == "-h") {
@@ -186,6 +189,7 @@ class Cli {
       if (it == flags_.end()) throw UsageError("unknown flag '--" + shorten(name) + "' (see --help)");
       // A repeated flag is a mistake (which one was meant?), not "the last wins".
       if (!seen.insert(name).second) throw UsageError("--" + name + " is given more than once");
+      given_.push_back(name);
       if (it->is_switch) {
         if (has_value) throw UsageError("--" + name + " takes no value");
       } else if (!has_value) {
@@ -212,6 +216,21 @@ class Cli {
 
   const std::string& program() const { return program_; }
 
+  // Whether --name was on the command line (after parse()).
+  bool given(const std::string& name) const { return std::find(given_.begin(), given_.end(), name) != given_.end(); }
+
+  // A mode flag that fixes the rest (train_pendulum --evaluate FILE): when --mode was given, any other flag given
+  // must be one of `allowed`, else a UsageError ("--epochs does not apply with --evaluate").
+  void only_with(const std::string& mode, const std::vector<std::string>& allowed) const {
+    if (!given(mode)) return;
+    for (const std::string& n : given_)
+      if (n != mode && std::find(allowed.begin(), allowed.end(), n) == allowed.end()) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "--" : ", --") + a;
+        throw UsageError("--" + n + " does not apply with --" + mode + " (it takes " + list + ")");
+      }
+  }
+
  private:
   struct Flag {
     std::string name, help, def;
@@ -220,6 +239,7 @@ class Cli {
   };
   std::string program_, description_;
   std::vector<Flag> flags_;
+  std::vector<std::string> given_;  // in command-line order
 };
 
 // Creates dir (and parents) and checks it is writable; throws UsageError naming the flag if not.
