@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
         .add("eval-steps", evc.max_steps, "step cap of the final evaluation walks", 1, 100000)
         .add("eval-start-seed", eval_start_seed, "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)",
              0L, std::numeric_limits<long>::max())
-        .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt (empty: none)")
+        .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt (default: "
+             "none)")
         .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1, 256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
@@ -65,6 +66,8 @@ int main(int argc, char** argv) {
     files.load();
     if (ec.published_start_prob + ec.buffer_start_prob > 1)
       throw io::UsageError("--published-prob plus --buffer-prob must not exceed 1");
+    // Both output folders are checked before any work (a bad --snapshots used to fail after the whole training).
+    if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published
     // at the end (io/atomic_file.hpp): an interrupted run leaves the previous run's files as they were.

@@ -221,6 +221,14 @@ if(MINNORM_BUILD_APPS)
   minnorm_app_test(NAME compare_learners_data_seconds_overflow APP compare_learners EXPECTED 2 ABSENT out
     MAX_SECONDS 10 PATTERN "--data-seconds: 858993 s at --rollouts 2 and --dt 0.0001 is 4.29497e\\+09 epochs"
     ARGS --data-seconds 858993.4596 --rollouts 2 --dt 0.0001 --out out)
+  # --snapshots is checked before the training, not after it.
+  if(EXISTS /dev/full)
+    minnorm_app_test(NAME train_rabbit_snapshots_dev_full APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+      PATTERN "^train_rabbit: error: --snapshots: cannot create directory '/dev/full'"
+      ARGS --snapshots /dev/full --out out)
+  endif()
+  minnorm_app_test(NAME train_rabbit_snapshots_under_file APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--snapshots: cannot create directory" ARGS --snapshots ${PROJECT_SOURCE_DIR}/README.md/snaps --out out)
 endif()
 if(MINNORM_BUILD_APPS)
   # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
