@@ -5,6 +5,7 @@
 // first-seed + starts - 1 (1000+ by default, disjoint from training and model selection). Writes summary.json,
 // walks.csv and walks.svg. The walks run on --threads threads; every thread count gives the same numbers.
 // Optional seeded sensor and actuator noise (--q-noise, --qdot-noise, --u-noise; walk.hpp's noisy_controller).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -56,6 +57,12 @@ int main(int argc, char** argv) {
     files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
     files.load();
+
+    // A flag that would be ignored is a mistake (a policy named but never walked used to exit 0 without a word).
+    const bool learned = std::find(controllers.begin(), controllers.end(), "learned") != controllers.end();
+    if (!policies.empty() && !learned)
+      throw io::UsageError("--policy is given but --controllers has no 'learned' to walk it");
+    if (curve && !learned) throw io::UsageError("--curve needs the learned controller in --controllers");
 
     bullet::WalkStudyConfig sc;
     sc.start_seeds = bullet::start_seed_range(static_cast<std::uint64_t>(first_seed), starts);

@@ -229,6 +229,10 @@ if(MINNORM_BUILD_APPS)
   endif()
   minnorm_app_test(NAME train_rabbit_snapshots_under_file APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
     PATTERN "--snapshots: cannot create directory" ARGS --snapshots ${PROJECT_SOURCE_DIR}/README.md/snaps --out out)
+  # A policy that no listed controller walks is refused (it used to be ignored, exit 0).
+  minnorm_app_test(NAME walk_study_policy_unused APP walk_study EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--policy is given but --controllers has no 'learned'" ARGS --policy /nonexistent.ckpt
+    --controllers nominal --out out)
 endif()
 if(MINNORM_BUILD_APPS)
   # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
