@@ -233,6 +233,32 @@ if(MINNORM_BUILD_APPS)
   minnorm_app_test(NAME walk_study_policy_unused APP walk_study EXPECTED 2 ABSENT out MAX_SECONDS 10
     PATTERN "--policy is given but --controllers has no 'learned'" ARGS --policy /nonexistent.ckpt
     --controllers nominal --out out)
+  # Hostile copies of the model and gait files (tests/apps/hostile_file.cmake).
+  # (In PATTERN, "." stands for "[": a bracket in a CMake list argument would swallow the arguments after it.)
+  minnorm_app_test(NAME simulate_rabbit_model_control_chars APP simulate_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    SCRIPT hostile_file.cmake PATTERN "control.urdf:[0-9]+: link 'extra\\\\nline\\\\x1b.31m': not part of"
+    VARS -DKIND=urdf_control -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit.urdf -DFLAG=--model
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/urdf_control ARGS --out out)
+  minnorm_app_test(NAME simulate_rabbit_gait_degenerate_phase APP simulate_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    SCRIPT hostile_file.cmake PATTERN "ulp_gait.txt:8: theta_plus 2.9033238789386053 must exceed theta_minus"
+    VARS -DKIND=gait_ulp -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit_gait.txt -DFLAG=--gait
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/gait_ulp ARGS --out out)
+  minnorm_app_test(NAME simulate_rabbit_gait_bom APP simulate_rabbit EXPECTED 0 EXISTS out/summary.json MAX_SECONDS 60
+    SCRIPT hostile_file.cmake
+    VARS -DKIND=gait_bom -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit_gait.txt -DFLAG=--gait
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/gait_bom ARGS --steps 1 --quiet --out out)
+  # A FIFO without a writer is read as empty at once, not waited on.
+  foreach(case "train_pendulum|--evaluate|--evaluate: checkpoint '.*pipe': file is too short"
+               "simulate_rabbit|--model|pipe:1: no root element" "simulate_rabbit|--gait|pipe:")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 app)
+    list(GET case 1 flag)
+    list(GET case 2 pattern)
+    string(REPLACE "--" "" name ${flag})
+    minnorm_app_test(NAME ${app}_${name}_fifo APP ${app} EXPECTED 2 ABSENT out MAX_SECONDS 10 SCRIPT hostile_file.cmake
+      PATTERN "${pattern}" VARS -DKIND=fifo -DFLAG=${flag} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/fifo_${app}${flag}
+      ARGS --out out)
+  endforeach()
 endif()
 if(MINNORM_BUILD_APPS)
   # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).

@@ -1,4 +1,5 @@
-# Runs CMD (a ;-list) and fails unless its exit code is EXPECTED and (unless EXPECTED is 0) its stderr has one line.
+# Runs CMD (a ;-list) and fails unless its exit code is EXPECTED and (unless EXPECTED is 0) its stderr has one line
+# with no raw ESC character.
 # Optional: WORKDIR (made fresh; CMD runs there), PATTERN (a regex stderr must match), ABSENT / EXISTS (paths,
 # relative to WORKDIR, that must not / must exist afterwards), MAX_SECONDS (a bound on the run's wall time).
 cmake_policy(VERSION 3.20)
@@ -9,7 +10,11 @@ if(WORKDIR)
   set(dir_args WORKING_DIRECTORY ${WORKDIR})
 endif()
 string(TIMESTAMP t0 "%s%f")  # microseconds since 1970 (CMake 3.23 and later)
-execute_process(COMMAND ${CMD} ${dir_args} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+set(timeout_args "")
+if(DEFINED MAX_SECONDS)
+  set(timeout_args TIMEOUT ${MAX_SECONDS})  # a run that hangs (a FIFO waited on) fails instead of blocking
+endif()
+execute_process(COMMAND ${CMD} ${dir_args} ${timeout_args} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
 string(TIMESTAMP t1 "%s%f")
 set(us 0)
 if(NOT CMAKE_VERSION VERSION_LESS 3.23)
@@ -23,6 +28,12 @@ string(STRIP "${err}" err)
 string(FIND "${err}" "\n" nl)
 if(NOT EXPECTED EQUAL 0 AND (NOT nl EQUAL -1 OR err STREQUAL ""))
   message(FATAL_ERROR "expected a one-line error, got: '${err}'")
+endif()
+# Text from files or flags is quoted escaped: no terminal escape reaches stderr.
+string(ASCII 27 esc)
+string(FIND "${err}" "${esc}" esc_at)
+if(NOT esc_at EQUAL -1)
+  message(FATAL_ERROR "stderr holds a raw ESC character: '${err}'")
 endif()
 if(DEFINED PATTERN AND NOT err MATCHES "${PATTERN}")
   message(FATAL_ERROR "stderr '${err}' does not match '${PATTERN}'")

@@ -1,7 +1,7 @@
 // The gait file reader (rabbit/gait_file.hpp): models/rabbit_gait.txt is accepted; values outside the
 // physical ranges (angles +-4 pi, hip position +-10 m, velocities +-100) are refused with file:line, key,
 // entry, value and range; a 1 MB token is cut in the message; /dev/zero and a directory are refused
-// without reading them whole.
+// without reading them whole; a degenerate phase range is refused; a UTF-8 byte order mark is skipped.
 #include <filesystem>
 #include <string>
 
@@ -57,6 +57,20 @@ int main() {
     const std::string where = "copy_gait.txt:" + std::to_string(line_of(t, c.to)) + ": ";
     CHECK_MSG(has(e, where + c.expect), "'" << e << "' lacks '" << where + c.expect << "'");
   }
+  // A degenerate phase range (theta_plus one ulp above theta_minus, or below the floor) is refused on theta_plus's
+  // line; a range at the floor is accepted.
+  for (const char* plus : {"2.9033238789386053", "2.9", "2.913"}) {
+    const std::string t = replace_once(g, "theta_plus  3.384545423940834", std::string("theta_plus ") + plus);
+    const std::string e = error_of(t);
+    std::cout << "  error: " << e << "\n";
+    const int line = line_of(t, std::string("theta_plus ") + plus);
+    const std::string where = "copy_gait.txt:" + std::to_string(line) + ": theta_plus ";
+    CHECK_MSG(has(e, where) && has(e, "by at least 0.01 rad"), e);
+  }
+  CHECK(error_of(replace_once(g, "theta_plus  3.384545423940834", "theta_plus 2.9133238789387")).empty());
+  // A UTF-8 byte order mark before the first key is skipped (as the URDF reader does); elsewhere it is a token.
+  CHECK(error_of("\xEF\xBB\xBF" + g).empty());
+  CHECK(has(error_of("\n\xEF\xBB\xBF" + g), "copy_gait.txt:2: unknown key"));
   // Within range: accepted (two turns of a joint are extreme but not absurd).
   CHECK(error_of(replace_once(g, "2.94002391033518", "12.5")).empty());
   // Long tokens, bounded reads.

@@ -5,11 +5,11 @@
 //   record: u32 name length | name | u8 kind (1 float32, 2 float64 matrix, 3 int64, 4 text)
 //           | u64 rows | u64 cols | payload (column-major for matrices; rows = bytes for text).
 // The reader reads the 20-byte header first and then exactly the size it states (at most 1 GiB), so
-// /dev/zero, a directory or a huge foreign file fails at once; version 1 files (no size field) are read
-// if they are regular files within the same bound. Records are read back in the order written, each by
-// name and (for matrices) expected shape, and every matrix entry must be finite and within +-1e18 (see
-// kCheckpointMaxAbs), so a truncated, corrupt, differently configured or numerically broken file fails
-// with a message saying what and where.
+// /dev/zero, a directory, a FIFO without a writer or a huge foreign file fails at once; version 1 files (no
+// size field) are read if they are regular files within the same bound. Records are read back in the order
+// written, each by name and (for matrices) expected shape, and every matrix entry must be finite and within
+// +-1e18 (see kCheckpointMaxAbs), so a truncated, corrupt, differently configured or numerically broken file
+// fails with a message saying what and where.
 #pragma once
 
 #include <Eigen/Core>
@@ -109,8 +109,8 @@ class CheckpointReader {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (fs::is_directory(st)) fail("is a directory, not a checkpoint file");
-    std::ifstream f(path, std::ios::binary);
-    if (!f) fail("cannot open");
+    InputFile f(path);  // io/parse_error.hpp: a FIFO without a writer reads as empty instead of blocking
+    if (!f.is_open()) fail("cannot open");
     buf_ = read_up_to(f, 12);
     if (buf_.size() < 12) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
     if (std::memcmp(buf_.data(), detail::kMagic, 8) != 0) fail("not a minnorm checkpoint (bad magic)");
@@ -135,7 +135,7 @@ class CheckpointReader {
     if (total < buf_.size()) fail("file is too short (", total, " bytes) to be a checkpoint");
     buf_ += read_up_to(f, static_cast<std::size_t>(total) - buf_.size());
     if (buf_.size() < total) fail("file truncated: the header gives ", total, " bytes, the file has ", buf_.size());
-    if (f.peek() != std::char_traits<char>::eof()) fail("file is longer than the ", total, " bytes its header gives");
+    if (!f.read(1).empty()) fail("file is longer than the ", total, " bytes its header gives");
     if (buf_.size() < pos_ + 8) fail("file is too short (", buf_.size(), " bytes) to be a checkpoint");
     std::uint64_t stored;
     std::memcpy(&stored, buf_.data() + buf_.size() - 8, 8);
@@ -192,10 +192,9 @@ class CheckpointReader {
 
  private:
   // At most n bytes from f (fewer at its end): never more than the caller's bound.
-  static std::string read_up_to(std::ifstream& f, std::size_t n) {
-    std::string s(n, '\0');
-    f.read(s.data(), static_cast<std::streamsize>(n));
-    s.resize(static_cast<std::size_t>(f.gcount()));
+  std::string read_up_to(InputFile& f, std::size_t n) const {
+    std::string s = f.read(n);
+    if (f.bad()) fail("read error");
     return s;
   }
   void need(size_t n, const std::string& what) const {

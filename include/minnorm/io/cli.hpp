@@ -279,28 +279,33 @@ inline void prepare_out_file(const std::string& path, const std::string& flag) {
   if (!ok) throw UsageError("--" + flag + ": cannot write '" + path + "' (folder not writable)");
 }
 
-// Runs an app's body and maps failures to one-line errors and exit codes.
+// Runs an app's body and maps failures to one-line errors and exit codes. The message is printed through
+// printable() (io/parse_error.hpp): whatever text from a file or flag it quotes, it stays one line, with no
+// terminal escapes.
 inline int run_app(const char* program_path, const std::function<int()>& body) {
   const std::string program = std::filesystem::path(program_path).filename().string();  // not argv[0]'s folder
+  const auto say = [&](const char* kind, const std::exception& e) {
+    std::cerr << printable(program) << ": " << kind << ": " << printable(e.what()) << "\n";
+  };
   try {
     return body();
   } catch (const UsageError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    say("error", e);
     return 2;
   } catch (const ParseError& e) {  // a bad input file (--model, --gait): its message names file and line
-    std::cerr << program << ": error: " << e.what() << "\n";
+    say("error", e);
     return 2;
   } catch (const WriteError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    say("error", e);
     return 1;
   } catch (const std::invalid_argument& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    say("error", e);
     return 2;
   } catch (const NonFiniteError& e) {
-    std::cerr << program << ": stopped: " << e.what() << "\n";
+    say("stopped", e);
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << program << ": failed: " << e.what() << "\n";
+    say("failed", e);
     return 1;
   }
 }

@@ -66,7 +66,8 @@ class XmlCursor {
     const std::size_t b = i_;
     while (!done() && xml_name_char(peek())) advance();
     if (b == i_)
-      fail(done() ? "unexpected end of file, expected a name" : std::string("expected a name, found '") + peek() + "'");
+      fail(done() ? "unexpected end of file, expected a name"
+                  : "expected a name, found '" + printable(std::string(1, peek())) + "'");
     return std::string(s_.substr(b, i_ - b));
   }
   // Character data up to (not including) `stop`, with entities decoded.

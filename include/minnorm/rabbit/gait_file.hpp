@@ -5,7 +5,10 @@
 //   angles (theta_minus, theta_plus, alpha_*, q entries 3 to 7)   within +-4 pi rad (two turns)
 //   hip position (q entries 1, 2: x, z)                            within +-10 m
 //   velocities (dq0, dq_minus)                                     within +-100 rad/s (m/s for x, z)
-// so a typo such as 1e300 is refused with the value and its range instead of reaching the controller.
+// so a typo such as 1e300 is refused with the value and its range instead of reaching the controller; and
+// theta_plus must exceed theta_minus by at least kMinPhaseRange (the phase tau and its derivatives divide by
+// the difference: one ulp gave tracking errors of 1e70). A UTF-8 byte order mark at the start is skipped, as
+// the URDF reader does.
 #pragma once
 
 #include <array>
@@ -21,6 +24,9 @@
 #include "minnorm/rabbit/models_dir.hpp"
 
 namespace minnorm::rabbit {
+
+// The smallest theta_plus - theta_minus accepted (rad): the published gait's is 0.48 rad.
+inline constexpr double kMinPhaseRange = 0.01;
 
 namespace detail {
 // The physical bound of entry k of a key (see the header comment) and its unit.
@@ -53,6 +59,7 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
   std::array<std::array<double, 6>, 4> alpha_rows{};
   for (int r = 0; r < 4; ++r) keys[static_cast<std::size_t>(2 + r)].dst = alpha_rows[static_cast<std::size_t>(r)].data();
 
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 byte order mark
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -100,9 +107,12 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
   }
   for (const Key& k : keys)
     if (!k.line) io::parse_fail(source, line_no, "missing key '" + std::string(k.name) + "'");
-  if (!(g.theta_plus > g.theta_minus))
-    io::parse_fail(source, keys[1].line, "theta_plus " + std::to_string(g.theta_plus) + " must exceed theta_minus " +
-                                             std::to_string(g.theta_minus));
+  if (!(g.theta_plus - g.theta_minus >= kMinPhaseRange)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "theta_plus %.17g must exceed theta_minus %.17g by at least %g rad (a step's phase "
+                  "range)", g.theta_plus, g.theta_minus, kMinPhaseRange);
+    io::parse_fail(source, keys[1].line, msg);
+  }
   for (int r = 0; r < 4; ++r)
     for (int k = 0; k < 6; ++k) g.alpha(r, k) = alpha_rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)];
   return g;
