@@ -208,6 +208,58 @@ if(MINNORM_BUILD_APPS)
       ARGS --out out)
   endforeach()
 endif()
+# Hostile input found by trying many inputs: each refused with one line and exit 2 before any work (or accepted).
+if(MINNORM_BUILD_APPS)
+  # --evaluate takes its settings from the file: an empty value, or a training flag beside it, is refused.
+  minnorm_app_test(NAME train_pendulum_evaluate_empty APP train_pendulum EXPECTED 2 ABSENT out out/pendulum
+    PATTERN "^train_pendulum: error: --evaluate: empty value$" ARGS --evaluate= --out out)
+  minnorm_app_test(NAME train_pendulum_evaluate_training_flag APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--epochs does not apply with --evaluate" ARGS --evaluate /nonexistent.ckpt --epochs 7 --out out)
+  minnorm_app_test(NAME train_pendulum_evaluate_learner_flag APP train_pendulum EXPECTED 2 ABSENT out
+    PATTERN "--learner does not apply with --evaluate" ARGS --learner sac --evaluate /nonexistent.ckpt --out out)
+  # The data budget's epoch count is computed in double and bounded (it overflowed an int and ran 0 s of data).
+  minnorm_app_test(NAME compare_learners_data_seconds_overflow APP compare_learners EXPECTED 2 ABSENT out
+    MAX_SECONDS 10 PATTERN "--data-seconds: 858993 s at --rollouts 2 and --dt 0.0001 is 4.29497e\\+09 epochs"
+    ARGS --data-seconds 858993.4596 --rollouts 2 --dt 0.0001 --out out)
+  # --snapshots is checked before the training, not after it.
+  if(EXISTS /dev/full)
+    minnorm_app_test(NAME train_rabbit_snapshots_dev_full APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+      PATTERN "^train_rabbit: error: --snapshots: cannot create directory '/dev/full'"
+      ARGS --snapshots /dev/full --out out)
+  endif()
+  minnorm_app_test(NAME train_rabbit_snapshots_under_file APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--snapshots: cannot create directory" ARGS --snapshots ${PROJECT_SOURCE_DIR}/README.md/snaps --out out)
+  # A policy that no listed controller walks is refused (it used to be ignored, exit 0).
+  minnorm_app_test(NAME walk_study_policy_unused APP walk_study EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--policy is given but --controllers has no 'learned'" ARGS --policy /nonexistent.ckpt
+    --controllers nominal --out out)
+  # Hostile copies of the model and gait files (tests/apps/hostile_file.cmake).
+  # (In PATTERN, "." stands for "[": a bracket in a CMake list argument would swallow the arguments after it.)
+  minnorm_app_test(NAME simulate_rabbit_model_control_chars APP simulate_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    SCRIPT hostile_file.cmake PATTERN "control.urdf:[0-9]+: link 'extra\\\\nline\\\\x1b.31m': not part of"
+    VARS -DKIND=urdf_control -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit.urdf -DFLAG=--model
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/urdf_control ARGS --out out)
+  minnorm_app_test(NAME simulate_rabbit_gait_degenerate_phase APP simulate_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    SCRIPT hostile_file.cmake PATTERN "ulp_gait.txt:8: theta_plus 2.9033238789386053 must exceed theta_minus"
+    VARS -DKIND=gait_ulp -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit_gait.txt -DFLAG=--gait
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/gait_ulp ARGS --out out)
+  minnorm_app_test(NAME simulate_rabbit_gait_bom APP simulate_rabbit EXPECTED 0 EXISTS out/summary.json MAX_SECONDS 60
+    SCRIPT hostile_file.cmake
+    VARS -DKIND=gait_bom -DSOURCE=${PROJECT_SOURCE_DIR}/models/rabbit_gait.txt -DFLAG=--gait
+         -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/gait_bom ARGS --steps 1 --quiet --out out)
+  # A FIFO without a writer is read as empty at once, not waited on.
+  foreach(case "train_pendulum|--evaluate|--evaluate: checkpoint '.*pipe': file is too short"
+               "simulate_rabbit|--model|pipe:1: no root element" "simulate_rabbit|--gait|pipe:")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 app)
+    list(GET case 1 flag)
+    list(GET case 2 pattern)
+    string(REPLACE "--" "" name ${flag})
+    minnorm_app_test(NAME ${app}_${name}_fifo APP ${app} EXPECTED 2 ABSENT out MAX_SECONDS 10 SCRIPT hostile_file.cmake
+      PATTERN "${pattern}" VARS -DKIND=fifo -DFLAG=${flag} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile/fifo_${app}${flag}
+      ARGS --out out)
+  endforeach()
+endif()
 if(MINNORM_BUILD_APPS)
   # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
   set(n 0)
