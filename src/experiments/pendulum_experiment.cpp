@@ -423,6 +423,7 @@ PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg) {
     r.num_params = policy.num_params();
     r.oracle = open_loop_report(oracle, s.u_star, batches.eval);
     r.model_only = open_loop_report(model, s.u_star, batches.eval);
+    r.true_min_norm = open_loop_report([&](const State& x) { return s.u_star.act(x); }, s.u_star, batches.eval);
     r.wall_seconds = since(t0);
     return r;
   });

@@ -93,35 +93,59 @@ inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const Le
     if (!x.empty()) o.x.push_back(x[0]), o.y.push_back(s.min[0]);
     return o;
   };
-  for (const bool gap : {false, true})
+  // Four panels per basis; log axes where the learners span decades (pg can diverge by many), clipped so that a
+  // diverging run does not flatten the rest.
+  enum class What { R_total, mean_u2, stabilized, gap };
+  for (const What what : {What::R_total, What::mean_u2, What::stabilized, What::gap})
     for (const auto& o : c.oracles) {
       io::Panel p;
-      p.title = std::string(gap ? "loss gap to the oracle, loss / oracle_loss - 1 (log)" : "R_total against u* (clipped at 1.2)") +
-                ", " + o.basis + " basis";
       p.xlabel = "seconds of data";
-      p.ylabel = gap ? "loss gap" : "R_total";
-      p.log_y = gap;
       double x_end = 0;
       for (size_t l = 0; l < cfg.learners.size(); ++l)
         for (const auto& b : c.bands) {
           if (b.learner != cfg.learners[l] || b.basis != o.basis) continue;
+          const SeedSpread& s = what == What::R_total ? b.R_total : what == What::mean_u2 ? b.mean_u2
+                                : what == What::stabilized ? b.stabilized : b.loss_gap;
+          if (what == What::stabilized && s.median.front() < 0) continue;  // not measured
           const char* col = io::palette(l);
-          const SeedSpread& s = gap ? b.loss_gap : b.R_total;
           io::Series m{b.learner + " median", b.data_seconds, s.median, col};
           m.markers = true;
           p.series.push_back(m);
           p.series.push_back(band_outline(b.learner + " min-max", b.data_seconds, s, col));
           x_end = std::max(x_end, b.data_seconds.back());
         }
-      if (!gap) {
-        io::Series orc{"oracle", {0, x_end}, {o.report.oracle.R_total, o.report.oracle.R_total}, "#555555"};
-        io::Series um{"u_m (model only)", {0, x_end}, {o.report.model_only.R_total, o.report.model_only.R_total}, "#aaaaaa"};
-        orc.dashed = um.dashed = true;
-        io::Series paper{"paper: R 0.044 (pg)", {kPaperDataSeconds}, {kPaperR}, "#000000"};
-        paper.markers = true;
-        p.series.push_back(orc), p.series.push_back(um), p.series.push_back(paper);
-        p.y_min = 0, p.y_max = 1.2;  // u_m is 0.79; SAC's early transient (up to ~4.6) would flatten the rest
+      const auto level = [&](const char* label, double v, const char* col) {
+        io::Series r{label, {0, x_end}, {v, v}, col};
+        r.dashed = true;
+        p.series.push_back(r);
+      };
+      char t[160];
+      switch (what) {
+        case What::R_total:
+          std::snprintf(t, sizeof t, "R_total against u* (log, clipped; paper: R %.3f at %.0f s, pg), %s basis", kPaperR,
+                        kPaperDataSeconds, o.basis.c_str());
+          p.ylabel = "R_total", p.log_y = true, p.y_min = 1e-3, p.y_max = 10;
+          level("oracle", o.report.oracle.R_total, "#555555");
+          level("u_m (model only)", o.report.model_only.R_total, "#aaaaaa");
+          break;
+        case What::mean_u2:
+          std::snprintf(t, sizeof t, "mean ||u||^2 over the evaluation states (log, clipped), %s basis", o.basis.c_str());
+          p.ylabel = "mean ||u||^2", p.log_y = true, p.y_min = 0.1, p.y_max = 1e3;
+          level("u* (true min-norm)", o.report.true_min_norm.mean_u2, "#000000");
+          level("u_m (model only)", o.report.model_only.mean_u2, "#aaaaaa");
+          break;
+        case What::stabilized:
+          std::snprintf(t, sizeof t, "stabilized share of the closed-loop starts, %s basis", o.basis.c_str());
+          p.ylabel = "stabilized", p.y_min = 0, p.y_max = 1;
+          break;
+        case What::gap:
+          std::snprintf(t, sizeof t, "loss gap to the oracle, loss / oracle_loss - 1 (log, clipped), %s basis",
+                        o.basis.c_str());
+          p.ylabel = "loss gap", p.log_y = true, p.y_min = 1e-2, p.y_max = 1e6;
+          break;
       }
+      p.title = t;
+      if (p.series.empty()) continue;
       fig.panels.push_back(p);
     }
   return fig;

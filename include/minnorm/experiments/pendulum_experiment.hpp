@@ -180,6 +180,7 @@ struct PendulumOracleReport {
   double oracle_loss = 0, model_only_loss = 0;  // on the test batch
   double oracle_loss_oracle_batch = 0;
   ControllerReport oracle, model_only;          // R, R_total and violation_fraction (no closed loop)
+  ControllerReport true_min_norm;               // u* itself: its mean ||u||^2 and excess (R = 0)
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double wall_seconds = 0;
