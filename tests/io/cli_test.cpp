@@ -1,7 +1,8 @@
 // The apps' flag parser: defaults, values, ranges, choices, unknown flags and --help; a flag given twice
 // and a flag where a value belongs are refused; list flags parse strictly, with ranges and no duplicates;
 // long tokens are cut in messages; --json's folder is created and checked before any work; run_app
-// names the program without its folder and maps bad files to 2, write errors to 1.
+// names the program without its folder and maps bad files to 2, write errors to 1; positional arguments are
+// collected in order when asked for (refused otherwise).
 #include <unistd.h>
 
 #include <filesystem>
@@ -139,5 +140,20 @@ int main() {
   CHECK(json_number(j.dump(), "a").value_or(0) == 1.5);
   CHECK(json_number(j.dump(), "b").value_or(0) == 2);
   CHECK(!json_number(j.dump(), "c").has_value());
+  {
+    std::vector<std::string> files;
+    std::string x;
+    Cli pos("prog", "test");
+    pos.add_positional("RUN", files, "runs").add("x", x, "key");
+    CHECK(parse(pos, {"a", "--x", "lambda", "b/summary.json", "c"}));
+    CHECK((files == std::vector<std::string>{"a", "b/summary.json", "c"}) && x == "lambda");
+    std::ostringstream help;
+    pos.print_help(help);
+    CHECK_MSG(has(help.str(), "usage: prog [flags] RUN...\n") && has(help.str(), "  RUN...                    runs"),
+              help.str());
+    CHECK(has(usage_error([] { return Cli("prog", "test"); }, {"a"}), "unexpected argument 'a'"));
+    CHECK(has(usage_error([&] { return Cli("prog", "test").add_positional("RUN", files, "runs"); }, {""}),
+              "empty RUN argument"));
+  }
   return minnorm_test::report();
 }

@@ -167,6 +167,15 @@ class Cli {
     return *this;
   }
 
+  // Arguments that are not flags (nor a flag's value), in order, e.g. the files of `prog --flag v a b c`; without
+  // this, such an argument is refused. `name` and `help` go into --help.
+  Cli& add_positional(const std::string& name, std::vector<std::string>& target, const std::string& help) {
+    positional_ = &target;
+    positional_name_ = name;
+    positional_help_ = help;
+    return *this;
+  }
+
   // Returns false when --help was printed (the caller should exit 0). Throws UsageError otherwise.
   bool parse(int argc, char** argv) {
     std::set<std::string> seen;
@@ -177,7 +186,12 @@ class Cli {
         print_help(std::cout);
         return false;
       }
-      if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + shorten(arg) + "' (see --help)");
+      if (arg.rfind("--", 0) != 0) {
+        if (!positional_) throw UsageError("unexpected argument '" + shorten(arg) + "' (see --help)");
+        if (arg.empty()) throw UsageError("empty " + positional_name_ + " argument");
+        positional_->push_back(arg);
+        continue;
+      }
       std::string name = arg.substr(2), value;
       bool has_value = false;
       if (auto eq = name.find('='); eq != std::string::npos) {
@@ -205,7 +219,13 @@ class Cli {
   }
 
   void print_help(std::ostream& os) const {
-    os << "usage: " << program_ << " [flags]\n" << description_ << "\n\nflags:\n";
+    os << "usage: " << program_ << " [flags]" << (positional_ ? " " + positional_name_ + "..." : "") << "\n"
+       << description_ << "\n\n";
+    if (positional_) {
+      const std::string lhs = "  " + positional_name_ + "...";
+      os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << positional_help_ << "\n\n";
+    }
+    os << "flags:\n";
     for (const auto& f : flags_) {
       std::string lhs = "  --" + f.name + (f.is_switch ? "" : " VALUE");
       os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << f.help << " (default: " << f.def
@@ -240,6 +260,8 @@ class Cli {
   std::string program_, description_;
   std::vector<Flag> flags_;
   std::vector<std::string> given_;  // in command-line order
+  std::vector<std::string>* positional_ = nullptr;
+  std::string positional_name_, positional_help_;
 };
 
 // Creates dir (and parents) and checks it is writable; throws UsageError naming the flag if not.
