@@ -1,5 +1,5 @@
 // Self-contained SVG figures: a low-level canvas (lines, polylines, rectangles, text) and
-// line-plot panels stacked vertically with axes, ticks, legend and an optional log y axis.
+// line-plot panels stacked vertically with axes, ticks, legend and optional log axes.
 #pragma once
 
 #include <algorithm>
@@ -95,6 +95,7 @@ struct Panel {
   std::string title{}, xlabel{}, ylabel{};
   std::vector<Series> series{};
   bool log_y = false;
+  bool log_x = false;  // a log x axis (points with x <= 0 are left out)
   double y_min = std::numeric_limits<double>::quiet_NaN(), y_max = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -113,6 +114,23 @@ inline std::vector<double> nice_ticks(double lo, double hi, int target = 5) {
   for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::abs(v) < 1e-12 * step ? 0 : v);
   return t;
 }
+// Ticks of a log axis from 10^lo to 10^hi, as log10 of round values: 1, 2, 5 x 10^k over at most two decades,
+// 1 and 3 x 10^k over at most four, and every decade (or every few) beyond.
+inline std::vector<double> log_ticks(double lo, double hi) {
+  const double span = hi - lo;
+  std::vector<double> mantissas = span <= 2 ? std::vector<double>{1, 2, 5} : span <= 4 ? std::vector<double>{1, 3}
+                                                                                        : std::vector<double>{1};
+  const int every = span <= 8 ? 1 : static_cast<int>(std::ceil(span / 8));
+  std::vector<double> t;
+  for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k) {
+    if (k % every != 0) continue;
+    for (double m : mantissas) {
+      const double v = k + std::log10(m);
+      if (v >= lo - 1e-9 && v <= hi + 1e-9) t.push_back(v);
+    }
+  }
+  return t.size() >= 2 ? t : nice_ticks(lo, hi);  // (a range too narrow for two round values: even spacing)
+}
 inline std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", v);
@@ -129,11 +147,15 @@ inline std::string render_svg(const Figure& fig) {
     const double y0 = top + fig.panel_height * static_cast<double>(p), px = ml, py = y0 + mt,
                  pw = fig.width - ml - mr, ph = fig.panel_height - mt - mb;
     auto tr = [&](double v) { return pan.log_y ? std::log10(std::max(v, 1e-300)) : v; };
+    auto tx = [&](double v) { return pan.log_x ? std::log10(std::max(v, 1e-300)) : v; };
+    auto shown = [&](double x, double y) {
+      return std::isfinite(x) && std::isfinite(y) && !(pan.log_y && y <= 0) && !(pan.log_x && x <= 0);
+    };
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     for (const auto& s : pan.series)
       for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (pan.log_y && s.y[i] <= 0)) continue;
-        xlo = std::min(xlo, s.x[i]), xhi = std::max(xhi, s.x[i]);
+        if (!shown(s.x[i], s.y[i])) continue;
+        xlo = std::min(xlo, tx(s.x[i])), xhi = std::max(xhi, tx(s.x[i]));
         ylo = std::min(ylo, tr(s.y[i])), yhi = std::max(yhi, tr(s.y[i]));
       }
     if (!std::isfinite(xlo)) xlo = 0, xhi = 1, ylo = 0, yhi = 1;
@@ -143,14 +165,16 @@ inline std::string render_svg(const Figure& fig) {
     if (yhi <= ylo) yhi = ylo + 1;
     const double pad = 0.04 * (yhi - ylo);
     ylo -= pad, yhi += pad;
-    auto X = [&](double v) { return px + pw * (v - xlo) / (xhi - xlo); };
+    auto Xt = [&](double t) { return px + pw * (t - xlo) / (xhi - xlo); };  // t on the axis' scale
+    auto X = [&](double v) { return Xt(tx(v)); };
     auto Y = [&](double v) { return py + ph * (1 - (tr(v) - ylo) / (yhi - ylo)); };
     c.rect(px, py, pw, ph, "none", "#444");
     c.text(px + pw / 2, y0 + 18, pan.title, 13, "middle");
-    for (double t : detail::nice_ticks(xlo, xhi)) {
-      c.line(X(t), py + ph, X(t), py + ph + 4, "#444");
-      c.line(X(t), py, X(t), py + ph, "#eee");
-      c.text(X(t), py + ph + 16, detail::fmt(t), 10, "middle");
+    // (A log x axis is labelled with the values themselves, at round ones.)
+    for (double t : pan.log_x ? detail::log_ticks(xlo, xhi) : detail::nice_ticks(xlo, xhi)) {
+      c.line(Xt(t), py + ph, Xt(t), py + ph + 4, "#444");
+      c.line(Xt(t), py, Xt(t), py + ph, "#eee");
+      c.text(Xt(t), py + ph + 16, detail::fmt(pan.log_x ? std::pow(10.0, t) : t), 10, "middle");
     }
     for (double t : detail::nice_ticks(ylo, yhi)) {
       const double yy = py + ph * (1 - (t - ylo) / (yhi - ylo));
@@ -169,7 +193,7 @@ inline std::string render_svg(const Figure& fig) {
         xs.clear(), ys.clear();
       };
       for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (pan.log_y && s.y[i] <= 0)) {
+        if (!shown(s.x[i], s.y[i])) {
           flush();
           continue;
         }
