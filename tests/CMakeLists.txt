@@ -338,6 +338,29 @@ if(MINNORM_BUILD_APPS AND TARGET three_link_arm)
   minnorm_app_test(NAME three_link_arm_bad_payload APP three_link_arm EXPECTED 2 PATTERN "--payload" ARGS --payload -1)
 endif()
 
+# A sweep past one machine (docs/sweeps.md): 4 runs of train_pendulum merged by merge_summaries; bad input refused.
+if(MINNORM_BUILD_APPS AND TARGET merge_summaries)
+  if(TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
+    add_test(NAME apps/merge_summaries_sweep
+      COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_pendulum> -DMERGE=$<TARGET_FILE:merge_summaries>
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/merge_summaries_sweep
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/merge_summaries.cmake)
+    set_tests_properties(apps/merge_summaries_sweep PROPERTIES TIMEOUT 300)
+  endif()
+  minnorm_app_test(NAME merge_summaries_missing_file APP merge_summaries EXPECTED 2 ABSENT out
+    PATTERN "^merge_summaries: error: /nonexistent/summary.json: cannot open file$"
+    ARGS /nonexistent/summary.json --out out)
+  minnorm_app_test(NAME merge_summaries_missing_folder APP merge_summaries EXPECTED 2 ABSENT out
+    PATTERN "^merge_summaries: error: ${PROJECT_SOURCE_DIR}/summary.json: cannot open file$"
+    ARGS ${PROJECT_SOURCE_DIR} --out out)
+  minnorm_app_test(NAME merge_summaries_not_json APP merge_summaries EXPECTED 2 ABSENT out
+    PATTERN "README.md:1: expected a value, found '#'$" ARGS ${PROJECT_SOURCE_DIR}/README.md --out out)
+  minnorm_app_test(NAME merge_summaries_no_runs APP merge_summaries EXPECTED 2 ABSENT out
+    PATTERN "no run folders or summary files given" ARGS --out out)
+  minnorm_app_test(NAME merge_summaries_x_without_y APP merge_summaries EXPECTED 2 ABSENT out
+    PATTERN "--x needs --y" ARGS --x lambda ${PROJECT_SOURCE_DIR} --out out)
+endif()
+
 # The controller train_pendulum saves reproduces its own evaluation when train_pendulum --evaluate loads it.
 if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
   add_test(NAME apps/pendulum_policy_roundtrip
