@@ -3,25 +3,14 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "minnorm/clf/quadratic_clf.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
 
 using namespace minnorm;
 
-namespace {
-// xdot = u, one state.
-struct Integrator {
-  static constexpr int nx = 1, nu = 1;
-  using State = Vector<1>;
-  using Input = Vector<1>;
-  State f(const State&) const { return State::Zero(); }
-  Matrix<1, 1> g(const State&) const { return Matrix<1, 1>::Identity(); }
-  State dynamics(const State&, const Input& u) const { return u; }
-};
-}  // namespace
+using Integrator = detail::Integrator1;  // xdot = u
 
 int main() {
-  const QuadraticClf<1> clf(Matrix<1, 1>::Identity(), Matrix<1, 1>::Identity(), 1.0);
+  const detail::Bowl1 clf;  // V = sigma = x^2
   const std::vector<Vector<1>> starts{Vector<1>(0.5), Vector<1>(-0.3)};
   const auto good = [](const Vector<1>& x) -> Vector<1> { return -x; };
   // Grows x 1e3-fold per call; refuses (throws) once asked at a state past 1e13, as an overflowing law would.
