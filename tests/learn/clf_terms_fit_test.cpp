@@ -15,7 +15,7 @@ using namespace minnorm;
 using Ctrl = MinNormController<DoublePendulum, QuadraticClf<4>>;
 using Residual = ResidualPolicy<Ctrl, RbfPolicy<4, 2>>;
 using Problem = PenaltyProblem<Residual, SimulatedPlant<DoublePendulum>, QuadraticClf<4>>;
-static_assert(Learner<ClfTermsFit<Problem>>);
+static_assert(Learner<ClfTermsFit<Problem>> && !LinearLearner<ClfTermsFit<Problem>>);
 
 int main() {
   const auto clf = double_pendulum_clf();

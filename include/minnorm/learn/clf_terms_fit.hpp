@@ -86,12 +86,13 @@ class ClfTermsFit {
     ++epochs_;
   }
 
-  // The least-squares parameters over all transitions so far (solved when data has changed).
-  const VectorX& theta() {
+  // The least-squares parameters of the residuals over all transitions so far (solved when data has changed). Not
+  // named theta(): they are not the problem policy's parameters (so this is no LinearLearner).
+  const VectorX& terms_theta() {
     if (solved_rows_ != rows_ && rows_ > 0) solve();
     return theta_;
   }
-  Controller controller() { return {p_->policy.base(), terms_, theta(), cfg_.input_limit, cfg_.margin}; }
+  Controller controller() { return {p_->policy.base(), terms_, terms_theta(), cfg_.input_limit, cfg_.margin}; }
 
   const Problem& problem() const { return *p_; }
   std::shared_ptr<const Terms> terms() const { return terms_; }
@@ -132,9 +133,10 @@ class ClfTermsFit {
     flush();
     MatrixX A = A_.template selfadjointView<Eigen::Lower>();
     const double mean_diag = A.diagonal().mean();
-    A.diagonal().array() += cfg_.ridge * (mean_diag > 0 ? mean_diag : 1.0) + 1e-300;
+    A.diagonal().array() += cfg_.ridge * (mean_diag > 0 ? mean_diag : 1.0);
     Eigen::LDLT<MatrixX> ldlt(A);
-    MINNORM_REQUIRE(ldlt.info() == Eigen::Success, "ClfTermsFit: normal equations could not be factored");
+    MINNORM_REQUIRE(ldlt.info() == Eigen::Success, "ClfTermsFit: the normal equations of ", rows_,
+                    " transitions could not be factored (ridge ", cfg_.ridge, ")");
     theta_ = ldlt.solve(rhs_);
     MINNORM_CHECK_FINITE(theta_, "ClfTermsFit: fitted theta from ", rows_, " transitions");
     solved_rows_ = rows_;
