@@ -67,8 +67,9 @@ std::string pendulum_md(const std::string& title, const PendulumExperimentConfig
                 title.c_str(), cfg.learner.c_str(), cfg.basis.c_str(), p.r.num_params, cfg.dt, cfg.lambda,
                 p.r.data_seconds, p.r.loss_gap, p.r.figure_max_q_deviation[0], p.r.figure_max_q_deviation[1],
                 p.r.figure_max_q_deviation[2], p.r.figure_max_q_deviation[3], p.seconds);
-  return head + std::string("| controller | R | R_total | mean u^2 | mean excess | violated | stabilized | converged |\n"
-                            "| --- | --- | --- | --- | --- | --- | --- | --- |\n") +
+  return head +
+         std::string("| controller | R | R_total | mean u^2 | mean excess | violated | stabilized | converged |\n"
+                     "| --- | --- | --- | --- | --- | --- | --- | --- |\n") +
          md_row("learned", p.r.learned) + md_row("oracle", p.r.oracle) + md_row("model only u_m", p.r.model_only) +
          md_row("true min-norm u*", p.r.true_min_norm) + "\n";
 }

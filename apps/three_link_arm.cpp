@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     io::Cli cli("three_link_arm", "Learn a controller that balances a three-link arm upright with an unknown payload\n"
                                   "at its tip, from one-step transitions (docs/tutorial.md).");
     cli.add("payload", payload, "payload at the tip of the true arm, unknown to the model (kg)", 0.0, 100.0)
-        .add("learner", learner, "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: as u*, it does not stabilize this arm)",
+        .add("learner", learner, "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: "
+             "as u*, it does not stabilize this arm)",
              {"terms", "fit"})
         .add("terms-centres", terms_cfg.centres, "terms: RBF centres over q", 1, 512)
         .add("terms-width", terms_cfg.width, "terms: RBF width over q (rad)", 1e-3, 100.0)
@@ -130,7 +131,8 @@ int main(int argc, char** argv) {
       const auto err = controller_errors(learned, true_min_norm, region.sample(eval_rng, 1000));
       std::printf("%s: %d parameters, %ld transitions (%.0f s of data); R_total against u* %.3f\n", learner.c_str(),
                   params, env_steps, env_steps * plant.dt(), err.R_total);
-      std::printf("stabilized: V(%g s) < %g V(x0) on the true arm, from %d starts uniform in W^c\n", horizon, ratio, starts);
+      std::printf("stabilized: V(%g s) < %g V(x0) on the true arm, from %d starts uniform in W^c\n", horizon, ratio,
+                  starts);
       report("learned", learned);
       report("model-only", model_only);
       report("true min-norm", true_min_norm);

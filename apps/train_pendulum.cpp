@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
                 "model's min-norm controller); compare with the true min-norm controller u* in open and closed loop.");
     cli.add("preset", preset, "defaults: ours (structured basis, dt 1 ms, lambda 1e4, fit, 60 s of data) or the "
                               "paper's (500 plain RBFs, dt 0.05, lambda 10, pg, 500 s)", {"default", "paper"})
-        .add("learner", cfg.learner, "learner: terms (learned CLF terms a, b + exact min-norm law), fit (local models + "
-             "exact solve of the penalty loss), pg (the paper's policy gradient), ars, sac",
+        .add("learner", cfg.learner, "learner: terms (learned CLF terms a, b + exact min-norm law), fit (local "
+             "models + exact solve of the penalty loss), pg (the paper's policy gradient), ars, sac",
              pendulum_learner_names())
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
         .add("dt", cfg.dt, "control period of the data (s)", R::dt.lo, R::dt.hi)
@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
       save_pendulum_controller(policy_file, *r.controller);
     }
     write_pendulum_report(dir, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
-    std::printf("learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, eval %.1f s\n",
+    std::printf("learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, "
+                "eval %.1f s\n",
                 cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,
                 r.eval_seconds);
     std::printf("%-16s %8s %8s %10s %8s %11s %10s %8s\n", "controller", "R", "R_total", "violation", "excess",

@@ -30,7 +30,10 @@ SeedSpread spread(const std::vector<std::vector<double>>& per_seed) {
 
 // Rough relative cost of one run, to start the longest jobs first (the order changes no number).
 double expected_cost(const std::string& learner, const std::string& basis) {
-  const double per_learner = learner == "fit" ? 30 : learner == "sac" ? 10 : learner == "pg" || learner == "terms" ? 3 : 1;
+  const double per_learner = learner == "fit"                       ? 30
+                             : learner == "sac"                     ? 10
+                             : learner == "pg" || learner == "terms" ? 3
+                                                                     : 1;
   return per_learner * (basis == "structured" ? (learner == "fit" ? 4 : 2) : 1);
 }
 

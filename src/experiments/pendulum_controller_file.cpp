@@ -192,7 +192,8 @@ PendulumControllerFile load_pendulum_controller(const std::string& path) {
     r.fail("is a '", io::shorten(format, 40), "', not a ", PendulumControllerFile::format);
   a.field("format_version", version);
   if (version != 1 && version != PendulumControllerFile::version)
-    r.fail("pendulum controller version ", version, ", this build reads versions 1 and ", PendulumControllerFile::version);
+    r.fail("pendulum controller version ", version, ", this build reads versions 1 and ",
+           PendulumControllerFile::version);
   PendulumControllerFile f;
   describe(a, f);
   if (version >= 2) describe_v2(a, f);

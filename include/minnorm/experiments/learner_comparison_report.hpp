@@ -69,10 +69,10 @@ inline void write_comparison_csv(const std::string& path, const LearnerCompariso
       if (o.basis == r.basis) oracle_loss = o.report.oracle_loss;
     for (const auto& p : r.curve) {
       char row[320];
-      std::snprintf(row, sizeof row, "%s,%s,%llu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.learner.c_str(),
-                    r.basis.c_str(), static_cast<unsigned long long>(r.seed), p.epoch, p.data_seconds, p.loss,
-                    oracle_loss, p.loss_gap, p.R, p.R_total, r.train_seconds, p.mean_u2, p.stabilized_fraction,
-                    p.converged_fraction);
+      std::snprintf(row, sizeof row, "%s,%s,%llu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                    r.learner.c_str(), r.basis.c_str(), static_cast<unsigned long long>(r.seed), p.epoch,
+                    p.data_seconds, p.loss, oracle_loss, p.loss_gap, p.R, p.R_total, r.train_seconds, p.mean_u2,
+                    p.stabilized_fraction, p.converged_fraction);
       f << row;
     }
   }
@@ -122,14 +122,15 @@ inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const Le
       char t[160];
       switch (what) {
         case What::R_total:
-          std::snprintf(t, sizeof t, "R_total against u* (log, clipped; paper: R %.3f at %.0f s, pg), %s basis", kPaperR,
-                        kPaperDataSeconds, o.basis.c_str());
+          std::snprintf(t, sizeof t, "R_total against u* (log, clipped; paper: R %.3f at %.0f s, pg), %s basis",
+                        kPaperR, kPaperDataSeconds, o.basis.c_str());
           p.ylabel = "R_total", p.log_y = true, p.y_min = 1e-3, p.y_max = 10;
           level("oracle", o.report.oracle.R_total, "#555555");
           level("u_m (model only)", o.report.model_only.R_total, "#aaaaaa");
           break;
         case What::mean_u2:
-          std::snprintf(t, sizeof t, "mean ||u||^2 over the evaluation states (log, clipped), %s basis", o.basis.c_str());
+          std::snprintf(t, sizeof t, "mean ||u||^2 over the evaluation states (log, clipped), %s basis",
+                        o.basis.c_str());
           p.ylabel = "mean ||u||^2", p.log_y = true, p.y_min = 0.1, p.y_max = 1e3;
           level("u* (true min-norm)", o.report.true_min_norm.mean_u2, "#000000");
           level("u_m (model only)", o.report.model_only.mean_u2, "#aaaaaa");
