@@ -14,6 +14,8 @@
 
 namespace minnorm::io {
 
+struct JsonMember;
+
 struct JsonValue {
   enum class Kind { null, boolean, number, string, array, object };
   Kind kind = Kind::null;
@@ -21,16 +23,25 @@ struct JsonValue {
   double number = 0;
   std::string text;                                       // a string's value, or a number's text as written
   std::vector<JsonValue> items;                           // an array's entries
-  std::vector<std::pair<std::string, JsonValue>> members;  // an object's members, in file order
+  // An object's members, in file order (a struct of its own: a std::pair of an incomplete JsonValue is refused by
+  // clang with libstdc++).
+  std::vector<JsonMember> members;
 
   bool is_scalar() const { return kind != Kind::array && kind != Kind::object; }
   // The member `key` of an object, or nullptr.
-  const JsonValue* find(std::string_view key) const {
-    for (const auto& m : members)
-      if (m.first == key) return &m.second;
-    return nullptr;
-  }
+  const JsonValue* find(std::string_view key) const;
 };
+
+struct JsonMember {
+  std::string first;
+  JsonValue second;
+};
+
+inline const JsonValue* JsonValue::find(std::string_view key) const {
+  for (const auto& m : members)
+    if (m.first == key) return &m.second;
+  return nullptr;
+}
 
 namespace detail {
 
@@ -89,7 +100,7 @@ class JsonParser {
         skip_space();
         expect(':');
         skip_space();
-        v.members.emplace_back(std::move(key), value(depth + 1));
+        v.members.push_back({std::move(key), value(depth + 1)});
         skip_space();
         if (pos_ < s_.size() && s_[pos_] == ',') {
           ++pos_;
