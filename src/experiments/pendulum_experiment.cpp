@@ -30,6 +30,9 @@ using Plant = SimulatedPlant<DoublePendulum>;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The actuator box |u_j| <= L (L = infinity: none): every learned or reference input is clipped by this one map.
+Input clip_to(double L, const Input& u) { return u.cwiseMax(-L).cwiseMin(L); }
+
 // ---- Learners by name -------------------------------------------------------------------------------------
 
 template <class Problem, class F, template <class> class... Ls>
@@ -186,7 +189,7 @@ template <class Policy, class Learned>
 void evaluate(const PendulumExperimentConfig& cfg, const Setup& s, const Policy& policy, const Batches& batches,
               const Learned& learned, PendulumResult& res) {
   const double L = cfg.torque_limit;
-  const auto clip = [L](const Input& u) -> Input { return u.cwiseMax(-L).cwiseMin(L); };
+  const auto clip = [L](const Input& u) { return clip_to(L, u); };
   const Progress pr{cfg.progress};
   // The oracle: the exact minimizer of the data loss over the basis on its batch, transitions from the true plant.
   auto t = Clock::now();
@@ -293,7 +296,7 @@ template <class L, class Policy>
 PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Setup& s, const Policy& policy) {
   using Problem = typename L::Problem;
   const double L_ = cfg.torque_limit;
-  const auto clip = [L_](const Input& u) -> Input { return u.cwiseMax(-L_).cwiseMin(L_); };
+  const auto clip = [L_](const Input& u) { return clip_to(L_, u); };
   PendulumResult res;
   res.num_params = policy.num_params();
   const Batches batches = sample_batches(cfg, s.region);
@@ -413,7 +416,7 @@ PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg) {
     oc.threads = cfg.threads;
     const PenaltySolution orc = oracle_minimize(policy, s.plant, s.clf, batches.oracle, cfg.lambda, oc, cfg.theta_ridge);
     const double L = cfg.torque_limit;
-    const auto oracle = [&](const State& x) -> Input { return policy.act(x, orc.theta).cwiseMax(-L).cwiseMin(L); };
+    const auto oracle = [&](const State& x) { return clip_to(L, policy.act(x, orc.theta)); };
     const auto model = [&](const State& x) { return policy.base().act(x); };
     PendulumOracleReport r;
     r.oracle_loss = controller_data_loss(oracle, s.plant, s.clf, batches.test, cfg.lambda, cfg.threads);
@@ -460,10 +463,10 @@ PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, 
     if (file.controller == "clf_terms") {
       const auto ctrl = terms_controller(file, s.u_m);
       res.num_params = ctrl.terms().num_params();
-      evaluate(cfg, s, policy, batches, [&](const State& x) -> Input { return ctrl(x).cwiseMax(-L).cwiseMin(L); }, res);
+      evaluate(cfg, s, policy, batches, [&](const State& x) { return clip_to(L, ctrl(x)); }, res);
     } else {
       evaluate(cfg, s, policy, batches,
-               [&](const State& x) -> Input { return policy.act(x, file.theta).cwiseMax(-L).cwiseMin(L); }, res);
+               [&](const State& x) { return clip_to(L, policy.act(x, file.theta)); }, res);
     }
     res.eval_seconds = since(t0);
     return res;
