@@ -46,6 +46,17 @@ int main(int argc, char** argv) {
         .add("chain-prob", ec.chain_prob, "after a step: probability the next episode goes on from there", 0.0, 1.0)
         .add("end-on-lift", ec.end_on_stance_lift, "end an episode as a fall after the stance toe is off the "
              "ground this many 1 ms periods (0: never)", 0, 1000)
+        .add("mass-min", ec.link_mass_min, "training robots: with --mass-max, each start that is not chained draws "
+             "each link's mass independently in [min, max] x the model's (0: every link x2, the paper's plant)",
+             0.0, 10.0)
+        .add("mass-max", ec.link_mass_max, "training robots: upper end of the link-mass draw (see --mass-min)", 0.0,
+             10.0)
+        .add("q-noise", ec.noise.sigma_q, "training: sensor noise std on every coordinate of q the policy and the "
+             "nominal law see, rad (x, z: m)", 0.0, 1.0)
+        .add("qdot-noise", ec.noise.sigma_qdot, "training: sensor noise std on every coordinate of qdot, rad/s (m/s)",
+             0.0, 100.0)
+        .add("u-noise", ec.noise.sigma_u, "training: actuator noise std added to the torque before the box, N m", 0.0,
+             1e4)
         .add("warmup", warmup, "random-action env steps before the first update", 0L, 10'000'000L)
         .add("updates-per-step", sc.updates_per_step, "SAC gradient steps per env step", 0, 64)
         .add("batch", sc.batch_size, "SAC minibatch size", 1, 65536)
@@ -66,6 +77,8 @@ int main(int argc, char** argv) {
     files.load();
     if (ec.published_start_prob + ec.buffer_start_prob > 1)
       throw io::UsageError("--published-prob plus --buffer-prob must not exceed 1");
+    if ((ec.link_mass_max > 0) != (ec.link_mass_min > 0) || ec.link_mass_min > ec.link_mass_max)
+      throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     // Both output folders are checked before any work (a bad --snapshots used to fail after the whole training).
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);

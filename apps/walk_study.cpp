@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     rabbit::RabbitModelFiles files;
     double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
     int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    long first_seed = static_cast<long>(bullet::evaluation_start_seed), noise_seed = 0;
+    long first_seed = static_cast<long>(bullet::evaluation_start_seed), noise_seed = 0, mass_seed = 0;
+    bullet::WalkStudyConfig sc;
     bullet::NoiseLevel noise;
     bool raw_starts = false, quiet = false, curve = false;
     io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
@@ -50,6 +51,12 @@ int main(int argc, char** argv) {
         .add("noise-seed", noise_seed, "seed of the noise (each start draws its own stream from it)", 0L,
              std::numeric_limits<long>::max())
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
+        .add("mass-min", sc.link_mass_min, "robots that are not the model: with --mass-max, each start's plant has "
+             "each link's mass drawn independently in [min, max] x the model's, from --mass-seed (the true-model "
+             "controller stays on the --mass-scale model); 0: --mass-scale for every link", 0.0, 10.0)
+        .add("mass-max", sc.link_mass_max, "upper end of the link-mass draw (see --mass-min)", 0.0, 10.0)
+        .add("mass-seed", mass_seed, "seed of the link-mass draws (each start its own robot)", 0L,
+             std::numeric_limits<long>::max())
         .add("residual-limit", residual_limit, "residual bound S the policies were trained with, N m", 1e-3, 150.0)
         .add("torque-limit", torque_limit, "actuator box, N m", 1.0, 1e4)
         .add("out", out, "output directory")
@@ -63,8 +70,10 @@ int main(int argc, char** argv) {
     if (!policies.empty() && !learned)
       throw io::UsageError("--policy is given but --controllers has no 'learned' to walk it");
     if (curve && !learned) throw io::UsageError("--curve needs the learned controller in --controllers");
+    if ((sc.link_mass_max > 0) != (sc.link_mass_min > 0) || sc.link_mass_min > sc.link_mass_max)
+      throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
+    sc.mass_seed = static_cast<std::uint64_t>(mass_seed);
 
-    bullet::WalkStudyConfig sc;
     sc.start_seeds = bullet::start_seed_range(static_cast<std::uint64_t>(first_seed), starts);
     sc.perturbation = {sq, sv, !raw_starts};
     sc.max_steps = steps;
@@ -123,6 +132,7 @@ int main(int argc, char** argv) {
     j.set("swing_toe_lifted", !raw_starts).set("mass_scale", mass_scale).set("residual_limit", residual_limit);
     j.set("torque_limit", torque_limit).set("threads", threads).set("wall_seconds", wall);
     j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
+    j.set("link_mass_min", sc.link_mass_min).set("link_mass_max", sc.link_mass_max).set("mass_seed", mass_seed);
     j.set("noise_seed", noise_seed);
     int lifted = 0;
     for (const auto& w : walks) lifted += w.controller == 0 && w.start_state.raw_swing_toe_z < 0;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -57,11 +58,26 @@ struct RabbitEnvConfig {
   // of the nominal controller begin so, walk_study), and the blow-up after it is the part of a fall whose
   // large rewards dominate the critic (reward_floor).
   int end_on_stance_lift = 0;
+  // A robot that is not the model (domain randomization): with link_mass_max > 0, every start that is not
+  // chained draws each of the five links' mass and inertia independently and uniformly in [link_mass_min,
+  // link_mass_max] x the model's (RabbitPlantConfig::link_mass_factors; the rotors stay at plant_mass_scale);
+  // a chained start keeps its robot. 0 (default): every link at plant_mass_scale.
+  double link_mass_min = 0, link_mass_max = 0;
+  // Sensor and actuator noise while training (walk.hpp's NoiseLevel, as the walks apply it): the policy and
+  // the nominal law see q + n_q, qdot + n_qdot; the plant gets u + n_u, then the torque box. The reward's V
+  // is taken at the plant's exact state (in simulation the measurement of Delta~ need not be noisy; over
+  // 1 ms, 1e-3 rad of noise on q would swamp it). Drawn from noise_seed; none by default.
+  NoiseLevel noise{};
+  std::uint64_t noise_seed = 0;
   RabbitPlantConfig plant{};
   // The x1 model (default: the built-in one; the apps' --model reads a URDF): the nominal controller's
   // model, and the plant's scaled by plant_mass_scale.
   rabbit::Model base_model{};
 };
+
+// A robot whose five links are each scaled alike in mass and inertia, drawn independently and uniformly in
+// [lo, hi] x the model's, as RabbitPlantConfig::link_mass_factors on a plant built at plant_mass_scale.
+std::array<double, 5> draw_link_mass_factors(double lo, double hi, double plant_mass_scale, Rng& rng);
 
 // The model, gait and toe radius of the apps' --model / --gait files into an environment's configuration.
 inline void use_model_files(RabbitEnvConfig& env, const rabbit::RabbitModelFiles& files) {
@@ -125,6 +141,7 @@ class RabbitEnv {
 
  private:
   void evaluate_nominal();
+  bool random_masses() const { return config_.link_mass_max > 0; }
 
   RabbitEnvConfig config_;
   rabbit::Gait gait_;
@@ -139,6 +156,10 @@ class RabbitEnv {
   int since_reset_periods_ = 0, off_run_ = 0;  // periods since the start or the last touchdown; stance toe off
   bool last_stepped_ = false;                  // the previous episode ended with a step (chaining)
   RabbitStart start_kind_ = RabbitStart::given;
+  // What the controller saw (the plant's state plus the sensor noise) and the exact state's V and rate.
+  Q seen_q_ = Q::Zero(), seen_qdot_ = Q::Zero();
+  double V_ = 0, rate_ = 0;
+  Rng noise_rng_;
   std::vector<std::pair<Q, Q>> start_buffer_;
   size_t buffer_next_ = 0;
 };

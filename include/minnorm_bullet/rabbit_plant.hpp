@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 
@@ -36,6 +37,10 @@ struct RabbitPlantConfig {
   double contact_erp = 0.2;
   double contact_cfm = 0.0;
   bool with_rotors = true;  // false only to show what the rotor links are for (tests)
+  // Each body's mass and inertia times this, on top of the model's (a robot whose links are not all scaled
+  // alike; the model has one femur and one tibia for both legs): torso, then the femur and tibia of the
+  // physical leg that is "right" (stance) at set_state's first call, then the other leg's. Rotors unchanged.
+  std::array<double, 5> link_mass_factors{1, 1, 1, 1, 1};
   // The gait gives the phase variable tau (rabbit/gait.hpp) that step detection uses.
   rabbit::Gait gait = rabbit::published_gait();
   // Which swing-toe touches are steps (rabbit/touchdown.hpp, the rule of the hybrid simulation too).

@@ -3,6 +3,7 @@
 #include "minnorm_bullet/rabbit_env.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -19,21 +20,34 @@ RabbitObservation rabbit_observation(const Q& q, const Q& qdot, const U& u_m, do
   return o;
 }
 
+std::array<double, 5> draw_link_mass_factors(double lo, double hi, double plant_mass_scale, Rng& rng) {
+  MINNORM_REQUIRE(lo > 0 && lo <= hi && plant_mass_scale > 0, "draw_link_mass_factors: [", lo, ", ", hi,
+                  "] x at plant scale ", plant_mass_scale, ": expected 0 < lo <= hi");
+  std::array<double, 5> f{};
+  for (double& x : f) x = uniform(rng, lo, hi) / plant_mass_scale;
+  return f;
+}
+
 RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
     : config_(config), gait_(config.plant.gait), plant_model_(config.base_model.scaled(config.plant_mass_scale)),
       nominal_(config.base_model, gait_, nominal_config(config)), plant_(plant_model_, config.plant),
-      bound_(4, config.residual_limit, config.torque_limit) {
+      bound_(4, config.residual_limit, config.torque_limit), noise_rng_(config.noise_seed) {
   const auto prob = [](double p) { return p >= 0 && p <= 1; };
   MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
                       config.max_episode_time > 0 && prob(config.published_start_prob) &&
                       prob(config.buffer_start_prob) && prob(config.chain_prob) &&
                       config.published_start_prob + config.buffer_start_prob <= 1 &&
-                      config.start_buffer_capacity >= 1 && config.end_on_stance_lift >= 0,
+                      config.start_buffer_capacity >= 1 && config.end_on_stance_lift >= 0 &&
+                      (config.link_mass_max == 0 ||
+                       (config.link_mass_min > 0 && config.link_mass_min <= config.link_mass_max)) &&
+                      config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0,
                   "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
                   ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
                   ", published_start_prob ", config.published_start_prob, ", buffer_start_prob ",
                   config.buffer_start_prob, ", chain_prob ", config.chain_prob, ", start_buffer_capacity ",
-                  config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift);
+                  config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift, ", link masses [",
+                  config.link_mass_min, ", ", config.link_mass_max, "] x, noise ", config.noise.sigma_q, " rad, ",
+                  config.noise.sigma_qdot, " rad/s, ", config.noise.sigma_u, " N m");
 }
 
 rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
@@ -48,6 +62,9 @@ RabbitEnv::Observation RabbitEnv::reset(Rng& rng) {
   // generator's later draws.
   const double u_chain = uniform(rng, 0.0, 1.0), u_start = uniform(rng, 0.0, 1.0);
   const std::uint64_t seed = rng() | (std::uint64_t{1} << 63);
+  std::array<double, 5> factors{1, 1, 1, 1, 1};
+  if (random_masses())  // drawn only then, so the default draws stay as they were
+    factors = draw_link_mass_factors(config_.link_mass_min, config_.link_mass_max, config_.plant_mass_scale, rng);
   if (last_stepped_ && u_chain < config_.chain_prob && !plant_.fallen()) {
     // Go on from the plant's state: only the episode clock restarts.
     t_ = 0;
@@ -55,6 +72,11 @@ RabbitEnv::Observation RabbitEnv::reset(Rng& rng) {
     last_stepped_ = false;
     start_kind_ = RabbitStart::chained;
     return observation();
+  }
+  if (random_masses()) {
+    RabbitPlantConfig pc = config_.plant;
+    pc.link_mass_factors = factors;
+    plant_ = RabbitPlant(plant_model_, pc);
   }
   Q q = gait_.q0, v = gait_.dq0;
   RabbitStart kind = RabbitStart::published;
@@ -88,9 +110,14 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   RabbitStepInfo& s = info_;
   s = RabbitStepInfo{};
   s.u_m = nominal_out_.u;
-  s.V0 = nominal_out_.V;
-  s.rate0 = nominal_out_.rate;
+  s.V0 = V_;
+  s.rate0 = rate_;
   s.u = bound_.compose(s.u_m, a);
+  if (config_.noise.sigma_u > 0) {
+    const double box = config_.torque_limit;
+    for (int i = 0; i < 4; ++i)
+      s.u(i) = std::clamp(s.u(i) + config_.noise.sigma_u * standard_normal(noise_rng_), -box, box);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const StepEvent ev = plant_.step(s.u);
   const auto t1 = std::chrono::steady_clock::now();
@@ -98,7 +125,7 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   t_ += RabbitPlant::dt;
   ++plant_steps_;
   evaluate_nominal();
-  s.V1 = nominal_out_.V;
+  s.V1 = V_;
   s.stepped = ev.stepped;
   s.fell = ev.fell;
   // The early fall: the stance toe off the ground for end_on_stance_lift periods in a row (outside a grace
@@ -131,12 +158,23 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
 }
 
 RabbitEnv::Observation RabbitEnv::observation() const {
-  return rabbit_observation(plant_.q(), plant_.qdot(), nominal_out_.u, nominal_out_.tau, config_.residual_limit);
+  return rabbit_observation(seen_q_, seen_qdot_, nominal_out_.u, nominal_out_.tau, config_.residual_limit);
 }
 
 void RabbitEnv::evaluate_nominal() {
   const auto t0 = std::chrono::steady_clock::now();
-  nominal_out_ = nominal_.evaluate(plant_.q(), plant_.qdot());
+  seen_q_ = plant_.q(), seen_qdot_ = plant_.qdot();
+  const NoiseLevel& n = config_.noise;
+  if (n.sigma_q > 0 || n.sigma_qdot > 0) {
+    for (int i = 0; i < 7; ++i) seen_q_(i) += n.sigma_q * standard_normal(noise_rng_);
+    for (int i = 0; i < 7; ++i) seen_qdot_(i) += n.sigma_qdot * standard_normal(noise_rng_);
+    nominal_out_ = nominal_.evaluate(seen_q_, seen_qdot_);
+    V_ = nominal_.clf_value(plant_.q(), plant_.qdot());
+    rate_ = nominal_.clf_rate(plant_.q(), plant_.qdot());
+  } else {
+    nominal_out_ = nominal_.evaluate(seen_q_, seen_qdot_);
+    V_ = nominal_out_.V, rate_ = nominal_out_.rate;
+  }
   controller_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

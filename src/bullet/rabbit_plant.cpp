@@ -88,6 +88,8 @@ struct RabbitPlant::Impl {
     MINNORM_REQUIRE(cfg.toe_radius > 0 && cfg.friction >= 0, "RabbitPlant: toe_radius ", cfg.toe_radius,
                     ", friction ", cfg.friction, ": expected r > 0, mu >= 0");
     MINNORM_REQUIRE(cfg.gait.theta_plus != cfg.gait.theta_minus, "RabbitPlant: the gait's theta range is empty");
+    for (double f : cfg.link_mass_factors)
+      MINNORM_REQUIRE(std::isfinite(f) && f > 0, "RabbitPlant: link mass factor ", f, ", expected finite and > 0");
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
@@ -113,16 +115,21 @@ struct RabbitPlant::Impl {
     body->setupPrismatic(kLz, kDummyMass, dummy_inertia, kLx, identity, btVector3(0, 0, 1), zero, zero, true);
     // Planar links: the inertia about y is the model's; x and z only need to be nonzero for Bullet,
     // and with rotation about y only the gyroscopic term vanishes whatever they are.
-    const auto inertia = [](const rabbit::Link& l) { return btVector3(l.inertia, l.inertia, l.inertia); };
+    const auto& f = cfg.link_mass_factors;
+    const auto inertia = [](const rabbit::Link& l, double k) {
+      return btVector3(k * l.inertia, k * l.inertia, k * l.inertia);
+    };
     const auto& T = model.torso;
     const auto& F = model.femur;
     const auto& S = model.tibia;
-    body->setupRevolute(kLtorso, T.mass, inertia(T), kLz, identity, y_axis, zero, along(T.com), true);
+    body->setupRevolute(kLtorso, f[0] * T.mass, inertia(T, f[0]), kLz, identity, y_axis, zero, along(T.com), true);
     for (int side = 0; side < 2; ++side) {
       const int fem = side == 0 ? kLfemR : kLfemL;
-      body->setupRevolute(fem, F.mass, inertia(F), kLtorso, identity, y_axis, along(-T.com), along(F.com), true);
-      body->setupRevolute(fem + 1, S.mass, inertia(S), fem, identity, y_axis, along(F.length - F.com), along(S.com),
+      const double kf = f[static_cast<size_t>(1 + 2 * side)], ks = f[static_cast<size_t>(2 + 2 * side)];
+      body->setupRevolute(fem, kf * F.mass, inertia(F, kf), kLtorso, identity, y_axis, along(-T.com), along(F.com),
                           true);
+      body->setupRevolute(fem + 1, ks * S.mass, inertia(S, ks), fem, identity, y_axis, along(F.length - F.com),
+                          along(S.com), true);
     }
     // Rotors on the fixed base: their kinetic energy is exactly 1/2 I_r (N qdot)^2, i.e. M + diag(I_r N^2).
     // Mounted on the joint's parent link they would add cross terms (1.2 % off the model in the prototype).

@@ -186,7 +186,10 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
                   cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
   const auto wall0 = clock::now();
   RabbitTrainResult res;
-  RabbitEnv env(cfg.env);
+  // The training noise is a stream of the training seed, so two seeds see different noise.
+  RabbitEnvConfig env_cfg = cfg.env;
+  env_cfg.noise_seed = derive_seed(cfg.seed, cfg.env.noise_seed);
+  RabbitEnv env(env_cfg);
   Rng rng(cfg.seed);
   double ep_reward = 0, recent = 0;
   long ep_len = 0, recent_n = 0;
@@ -208,6 +211,9 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   sel.milestones = {cfg.eval_walk_steps};
   sel.threads = std::max(1, cfg.threads - 1);
   sel.env = cfg.env;
+  // A policy trained for robots that are not the model is selected on such robots and through the same noise.
+  sel.noise = cfg.env.noise;
+  sel.link_mass_min = cfg.env.link_mass_min, sel.link_mass_max = cfg.env.link_mass_max;
   BackgroundQueue queue(cfg.threads >= 2);
   double side_seconds = 0;
   if (cfg.side_job)

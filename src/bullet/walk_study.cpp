@@ -68,7 +68,13 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
     w.start_state = starts[static_cast<size_t>(w.start)];
     const WalkController c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
                                               derive_seed(cfg.noise_seed, w.start_seed));
-    w.result = rabbit_walk(cfg.env, c, w.start_state.q, w.start_state.qdot, cfg.max_steps, w.start < cfg.record_starts);
+    RabbitEnvConfig ec = cfg.env;
+    if (cfg.link_mass_max > 0) {
+      Rng rng(derive_seed(cfg.mass_seed, w.start_seed));
+      ec.plant.link_mass_factors =
+          draw_link_mass_factors(cfg.link_mass_min, cfg.link_mass_max, cfg.env.plant_mass_scale, rng);
+    }
+    w.result = rabbit_walk(ec, c, w.start_state.q, w.start_state.qdot, cfg.max_steps, w.start < cfg.record_starts);
     if (progress) {
       const std::lock_guard<std::mutex> lock(mu);
       progress(++done, static_cast<long>(walks.size()));
