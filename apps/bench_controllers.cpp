@@ -63,8 +63,9 @@ int main(int argc, char** argv) {
     files.load();
     // The learned controller: a train_rabbit checkpoint (checked before any work), or an untrained network
     // of the same shape.
-    learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
-    if (!policy_file.empty()) io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
+    policy::SquashedGaussianPolicy<float> actor =
+        learn::make_sac_actor<float>(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
+    if (!policy_file.empty()) io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
     const auto dir = io::prepare_out_dir(out);
 
     const rabbit::Gait gait = files.gait;
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
     }
     const double record_seconds = std::chrono::duration<double>(Clock::now() - rec0).count();
 
-    const bullet::LearnedRabbitController<float> learned(sac.actor(), gait, residual_limit, torque_limit, files.model());
+    const bullet::LearnedRabbitController<float> learned(actor, gait, residual_limit, torque_limit, files.model());
     bullet::LearnedRabbitController<float>::Workspace learned_ws;  // this thread's: the timed calls allocate nothing
     rabbit::ClfQpController clf_qp(truth, gait, bounded_cc.clf, slack_weight, torque_limit);
 
@@ -111,7 +112,6 @@ int main(int argc, char** argv) {
     int qp_failures = 0, infeasible_states = 0;
     std::vector<rabbit::ControlOutput> lie(qs.size());
     // The learned controller's observations, for timing its network alone.
-    const policy::SquashedGaussianPolicy<float> actor = sac.actor();
     nn::MlpWorkspace<float> ws;
     actor.net().make_workspace(ws, 1);
     nn::Mat<float> obs(bullet::rabbit_obs_dim, static_cast<Eigen::Index>(qs.size())), act;

@@ -85,9 +85,9 @@ int main(int argc, char** argv) {
     tc.threads = threads;
     bullet::use_model_files(tc.env, files);
     rc.env = tc.env;
-    learn::Sac<float> sac(bullet::rabbit_sac_config(tc.seed));
+    policy::SquashedGaussianPolicy<float> actor;
     if (!policy_file.empty())  // checked before any work
-      io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
+      io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
     const auto dir = io::prepare_out_dir(out);
     // All outputs (a policy trained here too) are published together at the end (io/atomic_file.hpp).
     io::OutputSet outputs(dir);
@@ -104,13 +104,13 @@ int main(int argc, char** argv) {
       });
       bar.finish();
       train_seconds = tr.wall_seconds;
-      learn::load_sac_checkpoint(tc.best_path, sac, nullptr);
+      actor = bullet::load_rabbit_actor(tc.best_path);
     }
 
     const auto walks0 = std::chrono::steady_clock::now();
     io::ProgressBar bar(bullet::robustness_walk_count(rc), "walks", !quiet);
     const std::vector<bullet::RobustnessWalk> walks =
-        bullet::run_robustness(rc, &sac.actor(), [&](long done, long) { bar.update(done); });
+        bullet::run_robustness(rc, &actor, [&](long done, long) { bar.update(done); });
     bar.finish();
     const double walk_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - walks0).count();
 

@@ -72,10 +72,10 @@ int main(int argc, char** argv) {
     if (controller == "learned") {
       if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
-      learn::Sac<float> sac(bullet::rabbit_sac_config(0));
-      io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
+      policy::SquashedGaussianPolicy<float> actor;
+      io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
       learned = std::make_shared<bullet::LearnedRabbitController<float>>(
-          sac.actor(), gait, residual_limit, torque_limit > 0 ? torque_limit : 1e9, files.model());
+          actor, gait, residual_limit, torque_limit > 0 ? torque_limit : 1e9, files.model());
     } else if (!policy_file.empty()) {
       throw io::UsageError("--policy needs --controller learned");
     }

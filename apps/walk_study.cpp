@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
         for (const std::string& p : policies) {
-          learn::Sac<float> sac(bullet::rabbit_sac_config(0));
-          io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(p, sac, nullptr); });
+          policy::SquashedGaussianPolicy<float> actor;
+          io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(p); });
           std::filesystem::path parent = std::filesystem::path(p).parent_path();
           if (curve) {
             const long long step = bullet::snapshot_env_step(p);
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
           const std::string run = parent.filename().string().empty() ? p : parent.filename().string();
           if (curve) curve_runs.resize(cs.size() + 1), curve_runs[cs.size()] = run;
           const std::string tag = curve ? " @" + std::to_string(curve_steps[cs.size()]) : "";
-          cs.push_back(bullet::learned_study_controller("learned " + run + tag, sac.actor(), sc.env));
+          cs.push_back(bullet::learned_study_controller("learned " + run + tag, actor, sc.env));
         }
       } else if (c == "nominal") {
         cs.push_back(bullet::nominal_study_controller(sc.env));

@@ -82,6 +82,9 @@ struct RabbitTrainResult {
 WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const Q& q0, const Q& qdot0, int max_steps,
                        bool record);
 
+// The actor of a train_rabbit policy.ckpt (or snapshot), read without building a trainer (learn::load_sac_actor).
+policy::SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path);
+
 // The deterministic policy of `sac` as a walking controller (a LearnedRabbitController<float>).
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec);
 

@@ -154,9 +154,8 @@ RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, c
   run.sac = sac;
   run.train = train_rabbit(learner, train, progress);
   // The kept policy (best selection score), walked with the references from the evaluation starts.
-  learn::Sac<float> best(sac);
-  learn::load_sac_checkpoint(train.best_path, best, nullptr);
-  run.kept_actor = std::make_shared<const policy::SquashedGaussianPolicy<float>>(best.actor());
+  run.kept_actor = std::make_shared<const policy::SquashedGaussianPolicy<float>>(
+      learn::load_sac_actor<float>(train.best_path, sac));
   run.evaluation = evaluate_rabbit(*run.kept_actor, train.env, eval, &reference);
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;

@@ -66,6 +66,10 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
 }
 
+policy::SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path) {
+  return learn::load_sac_actor<float>(path, rabbit_sac_config(0));
+}
+
 WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
   return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(
       sac.actor(), ec.plant.gait, ec.residual_limit, ec.torque_limit, ec.base_model));

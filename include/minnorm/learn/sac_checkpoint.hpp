@@ -198,4 +198,19 @@ void load_sac_checkpoint(const std::string& path, SacModel<Scalar>& model, SacSt
   if (!r.at_end()) r.fail("trailing records after the generator state");
 }
 
+// The actor alone, for a controller (no critics, optimizer moments or replay buffer are built): the file's
+// checksum is checked on open, then its learner name, shapes (against c) and actor record, the first of
+// describe_sac's records; what follows them is left unread.
+template <class Scalar>
+policy::SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const SacConfig& c) {
+  io::CheckpointReader r(path);
+  if (r.text("learner") != "sac") r.fail("not a SAC checkpoint");
+  const auto n = r.integer("obs_dim"), m = r.integer("act_dim");
+  if (n != c.obs_dim || m != c.act_dim)
+    r.fail("saved for obs_dim ", n, ", act_dim ", m, "; this controller has ", c.obs_dim, ", ", c.act_dim);
+  policy::SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
+  r.matrix("actor", a.net().params());
+  return a;
+}
+
 }  // namespace minnorm::learn

@@ -12,6 +12,24 @@
 
 namespace minnorm::learn {
 
+// The actor's shape of a SAC configuration (SacModel's actor, and what load_sac_actor builds).
+inline policy::SquashedGaussianConfig sac_actor_config(const SacConfig& c) {
+  policy::SquashedGaussianConfig pc;
+  pc.obs_dim = c.obs_dim, pc.act_dim = c.act_dim, pc.hidden = c.hidden, pc.activation = c.activation;
+  pc.layer_norm = c.layer_norm, pc.log_std_min = c.log_std_min, pc.log_std_max = c.log_std_max;
+  pc.output_scale = c.actor_output_scale;
+  return pc;
+}
+
+// A fresh actor exactly as SacModel(c) initializes its own (the first draws of Rng(c.seed)).
+template <class Scalar>
+policy::SquashedGaussianPolicy<Scalar> make_sac_actor(const SacConfig& c) {
+  policy::SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
+  Rng init_rng(c.seed);
+  a.init(init_rng);
+  return a;
+}
+
 template <class Scalar>
 struct SacModel {
   using VecS = nn::Vec<Scalar>;
@@ -24,11 +42,7 @@ struct SacModel {
   // Networks initialized from config.seed (actor, then q1, then q2, from one generator); targets start
   // equal to the critics. `config` as from resolved_sac_config.
   explicit SacModel(const SacConfig& c) {
-    policy::SquashedGaussianConfig pc;
-    pc.obs_dim = c.obs_dim, pc.act_dim = c.act_dim, pc.hidden = c.hidden, pc.activation = c.activation;
-    pc.layer_norm = c.layer_norm, pc.log_std_min = c.log_std_min, pc.log_std_max = c.log_std_max;
-    pc.output_scale = c.actor_output_scale;
-    actor = policy::SquashedGaussianPolicy<Scalar>(pc);
+    actor = policy::SquashedGaussianPolicy<Scalar>(sac_actor_config(c));
     nn::MlpConfig qc;
     qc.widths.push_back(c.obs_dim + c.act_dim);
     for (int h : c.hidden) qc.widths.push_back(h);
