@@ -103,6 +103,29 @@ int main() {
     learn::train(s, env, 20, rng);
     CHECK(s.updates() == 111 + 20 && s.env_steps() == 170);
   }
+  // The actor alone (what a controller reads): the saved actor's parameters, with or without the replay;
+  // a fresh one as SacModel initializes it; another shape or a non-SAC file refused.
+  {
+    learn::Sac<float> a(fixture_config());
+    systems::PendulumSwingup env;
+    Rng rng(12);
+    learn::train(a, env, 150, rng);
+    for (bool with_replay : {true, false}) {
+      learn::save_sac_checkpoint(ck, a, &rng, with_replay);
+      const auto actor = learn::load_sac_actor<float>(ck, fixture_config());
+      CHECK(actor.net().params() == a.model().actor.net().params());
+      CHECK(actor.obs_dim() == 3 && actor.act_dim() == 1);
+    }
+    CHECK(learn::make_sac_actor<float>(fixture_config()).net().params() ==
+          learn::Sac<float>(fixture_config()).model().actor.net().params());
+    learn::SacConfig other = fixture_config();
+    other.obs_dim = 4;
+    CHECK_THROWS(learn::load_sac_actor<float>(ck, other));
+    io::CheckpointWriter w;
+    w.text("learner", "ars");
+    w.save(ck2);
+    CHECK_THROWS(learn::load_sac_actor<float>(ck2, fixture_config()));
+  }
   fs::remove_all(dir);
   return minnorm_test::report();
 }
