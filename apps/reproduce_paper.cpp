@@ -12,6 +12,7 @@
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_report.hpp"
@@ -128,8 +129,7 @@ int main(int argc, char** argv) {
     bullet::WalkStudyConfig ws;
     ws.start_seeds = bullet::start_seed_range(bullet::evaluation_start_seed, walk_starts);
     ws.max_steps = walk_steps;
-    ws.milestones = {std::min(100, walk_steps), walk_steps};
-    if (ws.milestones[0] == ws.milestones[1]) ws.milestones.pop_back();
+    ws.milestones = bullet::walk_milestones(walk_steps);
     ws.threads = threads;
     ws.env = tc.env;
     const std::vector<bullet::StudyController> cs = {bullet::learned_study_controller("learned", *rr.kept_actor, tc.env),
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
     j.write((dir / "results.json").string());
 
     std::string md = "# Results (written by reproduce_paper)\n\ncommit " + commit + ", " + compiler() + ", " +
-                     std::to_string(threads) + " threads, " + io::detail::fmt(io::seconds_since(wall0)) + " s wall.\n\n";
+                     std::to_string(threads) + " threads, " + io::short_number(io::seconds_since(wall0)) + " s wall.\n\n";
     md += "## Double pendulum\n\n" + pendulum_md("Our defaults (train_pendulum)", ours, p_ours) +
           pendulum_md("The paper's setup (train_pendulum --preset paper)", paper, p_paper);
     char b[300];

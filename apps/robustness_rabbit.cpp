@@ -10,6 +10,7 @@
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/csv.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/progress.hpp"
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
     hm.xlabel = "plant mass scale";
     hm.colorbar_label = "steps";
     hm.vmin = 0, hm.vmax = max_steps;
-    for (double m : rc.mass_scales) hm.col_labels.push_back(io::detail::fmt(m));
+    for (double m : rc.mass_scales) hm.col_labels.push_back(io::short_number(m));
     for (const auto& n : rc.noises) hm.row_labels.push_back(level_label(n));
     const char* titles[] = {"nominal (x1 model)", "true model (x mass)", "learned (trained at x2)"};
     for (size_t k = 0; k < nk; ++k) hm.panels.push_back({titles[static_cast<int>(rc.controllers[k])], mean[k]});

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
     j.write(outputs.path("summary.json"));
     const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms
     bullet::write_walk_log(outputs.path("log.csv"), r, every);
-    const std::string title = controller + " controller (" + law + "), plant mass x" + io::detail::fmt(mass_scale);
+    const std::string title = controller + " controller (" + law + "), plant mass x" + io::short_number(mass_scale);
     bullet::write_walk_plots(outputs.path("tracking.svg"), r, title, every);
     bullet::write_stick_strip(outputs.path("walk.svg"), plant_model, r, 0.1);
     bullet::WalkAnimation anim;
@@ -134,7 +135,7 @@ int main(int argc, char** argv) {
 
     std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
                 law.c_str(), mass_scale, r.steps_walked,
-                r.fell ? (" then fell at " + io::detail::fmt(r.fall_time) + " s (" + r.fall_reason + ")").c_str() : "",
+                r.fell ? (" then fell at " + io::short_number(r.fall_time) + " s (" + r.fall_reason + ")").c_str() : "",
                 r.sim_seconds, r.wall_seconds);
     std::printf("speed %.3f m/s, torque rms %.2f / peak %.1f N m, ||y|| rms %.4f rad\n", r.mean_speed, r.torque_rms,
                 r.torque_peak, r.tracking_error_rms);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
@@ -77,8 +78,7 @@ int main(int argc, char** argv) {
     sc.start_seeds = bullet::start_seed_range(static_cast<std::uint64_t>(first_seed), starts);
     sc.perturbation = {sq, sv, !raw_starts};
     sc.max_steps = steps;
-    sc.milestones = {std::min(100, steps), steps};
-    if (sc.milestones[0] == sc.milestones[1]) sc.milestones.pop_back();
+    sc.milestones = bullet::walk_milestones(steps);
     sc.threads = threads;
     sc.noise = noise;
     sc.noise_seed = static_cast<std::uint64_t>(noise_seed);
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     bullet::write_study_walks_csv(outputs.path("walks.csv"), cs, walks);
     bullet::write_study_svg(outputs.path("walks.svg"),
                             "steps walked from " + std::to_string(starts) + " perturbed starts (x" +
-                                io::detail::fmt(mass_scale) + " plant, cap " + std::to_string(steps) + ")",
+                                io::short_number(mass_scale) + " plant, cap " + std::to_string(steps) + ")",
                             dist, steps);
     if (curve) {
       std::vector<bullet::StudyCurvePoint> pts;

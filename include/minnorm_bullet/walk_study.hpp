@@ -41,6 +41,9 @@ StudyController true_model_study_controller(const RabbitEnvConfig& ec);
 StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec);
 
+// The milestones a study of walks capped at max_steps reports: 100 steps and the cap (one of them if equal).
+std::vector<int> walk_milestones(int max_steps);
+
 struct WalkStudyConfig {
   std::vector<std::uint64_t> start_seeds = start_seed_range(evaluation_start_seed, 20);
   StartPerturbation perturbation{};  // 0.025 rad, 0.1 rad/s (perturbed_start.hpp); the swing toe lifted onto the ground

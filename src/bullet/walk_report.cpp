@@ -11,6 +11,7 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/io/csv.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
@@ -47,7 +48,7 @@ void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesig
       .set("pre_impact_change2_median", r.pre_impact_change_quantile(0.5, 20, 2))
       .set("period", period_name(r.period().period))
       .set("torque_change_mean", r.torque_change_mean)
-      .set("torque_power_above_" + io::detail::fmt(r.torque_cut_hz) + "hz", r.torque_power_above);
+      .set("torque_power_above_" + io::short_number(r.torque_cut_hz) + "hz", r.torque_power_above);
 }
 
 std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& design) {
@@ -135,7 +136,7 @@ void write_stick_strip(const std::string& path, const rabbit::Model& m, const Wa
       c.line(X(knee(0)), Y(knee(1)), X(toe(0)), Y(toe(1)), color, 1.5);
     }
   }
-  c.text(10, 16, "stance leg blue, swing leg red; one figure every " + io::detail::fmt(period) + " s", 12);
+  c.text(10, 16, "stance leg blue, swing leg red; one figure every " + io::short_number(period) + " s", 12);
   c.write(path);
 }
 
@@ -190,10 +191,10 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
       const double k0 = static_cast<double>(f) / static_cast<double>(frames.size());
       const double k1 = static_cast<double>(f + 1) / static_cast<double>(frames.size());
       const std::string values = f == 0 ? "1;0" : "0;1;0";
-      const std::string times = f == 0 ? "0;" + io::detail::fmt(k1) : "0;" + io::detail::fmt(k0) + ";" + io::detail::fmt(k1);
+      const std::string times = f == 0 ? "0;" + io::short_number(k1) : "0;" + io::short_number(k0) + ";" + io::short_number(k1);
       svg += std::string("<g opacity='") + (f == 0 ? "1" : "0") +
              "'><animate attributeName='opacity' calcMode='discrete' repeatCount='indefinite' dur='" +
-             io::detail::fmt(dur) + "s' values='" + values + "' keyTimes='" + times + "'/>\n";
+             io::short_number(dur) + "s' values='" + values + "' keyTimes='" + times + "'/>\n";
     }
     // Ground ticks every 0.25 m in the world.
     for (double x = std::floor((cx - width / 2 / scale) / 0.25) * 0.25; x < cx + width / 2 / scale; x += 0.25)

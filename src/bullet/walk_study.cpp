@@ -13,6 +13,7 @@
 #include "minnorm/core/require.hpp"
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/io/csv.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 
@@ -34,6 +35,12 @@ StudyController model_controller(std::string name, const RabbitEnvConfig& ec, do
           }};
 }
 }  // namespace
+
+std::vector<int> walk_milestones(int max_steps) {
+  MINNORM_REQUIRE(max_steps >= 1, "walk_milestones: max_steps ", max_steps, ", expected >= 1");
+  if (max_steps <= 100) return {max_steps};
+  return {100, max_steps};
+}
 
 StudyController nominal_study_controller(const RabbitEnvConfig& ec) { return model_controller("nominal", ec, 1.0); }
 StudyController true_model_study_controller(const RabbitEnvConfig& ec) {
@@ -163,7 +170,7 @@ io::Json distribution_json(const WalkDistribution& d) {
   j.set("pre_impact_change_median", d.pre_impact_change_median);
   j.set("pre_impact_change2_median", d.pre_impact_change2_median);
   j.set("torque_change_mean_median", d.torque_change_mean_median);
-  j.set("torque_power_above_" + io::detail::fmt(d.torque_cut_hz) + "hz_median", d.torque_power_above_median);
+  j.set("torque_power_above_" + io::short_number(d.torque_cut_hz) + "hz_median", d.torque_power_above_median);
   io::Json periods;
   for (Period p : {Period::one, Period::two, Period::neither, Period::unknown})
     periods.set(period_name(p), d.periods[static_cast<size_t>(p)]);

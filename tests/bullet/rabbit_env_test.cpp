@@ -49,7 +49,7 @@ void reward_by_hand(const bullet::RabbitEnv::Action& a, int pre_steps, bool expe
   CHECK_NEAR(s.delta, delta, 1e-6 * (1 + std::abs(delta)));
   CHECK_NEAR(r.reward, reward, 1e-9 * (1 + std::abs(reward)));
   std::printf("reward: u = %s, V %.4f -> %.4f, Delta~ %.3f, reward %.6f (hand %.6f)\n",
-              io::detail::fmt(u.norm()).c_str(), V0, V1, delta, r.reward, reward);
+              io::short_number(u.norm()).c_str(), V0, V1, delta, r.reward, reward);
   // The observation carries q, qdot, u_m / S and tau, and no mass.
   const auto o = env.observation();
   CHECK_MATRIX_NEAR(o.head<7>(), q1, 0.0);

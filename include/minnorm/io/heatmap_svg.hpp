@@ -109,7 +109,7 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
   for (double t : detail::nice_ticks(h.vmin, h.vmax, 4)) {
     const double y = top + ph * (1 - (t - h.vmin) / (h.vmax - h.vmin));
     c.line(bx + bw, y, bx + bw + 4, y, "#444");
-    c.text(bx + bw + 6, y + 3, detail::fmt(t), 10);
+    c.text(bx + bw + 6, y + 3, short_number(t), 10);
   }
   if (!h.colorbar_label.empty()) c.text(bx + bw / 2, top - 10, h.colorbar_label, 11, "middle");
   for (size_t i = 0; i < h.notes.size(); ++i)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/format.hpp"
 
 namespace minnorm::io {
 
@@ -131,11 +132,6 @@ inline std::vector<double> log_ticks(double lo, double hi) {
   }
   return t.size() >= 2 ? t : nice_ticks(lo, hi);  // (a range too narrow for two round values: even spacing)
 }
-inline std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 }  // namespace detail
 
 inline std::string render_svg(const Figure& fig) {
@@ -174,13 +170,13 @@ inline std::string render_svg(const Figure& fig) {
     for (double t : pan.log_x ? detail::log_ticks(xlo, xhi) : detail::nice_ticks(xlo, xhi)) {
       c.line(Xt(t), py + ph, Xt(t), py + ph + 4, "#444");
       c.line(Xt(t), py, Xt(t), py + ph, "#eee");
-      c.text(Xt(t), py + ph + 16, detail::fmt(pan.log_x ? std::pow(10.0, t) : t), 10, "middle");
+      c.text(Xt(t), py + ph + 16, short_number(pan.log_x ? std::pow(10.0, t) : t), 10, "middle");
     }
     for (double t : detail::nice_ticks(ylo, yhi)) {
       const double yy = py + ph * (1 - (t - ylo) / (yhi - ylo));
       c.line(px - 4, yy, px, yy, "#444");
       c.line(px, yy, px + pw, yy, "#eee");
-      c.text(px - 6, yy + 3, pan.log_y ? "1e" + detail::fmt(t) : detail::fmt(t), 10, "end");
+      c.text(px - 6, yy + 3, pan.log_y ? "1e" + short_number(t) : short_number(t), 10, "end");
     }
     c.text(px + pw / 2, py + ph + 34, pan.xlabel, 11, "middle");
     c.text(px - 52, py + ph / 2, pan.ylabel, 11, "middle", -90);

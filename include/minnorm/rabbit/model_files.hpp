@@ -1,12 +1,13 @@
 // The --model (URDF) and --gait flags every RABBIT app reads: by default the project's (or the installed)
 // models/rabbit.urdf and models/rabbit_gait.txt. load() reads both; a bad file ends the app with one line
-// naming file, line and element (io::ParseError: exit 2 through io::run_app).
+// naming file, line and element (io::ParseError: exit 2 through io::run_app). No command-line parser here:
+// add_flags takes any parser with add(name, value, help) (the apps' io::Cli), so a library user need not have one.
 #pragma once
 
 #include <string>
 
-#include "minnorm/io/cli.hpp"
 #include "minnorm/rabbit/gait_file.hpp"
+#include "minnorm/rabbit/models_dir.hpp"
 #include "minnorm/rabbit/urdf_model.hpp"
 
 namespace minnorm::rabbit {
@@ -17,7 +18,8 @@ struct RabbitModelFiles {
   RabbitDescription description{};  // set by load()
   Gait gait = published_gait();      // set by load()
 
-  void add_flags(io::Cli& cli) {
+  template <class Cli>
+  void add_flags(Cli& cli) {
     cli.add("model", model_path, "RABBIT model, a URDF file (rabbit/urdf_model.hpp)")
         .add("gait", gait_path, "RABBIT gait file (rabbit/gait_file.hpp)");
   }
