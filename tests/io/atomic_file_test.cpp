@@ -144,6 +144,43 @@ int main() {
   fs::create_directories(out / ".staging.1");
   { OutputSet set(out); }
   CHECK(!fs::exists(out / ".staging.999999999") && fs::exists(out / ".staging.1"));
+  fs::remove_all(out / ".staging.1");
+  // An AtomicFile's temporary of a dead process is removed too; a live one's (pid 1) is kept.
+  dump(out / "curve.csv.tmp.999999999", "half");
+  dump(out / "curve.csv.tmp.1", "live");
+  { OutputSet set(out); }
+  CHECK(!fs::exists(out / "curve.csv.tmp.999999999") && fs::exists(out / "curve.csv.tmp.1"));
+  fs::remove(out / "curve.csv.tmp.1");
+  // A destination that cannot take its file is found before any file moves: the old files stay.
+  fs::create_directories(out / "plot.svg");
+  try {
+    OutputSet set(out);
+    write_file_atomic(set.path("summary.json"), "newer summary");
+    write_file_atomic(set.path("plot.svg"), "svg");
+    set.publish();
+    CHECK(false);
+  } catch (const WriteError& e) {
+    CHECK(std::string(e.what()).find((out / "plot.svg").string() + "': is a directory") != std::string::npos);
+  }
+  CHECK(slurp(out / "summary.json") == "new summary" && entries(out) == 3);
+  fs::remove(out / "plot.svg");
+  // Names with folders are staged and published there.
+  {
+    OutputSet set(out);
+    write_file_atomic(set.path("figures/a.svg"), "a");
+    set.publish();
+  }
+  CHECK(slurp(out / "figures" / "a.svg") == "a" && entries(out) == 3);
+  fs::remove_all(out / "figures");
+  // A run killed during publish (its marker lists the files; one was moved, one is still staged): the next
+  // OutputSet in the folder finishes that publish, so both appear, and removes the marker and staging folder.
+  fs::create_directories(out / ".staging.999999999");
+  dump(out / ".staging.999999999" / "curve.csv", "killed curve");
+  dump(out / "summary.json", "killed summary");
+  dump(out / ".publishing.999999999", "summary.json\ncurve.csv\n");
+  { OutputSet set(out); }
+  CHECK(slurp(out / "summary.json") == "killed summary" && slurp(out / "curve.csv") == "killed curve");
+  CHECK(entries(out) == 2);
 
   fs::remove_all(dir);
   return minnorm_test::report();

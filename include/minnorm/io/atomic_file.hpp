@@ -1,7 +1,7 @@
 // Output files that are either complete or absent: AtomicFile writes to "<path>.tmp.<pid>" in the same
 // folder and renames it over <path> only after every byte was written and flushed without error; on any
 // error (or without commit) the temporary file is removed and WriteError names the path. OutputSet
-// publishes several such files together at the end of a run (see below).
+// publishes several such files together at the end of a run, also after a kill (see below).
 #pragma once
 
 #include <signal.h>
@@ -96,17 +96,23 @@ inline void write_file_atomic(const std::string& path, std::string_view text) {
   f.commit();
 }
 
-// The outputs of one run, published together: every file is written (each atomically) into a staging
-// folder "<dir>/.staging.<pid>" and publish() moves them all into <dir> at the end. An interrupted run
-// thus leaves the previous run's files untouched (plus the staging folder, removed by the next run in that
-// folder), never a mix of new and old; the only window is publish() itself, a few renames. Without publish()
-// (an error) the staging folder is removed.
+// The outputs of one run, published together. Every file is written (each atomically) into a staging folder
+// "<dir>/.staging.<pid>"; publish() first writes the marker "<dir>/.publishing.<pid>", then renames each staged
+// file into <dir>, then removes the marker. What a reader can rely on after a kill at any point:
+// - killed before the marker exists: <dir> holds the previous run's files untouched (no new file, no temporary);
+// - killed while the marker exists (during the renames): the next OutputSet in <dir> finishes that publish from
+//   the staging folder before anything else, so the dead run's files all appear then; while a ".publishing.*"
+//   marker is in <dir> its files may be a mix of two runs, and only then;
+// - without the marker, every file a run published is from that run.
+// The next OutputSet in <dir> also removes what dead processes left there: staging folders, and "<file>.tmp.<pid>"
+// of an AtomicFile. Names may hold folders ("figures/a.svg"); without publish() (an error) nothing is published.
 class OutputSet {
  public:
   explicit OutputSet(const std::filesystem::path& dir)
-      : dir_(dir), staging_(dir / (".staging." + std::to_string(::getpid()))) {
+      : dir_(dir), staging_(dir / (".staging." + std::to_string(::getpid()))),
+        marker_(dir / (".publishing." + std::to_string(::getpid()))) {
     std::error_code ec;
-    remove_stale_staging(dir);
+    recover(dir);
     std::filesystem::remove_all(staging_, ec);
     std::filesystem::create_directories(staging_, ec);
     if (ec) throw WriteError("cannot write '" + staging_.string() + "': " + ec.message());
@@ -118,40 +124,82 @@ class OutputSet {
     std::filesystem::remove_all(staging_, ec);
   }
 
-  // Where to write the output `name` now (inside the staging folder).
+  // Where to write the output `name` now (inside the staging folder; its sub-folders are made).
   std::string path(const std::string& name) {
     names_.push_back(name);
-    return (staging_ / name).string();
+    const std::filesystem::path p = staging_ / name;
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) throw WriteError("cannot write '" + p.string() + "': " + ec.message());
+    return p.string();
   }
   // Where `name` will be after publish().
   std::string final_path(const std::string& name) const { return (dir_ / name).string(); }
 
-  // Moves every staged file that was written into the output folder.
+  // Moves every staged file that was written into the output folder. A destination that cannot take a file
+  // (a folder of that name, a folder that cannot be made) is found before any file moves.
   void publish() {
     namespace fs = std::filesystem;
+    std::vector<std::string> staged;
     for (const std::string& n : names_) {
       std::error_code ec;
       if (!fs::exists(staging_ / n, ec)) continue;
+      fs::create_directories((dir_ / n).parent_path(), ec);
+      if (ec) throw WriteError("cannot write '" + final_path(n) + "': " + ec.message());
+      if (fs::is_directory(dir_ / n, ec)) throw WriteError("cannot write '" + final_path(n) + "': is a directory");
+      staged.push_back(n);
+    }
+    std::string list;
+    for (const std::string& n : staged) list += n + "\n";
+    write_file_atomic(marker_.string(), list);
+    for (const std::string& n : staged) {
+      std::error_code ec;
       fs::rename(staging_ / n, dir_ / n, ec);
       if (ec) throw WriteError("cannot write '" + final_path(n) + "': " + ec.message());
     }
+    std::error_code ec;
+    fs::remove(marker_, ec);
     names_.clear();
   }
 
  private:
-  // Staging folders of killed runs: those whose process no longer exists.
-  static void remove_stale_staging(const std::filesystem::path& dir) {
+  // The pid in "<prefix><pid>" (or "<anything><prefix><pid>" with anywhere), if that process no longer exists.
+  static bool dead_pid_suffix(const std::string& n, const std::string& prefix, bool anywhere) {
+    const std::size_t at = anywhere ? n.rfind(prefix) : (n.rfind(prefix, 0) == 0 ? 0 : std::string::npos);
+    if (at == std::string::npos || (anywhere && at == 0)) return false;
+    const char* digits = n.c_str() + at + prefix.size();
+    char* end = nullptr;
+    errno = 0;
+    const long pid = std::strtol(digits, &end, 10);
+    if (end == digits || *end != '\0' || pid <= 0 || errno) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+  }
+  // What killed runs left in dir: an unfinished publish is finished (its marker lists the files, the staging
+  // folder holds those not yet moved), then their staging folders and temporary files are removed.
+  static void recover(const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-      const std::string n = e.path().filename().string();
-      if (n.rfind(".staging.", 0) != 0) continue;
-      char* end = nullptr;
-      const long pid = std::strtol(n.c_str() + 9, &end, 10);
-      if (pid > 0 && *end == '\0' && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-        std::filesystem::remove_all(e.path(), ec);
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(dir, ec)) entries.push_back(e.path());
+    for (const fs::path& p : entries) {
+      const std::string n = p.filename().string();
+      if (!dead_pid_suffix(n, ".publishing.", false)) continue;
+      const fs::path staging = dir / (".staging." + n.substr(12));
+      std::ifstream in(p);
+      for (std::string name; std::getline(in, name);) {
+        if (name.empty() || !fs::exists(staging / name, ec)) continue;  // moved before the kill
+        fs::create_directories((dir / name).parent_path(), ec);
+        fs::rename(staging / name, dir / name, ec);
+        if (ec) throw WriteError("cannot write '" + (dir / name).string() + "': " + ec.message());
+      }
+      fs::remove(p, ec);
+    }
+    for (const fs::path& p : entries) {
+      const std::string n = p.filename().string();
+      if (dead_pid_suffix(n, ".staging.", false) || dead_pid_suffix(n, ".tmp.", true)) fs::remove_all(p, ec);
     }
   }
-  std::filesystem::path dir_, staging_;
+  std::filesystem::path dir_, staging_, marker_;
   std::vector<std::string> names_;
 };
 
