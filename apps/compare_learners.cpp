@@ -72,9 +72,10 @@ int main(int argc, char** argv) {
     }
     cfg.run.epochs = static_cast<int>(epochs);
     cfg.progress = !quiet;
-    const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(io::prepare_out_dir(out));
     const LearnerComparison c = compare_learners(cfg);
-    write_comparison_report(dir, cfg, c);
+    write_comparison_report(outputs, cfg, c);
+    outputs.publish();
     std::printf("%zu runs of %.0f s of data (%d epochs x %d rollouts), %d seeds: %.0f s wall, %.0f s CPU, %d threads\n",
                 c.runs.size(), cfg.run.epochs * cfg.run.rollouts * cfg.run.dt, cfg.run.epochs, cfg.run.rollouts, cfg.seeds,
                 c.wall_seconds, c.cpu_seconds, cfg.threads);

@@ -49,8 +49,9 @@ PendulumRun pendulum_run(const PendulumExperimentConfig& cfg, const fs::path& di
   const auto t0 = std::chrono::steady_clock::now();
   PendulumRun run{run_pendulum_experiment(cfg), 0};
   run.seconds = io::seconds_since(t0);
-  fs::create_directories(dir);
-  write_pendulum_report(dir, cfg, run.r);
+  io::OutputSet outputs(io::prepare_out_dir(dir.string()));
+  write_pendulum_report(outputs, cfg, run.r);
+  outputs.publish();
   return run;
 }
 io::Json pendulum_json(const PendulumExperimentConfig& cfg, const PendulumRun& p) {
@@ -97,7 +98,8 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     files.load();
     const fs::path dir = io::prepare_out_dir(out), run_dir = io::prepare_out_dir(runs);
-    fs::create_directories(dir / "figures");
+    // The figures, results.json and results.md appear together at the end (each run folder on its own).
+    io::OutputSet results(dir);
     const auto wall0 = std::chrono::steady_clock::now();
 
     // Double pendulum: our defaults (Fig. 1, 2b) and the paper's setup.
@@ -146,11 +148,12 @@ int main(int argc, char** argv) {
         {run_dir / "pendulum" / "trajectories.svg", "fig2b_trajectories.svg"},
         {rabbit_dir / "learning_curve.svg", "fig3_rabbit_learning_curve.svg"},
         {rabbit_dir / "comparison.svg", "fig4_rabbit_tracking.svg"}};
-    for (const auto& [from, name] : figures) fs::copy_file(from, dir / "figures" / name, fs::copy_options::overwrite_existing);
+    for (const auto& [from, name] : figures)
+      fs::copy_file(from, results.path("figures/" + std::string(name)), fs::copy_options::overwrite_existing);
     // The learned walk on the x2 plant from the first evaluation start, animated (plays in a browser).
     bullet::WalkAnimation anim;
     anim.title = "learned controller, RABBIT with every mass x2 (Bullet, 1 ms)";
-    bullet::write_walk_animation((dir / "figures" / "rabbit_walk_animation.svg").string(),
+    bullet::write_walk_animation(results.path("figures/rabbit_walk_animation.svg"),
                                  tc.env.base_model.scaled(tc.env.plant_mass_scale), rr.evaluation.first_walk(0), anim);
 
     io::Json j, rabbit, long_walks;
@@ -162,7 +165,7 @@ int main(int argc, char** argv) {
     for (const auto& d : dist) long_walks.set(d.name, bullet::distribution_json(d));
     rabbit.set("long_walks", long_walks);
     j.set("rabbit", rabbit).set("wall_seconds", io::seconds_since(wall0));
-    j.write((dir / "results.json").string());
+    j.write(results.path("results.json"));
 
     std::string md = "# Results (written by reproduce_paper)\n\ncommit " + commit + ", " + compiler() + ", " +
                      std::to_string(threads) + " threads, " + io::detail::fmt(io::seconds_since(wall0)) + " s wall.\n\n";
@@ -177,7 +180,8 @@ int main(int argc, char** argv) {
                   walk_starts, static_cast<unsigned long long>(bullet::evaluation_start_seed), walk_steps, walk_seconds);
     md += b;
     for (const auto& d : dist) md += "- " + bullet::distribution_line(d) + "\n";
-    io::write_file_atomic((dir / "results.md").string(), md);
+    io::write_file_atomic(results.path("results.md"), md);
+    results.publish();
     std::printf("%s", md.c_str());
     std::printf("wrote %s/figures, %s/results.json, %s/results.md\n", out.c_str(), out.c_str(), out.c_str());
     return 0;

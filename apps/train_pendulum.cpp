@@ -73,15 +73,16 @@ int main(int argc, char** argv) {
     cfg.progress = !quiet;
     PendulumControllerFile file;
     if (!evaluate_file.empty()) io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
-    const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(io::prepare_out_dir(out));  // every file appears at publish(), together
     const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
     if (!evaluate_file.empty()) cfg = pendulum_config_of(file, cfg);  // report the file's settings, not the defaults
     std::string policy_file;
     if (evaluate_file.empty() && r.controller) {
-      policy_file = (dir / "policy.ckpt").string();
-      save_pendulum_controller(policy_file, *r.controller);
+      policy_file = outputs.final_path("policy.ckpt");
+      save_pendulum_controller(outputs.path("policy.ckpt"), *r.controller);
     }
-    write_pendulum_report(dir, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
+    write_pendulum_report(outputs, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
+    outputs.publish();
     std::printf("learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, "
                 "eval %.1f s\n",
                 cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,

@@ -289,6 +289,20 @@ if(MINNORM_BUILD_APPS AND TARGET simulate_rabbit AND NOT simulate_rabbit_SKIPPED
     COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DMODELS=${PROJECT_SOURCE_DIR}/models
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_model_flag -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_model_flag.cmake)
 endif()
+# A run's files are published together: one that fails to publish leaves every old file (exit 1 naming the path),
+# and what a dead process left in the folder (a "<file>.tmp.<pid>", a staging folder) is removed by the next run.
+if(MINNORM_BUILD_APPS)
+  set(pendulum_tiny --epochs 20 --oracle-states 200 --test-states 200 --stabilize-states 1 --centres 8 --quiet)
+  minnorm_app_test(NAME train_pendulum_publish_conflict APP train_pendulum EXPECTED 1 SCRIPT old_outputs.cmake
+    PATTERN "^train_pendulum: error: cannot write 'out/trajectories.svg': is a directory$"
+    VARS -DCONFLICT=trajectories.svg ARGS ${pendulum_tiny} --out out)
+  minnorm_app_test(NAME train_pendulum_dead_leftovers_removed APP train_pendulum EXPECTED 0 SCRIPT old_outputs.cmake
+    ARGS ${pendulum_tiny} --out out)
+  minnorm_app_test(NAME compare_learners_publish_conflict APP compare_learners EXPECTED 1 SCRIPT old_outputs.cmake
+    PATTERN "^compare_learners: error: cannot write 'out/compare_learners.svg': is a directory$"
+    VARS -DCONFLICT=compare_learners.svg ARGS --data-seconds 2 --dt 0.05 --lambda 10 --seeds 1 --centres 8
+    --test-states 100 --oracle-states 100 --eval-states 50 --curve-points 2 --learners fit --quiet --out out)
+endif()
 # An interrupted run (killed) leaves the previous run's outputs as they were.
 if(MINNORM_BUILD_APPS AND TARGET train_swingup)
   add_test(NAME apps/train_swingup_interrupted

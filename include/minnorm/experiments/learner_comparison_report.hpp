@@ -152,11 +152,12 @@ inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const Le
   return fig;
 }
 
-inline void write_comparison_report(const std::filesystem::path& out, const LearnerComparisonConfig& cfg,
+// Into `out`'s staging folder; the caller publishes.
+inline void write_comparison_report(io::OutputSet& out, const LearnerComparisonConfig& cfg,
                                     const LearnerComparison& c) {
-  comparison_summary(cfg, c).write((out / "summary.json").string());
-  write_comparison_csv((out / "compare_learners.csv").string(), c);
-  io::write_svg((out / "compare_learners.svg").string(), comparison_figure(cfg, c));
+  comparison_summary(cfg, c).write(out.path("summary.json"));
+  write_comparison_csv(out.path("compare_learners.csv"), c);
+  io::write_svg(out.path("compare_learners.svg"), comparison_figure(cfg, c));
 }
 
 }  // namespace minnorm

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
@@ -65,11 +66,12 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   return j;
 }
 
-inline void write_pendulum_report(const std::filesystem::path& out, const PendulumExperimentConfig& cfg,
-                                  const PendulumResult& r, const std::string& policy_file = "") {
-  pendulum_summary(cfg, r, policy_file).write((out / "summary.json").string());
+// Into `out`'s staging folder; the caller publishes (with the policy file, when there is one).
+inline void write_pendulum_report(io::OutputSet& out, const PendulumExperimentConfig& cfg, const PendulumResult& r,
+                                  const std::string& policy_file = "") {
+  pendulum_summary(cfg, r, policy_file).write(out.path("summary.json"));
   {
-    io::CsvWriter csv((out / "controller_eval.csv").string(),
+    io::CsvWriter csv(out.path("controller_eval.csv"),
                       {"x1", "x2", "x3", "x4", "u_hat1", "u_hat2", "u_star1", "u_star2", "u_model1", "u_model2"});
     for (size_t i = 0; i < r.eval_states.size(); ++i) {
       const auto& x = r.eval_states[i];
@@ -79,7 +81,7 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
     csv.close();
   }
   {
-    io::CsvWriter csv((out / "learning_curve.csv").string(),
+    io::CsvWriter csv(out.path("learning_curve.csv"),
                       {"epoch", "data_seconds", "loss", "R", "R_total", "mean_u2"});
     io::Series loss{"learned", {}, {}}, oracle{"oracle", {}, {}}, rt{"learned", {}, {}}, rto{"oracle", {}, {}},
         rtm{"model only", {}, {}};
@@ -103,11 +105,11 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
     fig.panels.push_back({"data loss on the test states (log)", "seconds of data", "loss", {loss, oracle}});
     fig.panels.push_back({"R_total against u* (log)", "seconds of data", "R_total", {rt, rto, rtm}});
     for (auto& panel : fig.panels) panel.log_y = true;
-    io::write_svg((out / "learning_curve.svg").string(), fig);
+    io::write_svg(out.path("learning_curve.svg"), fig);
   }
   {
     // Rows for every controller; the figure shows u* (solid) and learned (dashed), one colour per start.
-    io::CsvWriter csv((out / "trajectories.csv").string(), {"start", "controller", "t", "q1", "q2", "q1dot", "q2dot"});
+    io::CsvWriter csv(out.path("trajectories.csv"), {"start", "controller", "t", "q1", "q2", "q1dot", "q2dot"});
     io::Figure fig;
     fig.title = "true plant from four starts: u* solid, learned dashed (control updated every 0.1 ms)";
     fig.panel_height = 260;
@@ -127,7 +129,7 @@ inline void write_pendulum_report(const std::filesystem::path& out, const Pendul
     p1.y_min = p2.y_min = -1.0, p1.y_max = p2.y_max = 1.0;
     fig.panels = {p1, p2};
     csv.close();
-    io::write_svg((out / "trajectories.svg").string(), fig);
+    io::write_svg(out.path("trajectories.svg"), fig);
   }
 }
 
