@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
 
     const rabbit::Gait gait = files.gait;
     const rabbit::Model truth = files.model(2.0);
+    torque_limit = truth.torque_box(torque_limit);  // the model's effort limit caps the flag
     rabbit::ControllerConfig free_cc, bounded_cc;
     bounded_cc.torque_limit = torque_limit;
     const rabbit::RabbitController true_closed(truth, gait, free_cc), true_bounded(truth, gait, bounded_cc);
@@ -77,8 +78,8 @@ int main(int argc, char** argv) {
     // published start; should a walk end early, more walks from perturbed starts (seeded) fill the rest.
     bullet::RabbitEnvConfig ec;
     ec.plant_mass_scale = 2.0;
-    bullet::use_model_files(ec, files);
     ec.torque_limit = torque_limit;
+    bullet::use_model_files(ec, files);
     std::vector<Q> qs, vs;
     qs.reserve(static_cast<size_t>(states)), vs.reserve(static_cast<size_t>(states));
     int walks = 0, steps_recorded = 0;

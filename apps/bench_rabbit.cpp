@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     const rabbit::Model model = files.model();
     const rabbit::Gait gait = files.gait;
     rabbit::ControllerConfig cc_free, cc_bounded;
-    cc_bounded.torque_limit = 150;
+    cc_bounded.torque_limit = model.torque_box(150);
     const rabbit::RabbitController closed_form(model, gait, cc_free), bounded(model, gait, cc_bounded);
     const rabbit::RabbitController& in_loop = torque_limit > 0 ? bounded : closed_form;
     bullet::RabbitPlantConfig pc;

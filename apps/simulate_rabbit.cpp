@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
              {"min-norm", "min-norm-yddot", "pd"})
         .add("mass-scale", mass_scale, "plant mass scale (masses, inertias, rotor)", 0.1, 10.0)
         .add("steps", steps, "walking steps to simulate", 1, 100000)
-        .add("torque-limit", torque_limit, "per-joint torque bound in N m, 0 = none (public code: 150)", 0.0, 1e4)
+        .add("torque-limit", torque_limit,
+             "per-joint torque bound in N m, at most the model's effort limit; 0 = that limit alone (public code: 150)",
+             0.0, 1e4)
         .add("eps", eps, "RES-CLF eps", 1e-3, 1.0)
         .add("seed", seed, "perturb the start (0.025 rad, 0.1 rad/s normal) with this seed; -1 = none", -1L,
              std::numeric_limits<long>::max())
@@ -62,10 +64,12 @@ int main(int argc, char** argv) {
     const rabbit::Gait gait = files.gait;
     const rabbit::Model plant_model = files.model(mass_scale);
     const rabbit::Model ctrl_model = files.model(controller == "true" ? mass_scale : 1.0);
+    // The box the actuators apply: the flag's, cut to the model's effort limit (with 0, that limit alone).
+    const double box = plant_model.torque_box(torque_limit);
     rabbit::ControllerConfig cc;
     cc.law = rabbit::parse_law(law);
     cc.clf.eps = eps;
-    if (torque_limit > 0) cc.torque_limit = torque_limit;
+    if (torque_limit > 0) cc.torque_limit = box;
     const rabbit::RabbitController ctrl(ctrl_model, gait, cc);
     // The learned residual (train_rabbit): u = u_m + S tanh(mu(obs)) on the x1 model's law (a).
     std::shared_ptr<bullet::LearnedRabbitController<float>> learned;
@@ -75,7 +79,7 @@ int main(int argc, char** argv) {
       learn::Sac<float> sac(bullet::rabbit_sac_config(0));
       io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
       learned = std::make_shared<bullet::LearnedRabbitController<float>>(
-          sac.actor(), gait, residual_limit, torque_limit > 0 ? torque_limit : 1e9, files.model());
+          sac.actor(), gait, residual_limit, box, files.model());
     } else if (!policy_file.empty()) {
       throw io::UsageError("--policy needs --controller learned");
     }
@@ -95,7 +99,7 @@ int main(int argc, char** argv) {
 
     bullet::WalkConfig wc;
     wc.max_steps = steps;
-    wc.torque_limit = torque_limit;
+    wc.torque_limit = box;
     io::ProgressBar bar(steps, "walk", !quiet);
     bullet::LearnedRabbitController<float>::Workspace learned_ws;
     const bullet::WalkController control = bullet::noisy_controller(
@@ -114,7 +118,7 @@ int main(int argc, char** argv) {
     j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
                                                                                       ctrl_model.mass_scale);
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
-    j.set("torque_limit", torque_limit).set("eps", eps).set("seed", seed).set("steps_requested", steps);
+    j.set("torque_limit", box).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
     j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
     j.set("noise_seed", noise_seed);

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
     bullet::use_model_files(sc.env, files);
+    torque_limit = sc.env.torque_limit;  // cut to the model's effort limit
     std::vector<bullet::StudyController> cs;
     std::vector<long long> curve_steps;  // env step and run of each controller's snapshot (--curve)
     std::vector<std::string> curve_runs;

@@ -63,9 +63,11 @@ struct RabbitEnvConfig {
   rabbit::Model base_model{};
 };
 
-// The model, gait and toe radius of the apps' --model / --gait files into an environment's configuration.
+// The model, gait and toe radius of the apps' --model / --gait files into an environment's configuration; its
+// torque box is cut to the model's effort limit (call it after setting env.torque_limit).
 inline void use_model_files(RabbitEnvConfig& env, const rabbit::RabbitModelFiles& files) {
   env.base_model = files.model();
+  env.torque_limit = env.base_model.torque_box(env.torque_limit);
   env.plant.gait = files.gait;
   env.plant.toe_radius = files.description.toe_radius;
 }

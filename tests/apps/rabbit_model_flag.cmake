@@ -1,6 +1,7 @@
 # --model reaches the plant: simulate_rabbit on a copy of models/rabbit.urdf with the torso mass doubled
 # walks a different plant than on the original (total mass and dynamics differ); a copy with an absurd mass
-# is refused with one line naming file, line, element and value (exit 2).
+# is refused with one line naming file, line, element and value (exit 2); a copy whose joints' effort limit is
+# 10 N m walks with that box (reported, and no torque beyond it) under --torque-limit 150.
 cmake_policy(VERSION 3.20)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
@@ -13,6 +14,8 @@ string(REPLACE "<mass value=\"12.0\"/>" "<mass value=\"24.0\"/>" heavy_text "${u
 file(WRITE ${OUT}/heavy_torso.urdf "${heavy_text}")
 string(REPLACE "<mass value=\"12.0\"/>" "<mass value=\"1e300\"/>" absurd_text "${urdf}")
 file(WRITE ${OUT}/absurd_torso.urdf "${absurd_text}")
+string(REPLACE "effort=\"150\"" "effort=\"10\"" weak_text "${urdf}")
+file(WRITE ${OUT}/weak_actuators.urdf "${weak_text}")
 foreach(run default heavy)
   set(model_args "")
   if(run STREQUAL "heavy")
@@ -50,4 +53,16 @@ message(STATUS "absurd: exit ${rc}: ${err}")
 if(NOT rc EQUAL 2 OR NOT err MATCHES "absurd_torso.urdf:[0-9]+: link 'torso': mass 1e\\+300 kg is outside" OR
    err MATCHES "\n" OR EXISTS ${OUT}/absurd)
   message(FATAL_ERROR "exit ${rc}, stderr '${err}'")
+endif()
+execute_process(COMMAND ${SIMULATE} --steps 3 --quiet --torque-limit 150 --model ${OUT}/weak_actuators.urdf
+                --out ${OUT}/weak RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate_rabbit (effort 10) failed (${rc})\n${out}\n${err}")
+endif()
+file(READ ${OUT}/weak/summary.json summary_weak)
+string(JSON box GET "${summary_weak}" torque_limit)
+string(JSON peak GET "${summary_weak}" torque_peak)
+message(STATUS "effort 10: torque_limit ${box}, torque_peak ${peak}")
+if(NOT box STREQUAL "10" OR peak GREATER 10.000001)
+  message(FATAL_ERROR "effort=\"10\": torque_limit ${box}, torque_peak ${peak} N m (expected 10 and at most 10)")
 endif()

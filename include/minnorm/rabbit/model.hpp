@@ -19,8 +19,13 @@ struct Link {
 struct Model {
   Link torso{12.0, 0.625, 0.24, 1.33}, femur{6.8, 0.4, 0.11, 0.47}, tibia{3.2, 0.4, 0.24, 0.20};
   double gear_ratio = 50.0, rotor_inertia = 3.32e-4, gravity = 9.81, mass_scale = 1.0;
-  // Not published in a primary source: public RABBIT controller code bounds each joint torque by 100 or 150 N m.
+  // The actuators' per-joint effort limit (a URDF's <limit effort>), N m. Not published in a primary source:
+  // public RABBIT controller code bounds each joint torque by 100 or 150 N m.
   double torque_limit = 150.0;
+
+  // The torque box applied per joint for a requested bound `limit` (<= 0: none requested): never beyond the
+  // actuators' effort limit, so a model file's effort is honoured by every controller and plant it drives.
+  double torque_box(double limit) const { return limit > 0.0 && limit < torque_limit ? limit : torque_limit; }
 
   // Rotor inertia reflected through the gear onto each actuated joint: I_r N^2 (0.83 at scale 1).
   double reflected_inertia() const { return rotor_inertia * gear_ratio * gear_ratio; }
