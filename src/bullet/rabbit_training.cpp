@@ -123,6 +123,12 @@ class BackgroundQueue {
     }
     wait();
   }
+  // Blocks while `limit` or more submitted jobs have not finished: what waits in the queue holds memory
+  // (a policy snapshot each), so a backlog is bounded by the caller's limit, not by the run's length.
+  void wait_below(int limit) {
+    std::unique_lock<std::mutex> lock(mu_);
+    done_cv_.wait(lock, [this, limit] { return pending_ < limit; });
+  }
   // Blocks until every submitted job has run; rethrows the first exception of a job.
   void wait() {
     std::unique_lock<std::mutex> lock(mu_);
@@ -191,7 +197,9 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   double ep_reward = 0, recent = 0;
   long ep_len = 0, recent_n = 0;
   // Selection walks: a snapshot of the policy (its actor and the learner's checkpoint record) walks on the
-  // background thread (threads >= 2) or at once. Results land in their own slot; the best is chosen at the end.
+  // background thread (threads >= 2) or at once. Results land in their own slot. Memory stays bounded: at
+  // most two snapshots wait for their walk, and a walked snapshot's record is written to --snapshots at once
+  // and kept only while it is the best so far (the largest score, ties to the later one).
   struct Snapshot {
     RabbitEvalPoint point;
     io::CheckpointWriter record;
@@ -201,6 +209,7 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   std::deque<Snapshot> snaps;  // deque: slots stay put while more are added
   std::mutex mu;
   int last_walk = -1;
+  Snapshot* best = nullptr;  // of the walked snapshots (under mu)
   WalkStudyConfig sel;
   sel.start_seeds = cfg.eval_start_seeds;
   sel.perturbation = cfg.eval_perturbation;
@@ -208,6 +217,7 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   sel.milestones = {cfg.eval_walk_steps};
   sel.threads = std::max(1, cfg.threads - 1);
   sel.env = cfg.env;
+  if (!cfg.snapshot_dir.empty()) std::filesystem::create_directories(cfg.snapshot_dir);
   BackgroundQueue queue(cfg.threads >= 2);
   double side_seconds = 0;
   if (cfg.side_job)
@@ -224,7 +234,8 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
     sac.save(snap.record, false);
     const std::vector<StudyController> controllers = {learned_study_controller("learned", sac.actor(), cfg.env)};
     const auto t0 = clock::now();
-    queue.submit([&snap, controllers, &sel, &mu, &last_walk] {
+    queue.wait_below(2);
+    queue.submit([&snap, controllers, &sel, &mu, &last_walk, &best, &cfg] {
       const auto t1 = clock::now();
       const std::vector<StudyWalk> walks = run_walk_study(sel, controllers);
       RabbitEvalPoint& e = snap.point;
@@ -234,8 +245,17 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
         snap.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
       }
       snap.seconds = std::chrono::duration<double>(clock::now() - t1).count();
+      if (!cfg.snapshot_dir.empty())
+        snap.record.save((std::filesystem::path(cfg.snapshot_dir) / ("policy_" + std::to_string(e.env_step) + ".ckpt"))
+                             .string());
       const std::lock_guard<std::mutex> lock(mu);
       last_walk = *std::min_element(e.steps_walked.begin(), e.steps_walked.end());
+      // Walks may finish out of order (drain() runs them on two threads): compare by score, then env step.
+      const bool better = !best || e.score > best->point.score ||
+                          (e.score == best->point.score && e.env_step > best->point.env_step);
+      Snapshot& loser = better ? (best ? *best : snap) : snap;
+      if (better) best = &snap;
+      if (&loser != best) loser.record = io::CheckpointWriter();
     });
     wait_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   };
@@ -274,21 +294,12 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
     queue.drain();
     wait_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   }
-  // The kept policy: the largest score, ties to the later one (trained on more data).
-  const Snapshot* best = nullptr;
+  // The kept policy (chosen as the walks finished): the largest score, ties to the later one (more data).
   for (Snapshot& s : snaps) {
     res.eval_seconds += s.seconds;
     res.eval_env_steps += s.plant_steps;
-    if (!best || s.point.score >= best->point.score) best = &s;
-  }
-  for (Snapshot& s : snaps) {
     s.point.kept = &s == best;
     res.evals.push_back(s.point);
-  }
-  if (!cfg.snapshot_dir.empty()) {
-    std::filesystem::create_directories(cfg.snapshot_dir);
-    for (const Snapshot& s : snaps)
-      s.record.save((std::filesystem::path(cfg.snapshot_dir) / ("policy_" + std::to_string(s.point.env_step) + ".ckpt")).string());
   }
   res.side_job_seconds = side_seconds;
   res.best_score = best->point.score;
