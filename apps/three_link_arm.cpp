@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 #include <vector>
 
 #include "minnorm/minnorm.hpp"
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/memory_budget.hpp"
 
 using namespace minnorm;
 
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
     double payload = 1.0, lambda = 1e4, level = 1.0, horizon = 4.0, ratio = 0.1, rate = 0.0, control_dt = 1e-4;
     std::string sigma = "decrease", learner = "fit";
     int epochs = 1200, centres = 16, starts = 50, threads = 2;
+    double max_memory_gb = io::default_max_memory_gb;
     ClfTermsFitConfig terms_cfg;
     terms_cfg.centres = 48;  // over q in 3-D: 45 parameters each
     std::uint64_t seed = 1;
@@ -92,7 +95,8 @@ int main(int argc, char** argv) {
         .add("control-dt", control_dt, "closed loop: the controller is updated every control-dt (s)", 1e-6, 0.1)
         .add("ratio", ratio, "stabilized: V(horizon) < ratio V(x0)", 1e-12, 1.0)
         .add("threads", threads, "worker threads", 1, 256)
-        .add("seed", seed, "random seed (training data and RBF centres)");
+        .add("seed", seed, "random seed (training data and RBF centres)")
+        .add("max-memory-gb", max_memory_gb, "refuse a run whose estimated memory exceeds this many GB", 0.01, 1e6);
     if (!cli.parse(argc, argv)) return 0;
 
     const Vector<3> links(0.6, 0.5, 0.4), masses(1.0, 1.0, 0.5);
@@ -108,6 +112,10 @@ int main(int argc, char** argv) {
     const ResidualPolicy policy(u_m, RbfPolicy<6, 3, Structure>(RbfBasis<6>(region, centres, 1.5, seed), Structure{u_m}));
     const SimulatedPlant<ThreeLinkArm> plant(truth, 0.001, 2);  // the learner sees only its transitions
     const auto problem = make_penalty_problem(policy, plant, clf, region, lambda);
+    using Fit = LocalModelFit<std::decay_t<decltype(problem)>>;
+    if (learner == "fit")  // it keeps every probed state, and P x P matrices: checked before the training
+      io::require_memory(Fit::estimated_bytes(policy.num_params(), epochs, LocalModelFitConfig{}.rollouts),
+                         max_memory_gb, "--centres " + std::to_string(centres) + " --epochs " + std::to_string(epochs));
     Rng rng(seed);
     const auto train = [&](auto& l) {
       train_learner(l, epochs, rng);

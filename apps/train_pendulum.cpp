@@ -6,6 +6,7 @@
 #include "minnorm/experiments/pendulum_controller_file.hpp"
 #include "minnorm/experiments/pendulum_report.hpp"
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/memory_budget.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     auto& sac = std::get<SacLearnerConfig>(cfg.learners);
     std::string out = "out/pendulum";
     bool quiet = false;
+    double max_memory_gb = io::default_max_memory_gb;
     using R = PendulumRanges;
     io::Cli cli("train_pendulum",
                 "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the half-size\n"
@@ -63,16 +65,23 @@ int main(int argc, char** argv) {
              R::stabilize_states.lo, R::stabilize_states.hi)
         .add("evaluate", evaluate_file, "re-evaluate a saved controller (policy.ckpt of a run) with its own settings "
              "instead of training (takes only --out, --quiet, --threads, --oracle-states, --test-states)")
+        .add("max-memory-gb", max_memory_gb, "refuse a run whose estimated memory exceeds this many GB", 0.01, 1e6)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
     // The file fixes the controller and the settings it was learned and evaluated with.
-    cli.only_with("evaluate", {"out", "quiet", "threads", "oracle-states", "test-states"});
+    cli.only_with("evaluate", {"out", "quiet", "threads", "oracle-states", "test-states", "max-memory-gb"});
     if (cfg.learner == "pg" && cfg.rollouts % 2 != 0)
       throw io::UsageError("--rollouts must be even for pg (antithetic pairs), got " + std::to_string(cfg.rollouts));
     cfg.progress = !quiet;
     PendulumControllerFile file;
     if (!evaluate_file.empty()) io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
+    const PendulumExperimentConfig sized = evaluate_file.empty() ? cfg : pendulum_config_of(file, cfg);
+    const auto num = [](long v) { return std::to_string(v); };
+    io::require_memory(pendulum_memory_bytes(sized), max_memory_gb,
+                       "--learner " + sized.learner + " --basis " + sized.basis + " --centres " + num(sized.centres) +
+                           " --epochs " + num(sized.epochs) + " --rollouts " + num(sized.rollouts) +
+                           " --oracle-states " + num(sized.oracle_states));
     io::OutputSet outputs(io::prepare_out_dir(out));  // every file appears at publish(), together
     const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
     if (!evaluate_file.empty()) cfg = pendulum_config_of(file, cfg);  // report the file's settings, not the defaults

@@ -7,6 +7,7 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
+#include "minnorm/io/memory_budget.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/learn/sac_train.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     long warmup = 1000;
     std::string out = "out/swingup", activation = "tanh";
     bool no_layer_norm = false, quiet = false;
+    double max_memory_gb = io::default_max_memory_gb;
     io::Cli cli("train_swingup", "Soft Actor-Critic on the pendulum swing-up (Gym Pendulum-v1).");
     cli.add("env-steps", env_steps, "environment steps to train", 1L, 10'000'000L)
         .add("seed", seed, "seed of networks, exploration and resets", 0L, 1L << 40)
@@ -42,16 +44,19 @@ int main(int argc, char** argv) {
         .add("lr", lr, "learning rate of actor, critics and temperature", 1e-6, 1.0)
         .add("warmup", warmup, "env steps of uniform random actions before learning", 0L, 10'000'000L)
         .add("updates-per-step", updates_per_step, "gradient steps per env step", 1, 64)
+        .add("max-memory-gb", max_memory_gb, "refuse a run whose estimated memory exceeds this many GB", 0.01, 1e6)
         .add_switch("quiet", quiet, "no progress bar");
     if (!cli.parse(argc, argv)) return 0;
+    learn::SacConfig cfg;
+    cfg.obs_dim = 3, cfg.act_dim = 1;
+    cfg.hidden.assign(layers, hidden);
+    io::require_memory(learn::sac_memory_bytes(cfg, sizeof(float)), max_memory_gb,
+                       "--hidden " + std::to_string(hidden) + " --layers " + std::to_string(layers));
     const auto dir = io::prepare_out_dir(out);
     // Outputs are written into a staging folder and published together at the end (io/atomic_file.hpp): an
     // interrupted run leaves the previous run's learning_curve.csv and summary.json as they were.
     io::OutputSet outputs(dir);
 
-    learn::SacConfig cfg;
-    cfg.obs_dim = 3, cfg.act_dim = 1;
-    cfg.hidden.assign(layers, hidden);
     cfg.activation = nn::parse_activation(activation);
     cfg.layer_norm = !no_layer_norm;
     cfg.actor_lr = cfg.critic_lr = cfg.alpha_lr = lr;

@@ -289,6 +289,23 @@ if(MINNORM_BUILD_APPS AND TARGET simulate_rabbit AND NOT simulate_rabbit_SKIPPED
     COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DMODELS=${PROJECT_SOURCE_DIR}/models
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_model_flag -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_model_flag.cmake)
 endif()
+# A run whose flags ask for more memory than --max-memory-gb (default 4) is refused before any work with the
+# estimate (it used to grow to many GB, or end in std::bad_alloc).
+if(MINNORM_BUILD_APPS)
+  set(memory_pattern "needs about .+ GB of memory, more than --max-memory-gb 4 \\(raise it")
+  minnorm_app_test(NAME train_pendulum_memory_centres APP train_pendulum EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "^train_pendulum: error: --learner fit --basis structured --centres 20000 .*${memory_pattern}"
+    ARGS --learner fit --centres 20000 --out out)
+  minnorm_app_test(NAME train_pendulum_memory_epochs APP train_pendulum EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--epochs 1000000 .*${memory_pattern}" ARGS --learner fit --epochs 1000000 --out out)
+  minnorm_app_test(NAME train_pendulum_memory_pg_epochs APP train_pendulum EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--learner pg --basis rbf --centres 500 --epochs 1000000 .*${memory_pattern}"
+    ARGS --preset paper --epochs 1000000 --out out)
+  minnorm_app_test(NAME three_link_arm_memory_centres APP three_link_arm EXPECTED 2 MAX_SECONDS 10
+    PATTERN "^three_link_arm: error: --centres 2000 --epochs 1 ${memory_pattern}" ARGS --centres 2000 --epochs 1)
+  minnorm_app_test(NAME train_swingup_memory_network APP train_swingup EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "^train_swingup: error: --hidden 4096 --layers 8 ${memory_pattern}" ARGS --hidden 4096 --layers 8 --out out)
+endif()
 # A run's files are published together: one that fails to publish leaves every old file (exit 1 naming the path),
 # and what a dead process left in the folder (a "<file>.tmp.<pid>", a staging folder) is removed by the next run.
 if(MINNORM_BUILD_APPS)

@@ -192,6 +192,11 @@ PendulumOracleReport pendulum_oracle(const PendulumExperimentConfig& cfg);
 // Trains with cfg.learner from transitions of the true pendulum, then evaluates as cfg.evaluation says.
 PendulumResult run_pendulum_experiment(const PendulumExperimentConfig& cfg);
 
+// Bytes the run's largest allocations take, about (an upper bound from cfg alone, to refuse a run up front):
+// the oracle's exact solve on its batch, the learner's own (fit: every probed state; pg: every iterate) and
+// the evaluation batches.
+double pendulum_memory_bytes(const PendulumExperimentConfig& cfg);
+
 // A learned linear controller: everything needed to rebuild u = u_m + delta_u(x, theta) exactly (basis kind, RBF
 // centres and width, the whitening of W^c, the structured multipliers' floor, theta, the CLF, the model's and the
 // plant's parameters) and the problem it was learned for (dt, lambda, torque limit, substeps), plus the saved run's

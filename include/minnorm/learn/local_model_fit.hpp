@@ -57,6 +57,15 @@ class LocalModelFit {
     theta_ = VectorX::Zero(p_->policy.num_params());
   }
 
+  // Bytes of the largest allocations with P parameters after `epochs` epochs of `rollouts` (an upper bound, for
+  // refusing a run up front): the P x P matrices of the ||u||^2 part and the solve, and per probed state its
+  // model, the solver's features (twice NU x P) and its per-state vectors. Every probed state is kept: the
+  // exact solve needs them all.
+  static double estimated_bytes(double P, double epochs, double rollouts) {
+    const double states = epochs * rollouts / (NU + 1) + 1;
+    return 8.0 * ((gram_chunks + 8) * P * P + states * (2.0 * NU * P + 2 * N + N * NU + 48));
+  }
+
   // One epoch: cfg.rollouts one-step rollouts (a probed state's NU + 1 rollouts may span two epochs).
   void epoch(Rng& rng) {
     for (int r = 0; r < cfg_.rollouts; ++r) {

@@ -108,6 +108,10 @@ class PolicyGradient {
     history_.push_back(theta_);
   }
 
+  // Bytes of the iterates kept after `epochs` epochs with P parameters (the average's window moves with the
+  // epoch count, so all are kept), for refusing a run up front.
+  static double estimated_bytes(double P, double epochs) { return 8.0 * P * epochs; }
+
   // The answer: Polyak-Ruppert average of the iterates after average_from of the epochs.
   VectorX theta() const {
     if (history_.empty()) return theta_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "minnorm/core/require.hpp"
@@ -32,6 +33,23 @@ struct SacConfig {
   double actor_output_scale = 1.0;  // < 1 starts the actor's mean near zero (residual policies)
   std::uint64_t seed = 0;           // network initialization
 };
+
+// Bytes a Sac<Scalar> of config c takes, about (for refusing a run up front): the actor and both critics
+// with gradients and Adam's two moments, the two target critics, the replay buffer and the minibatch
+// activations (forward and backward, a few copies of batch x width per layer and network).
+inline double sac_memory_bytes(const SacConfig& c, double scalar_bytes) {
+  const auto mlp = [&](double in, double out) {
+    double params = 0, width = 0, prev = in;
+    for (int h : c.hidden) params += (prev + 3) * h, width += h, prev = h;  // weights, bias, LayerNorm
+    return std::pair<double, double>{params + (prev + 1) * out, width};
+  };
+  const auto [actor, actor_width] = mlp(c.obs_dim, 2.0 * c.act_dim);
+  const auto [critic, critic_width] = mlp(c.obs_dim + c.act_dim, 1);
+  const double params = 4 * (actor + 2 * critic) + 2 * critic;
+  const double replay = static_cast<double>(c.replay_capacity) * (2.0 * c.obs_dim + c.act_dim + 2);
+  const double activations = 8.0 * c.batch_size * (actor_width + 4 * critic_width);
+  return scalar_bytes * (params + activations) + 8.0 * replay;
+}
 
 // The configuration as the learner uses it: checked, and the NaN target entropy resolved to -act_dim.
 // The model, state and data take a resolved configuration, so each check lives here once.
