@@ -9,6 +9,7 @@
 
 #include "minnorm/experiments/learner_comparison_report.hpp"
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/memory_budget.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> learners = pendulum_learner_names(), bases = {"rbf", "structured"};
     double data_seconds = 60;
     bool quiet = false;
+    double max_memory_gb = io::default_max_memory_gb;
     std::string curve = "doubling";
     cfg.run.curve_closed_loop_starts = 20;
     using R = PendulumRanges;
@@ -53,6 +55,8 @@ int main(int argc, char** argv) {
         .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", R::eval_states.lo,
              R::eval_states.hi)
         .add("threads", cfg.threads, "runs in parallel (the numbers do not depend on it)", 1, 256)
+        .add("max-memory-gb", max_memory_gb,
+             "refuse when one run's estimated memory exceeds this many GB (--threads runs go in parallel)", 0.01, 1e6)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     if (!cli.parse(argc, argv)) return 0;
@@ -72,6 +76,9 @@ int main(int argc, char** argv) {
     }
     cfg.run.epochs = static_cast<int>(epochs);
     cfg.progress = !quiet;
+    io::require_memory(learner_comparison_run_memory_bytes(cfg), max_memory_gb,
+                       "one run at --centres " + std::to_string(cfg.run.centres) + " and " +
+                           std::to_string(cfg.run.epochs) + " epochs");
     io::OutputSet outputs(io::prepare_out_dir(out));
     const LearnerComparison c = compare_learners(cfg);
     write_comparison_report(outputs, cfg, c);

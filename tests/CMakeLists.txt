@@ -303,6 +303,9 @@ if(MINNORM_BUILD_APPS)
     ARGS --preset paper --epochs 1000000 --out out)
   minnorm_app_test(NAME three_link_arm_memory_centres APP three_link_arm EXPECTED 2 MAX_SECONDS 10
     PATTERN "^three_link_arm: error: --centres 2000 --epochs 1 ${memory_pattern}" ARGS --centres 2000 --epochs 1)
+  minnorm_app_test(NAME compare_learners_memory_centres APP compare_learners EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "^compare_learners: error: one run at --centres 20000 and 1200 epochs ${memory_pattern}"
+    ARGS --centres 20000 --out out)
   minnorm_app_test(NAME train_swingup_memory_network APP train_swingup EXPECTED 2 ABSENT out MAX_SECONDS 10
     PATTERN "^train_swingup: error: --hidden 4096 --layers 8 ${memory_pattern}" ARGS --hidden 4096 --layers 8 --out out)
 endif()

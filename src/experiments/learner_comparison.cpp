@@ -149,4 +149,15 @@ LearnerComparison compare_learners(const LearnerComparisonConfig& cfg) {
   return out;
 }
 
+double learner_comparison_run_memory_bytes(const LearnerComparisonConfig& cfg) {
+  double largest = 0;
+  for (const auto& learner : cfg.learners)
+    for (const auto& basis : cfg.bases) {
+      PendulumExperimentConfig c = cfg.run;
+      c.learner = learner, c.basis = basis;
+      largest = std::max(largest, pendulum_memory_bytes(c));
+    }
+  return largest;
+}
+
 }  // namespace minnorm

@@ -69,6 +69,9 @@ struct LearnerComparison {
 
 LearnerComparison compare_learners(const LearnerComparisonConfig& cfg);
 
+// Bytes the comparison's largest run takes, about (pendulum_memory_bytes); cfg.threads runs go in parallel.
+double learner_comparison_run_memory_bytes(const LearnerComparisonConfig& cfg);
+
 // The bands of runs grouped by learner and basis (curves of one group must have the same epochs).
 std::vector<ComparisonBand> comparison_bands(const std::vector<ComparisonRun>& runs);
 
