@@ -168,6 +168,7 @@ int main() {
   {
     OutputSet set(out);
     write_file_atomic(set.path("figures/a.svg"), "a");
+    (void)set.path("figures/a.svg");  // asked for twice: published once
     set.publish();
   }
   CHECK(slurp(out / "figures" / "a.svg") == "a" && entries(out) == 3);

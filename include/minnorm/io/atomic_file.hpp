@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -143,7 +144,7 @@ class OutputSet {
     std::vector<std::string> staged;
     for (const std::string& n : names_) {
       std::error_code ec;
-      if (!fs::exists(staging_ / n, ec)) continue;
+      if (!fs::exists(staging_ / n, ec) || std::find(staged.begin(), staged.end(), n) != staged.end()) continue;
       fs::create_directories((dir_ / n).parent_path(), ec);
       if (ec) throw WriteError("cannot write '" + final_path(n) + "': " + ec.message());
       if (fs::is_directory(dir_ / n, ec)) throw WriteError("cannot write '" + final_path(n) + "': is a directory");
