@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
     learn::Sac<float> sac(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
     if (!policy_file.empty()) io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(policy_file, sac, nullptr); });
     const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(dir);  // clears what a killed run left; summary.json appears at publish()
 
     const rabbit::Gait gait = files.gait;
     const rabbit::Model truth = files.model(2.0);
@@ -192,7 +193,8 @@ int main(int argc, char** argv) {
     }
     const double ratio = learned_q.median / qp_q.median;
     j.set("ratio_learned_to_clf_qp", ratio).set("learned_under_10us", learned_q.median < 10e-6);
-    j.write((dir / "summary.json").string());
+    j.write(outputs.path("summary.json"));
+    outputs.publish();
     std::printf("learned / online CLF-QP (medians): %.3f; learned median %s 10 us\n", ratio,
                 learned_q.median < 10e-6 ? "under" : "NOT under");
     std::printf("CLF-QP vs exact bounded min-norm: max |du| %.2g N m, max slack %.2g; %d QP failures; %d states "

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     files.load();
     const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(dir);  // clears what a killed run left; summary.json appears at publish()
 
     const rabbit::Model model = files.model();
     const rabbit::Gait gait = files.gait;
@@ -99,7 +100,8 @@ int main(int argc, char** argv) {
     j.set("steps_per_cpu_second_with_controller", median(loop_cpu_rate))
         .set("steps_per_cpu_second_plant_only", median(plant_cpu_rate));
     j.set("controller_us_closed_form", t_closed).set("controller_us_bounded", t_bounded);
-    j.write((dir / "summary.json").string());
+    j.write(outputs.path("summary.json"));
+    outputs.publish();
     std::printf("plant + controller (%s): %.0f steps/s (1 ms each; real-time factor %.1f), %.1f us per step\n",
                 torque_limit > 0 ? "bounded" : "closed form", loop, loop * bullet::RabbitPlant::dt, loop_us);
     std::printf("per CPU second of this thread (what the machine's other jobs do not inflate): %.0f with the "

@@ -318,6 +318,8 @@ if(MINNORM_BUILD_APPS)
     VARS -DCONFLICT=trajectories.svg ARGS ${pendulum_tiny} --out out)
   minnorm_app_test(NAME train_pendulum_dead_leftovers_removed APP train_pendulum EXPECTED 0 SCRIPT old_outputs.cmake
     ARGS ${pendulum_tiny} --out out)
+  minnorm_app_test(NAME bench_rabbit_dead_leftovers_removed APP bench_rabbit EXPECTED 0 SCRIPT old_outputs.cmake
+    ARGS --periods 100 --repeats 1 --out out)
   minnorm_app_test(NAME compare_learners_publish_conflict APP compare_learners EXPECTED 1 SCRIPT old_outputs.cmake
     PATTERN "^compare_learners: error: cannot write 'out/compare_learners.svg': is a directory$"
     VARS -DCONFLICT=compare_learners.svg ARGS --data-seconds 2 --dt 0.05 --lambda 10 --seeds 1 --centres 8
