@@ -67,9 +67,11 @@ int main(int argc, char** argv) {
         learn::make_sac_actor<float>(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
     if (!policy_file.empty()) io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
     const auto dir = io::prepare_out_dir(out);
+    io::OutputSet outputs(dir);  // clears what a killed run left; summary.json appears at publish()
 
     const rabbit::Gait gait = files.gait;
     const rabbit::Model truth = files.model(2.0);
+    torque_limit = truth.torque_box(torque_limit);  // the model's effort limit caps the flag
     rabbit::ControllerConfig free_cc, bounded_cc;
     bounded_cc.torque_limit = torque_limit;
     const rabbit::RabbitController true_closed(truth, gait, free_cc), true_bounded(truth, gait, bounded_cc);
@@ -78,8 +80,8 @@ int main(int argc, char** argv) {
     // published start; should a walk end early, more walks from perturbed starts (seeded) fill the rest.
     bullet::RabbitEnvConfig ec;
     ec.plant_mass_scale = 2.0;
-    bullet::use_model_files(ec, files);
     ec.torque_limit = torque_limit;
+    bullet::use_model_files(ec, files);
     std::vector<Q> qs, vs;
     qs.reserve(static_cast<size_t>(states)), vs.reserve(static_cast<size_t>(states));
     int walks = 0, steps_recorded = 0;
@@ -191,7 +193,8 @@ int main(int argc, char** argv) {
     }
     const double ratio = learned_q.median / qp_q.median;
     j.set("ratio_learned_to_clf_qp", ratio).set("learned_under_10us", learned_q.median < 10e-6);
-    j.write((dir / "summary.json").string());
+    j.write(outputs.path("summary.json"));
+    outputs.publish();
     std::printf("learned / online CLF-QP (medians): %.3f; learned median %s 10 us\n", ratio,
                 learned_q.median < 10e-6 ? "under" : "NOT under");
     std::printf("CLF-QP vs exact bounded min-norm: max |du| %.2g N m, max slack %.2g; %d QP failures; %d states "
