@@ -1,6 +1,6 @@
 // robustness_rabbit: how many steps (cap 100) the nominal, true-model and learned RABBIT controllers walk on
-// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise. The learned
-// residual is trained once at x2 by the library's train_rabbit (its defaults) or loaded with --policy.
+// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise. The learned residual is trained
+// once by the library's train_rabbit (its defaults) or loaded with --policy (several side by side).
 // Writes robustness.csv (one row per mass, noise level and seed), robustness.svg (heat maps of the mean
 // steps over seeds) and summary.json. Walks run on --threads threads with identical results for any count.
 #include <chrono>
@@ -9,31 +9,18 @@
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
-#include "minnorm/io/csv.hpp"
-#include "minnorm/io/format.hpp"
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/model_files.hpp"
-#include "minnorm_bullet/robustness.hpp"
-
-namespace {
-using namespace minnorm;
-
-std::string level_label(const bullet::NoiseLevel& n) {
-  char b[64];
-  if (n.sigma_q > 0) std::snprintf(b, sizeof b, "q noise %g rad", n.sigma_q);
-  else if (n.sigma_qdot > 0) std::snprintf(b, sizeof b, "qdot noise %g rad/s", n.sigma_qdot);
-  else if (n.sigma_u > 0) std::snprintf(b, sizeof b, "u noise %g N m", n.sigma_u);
-  else std::snprintf(b, sizeof b, "no noise");
-  return b;
-}
-}  // namespace
+#include "minnorm_bullet/robustness_report.hpp"
 
 int main(int argc, char** argv) {
+  using namespace minnorm;
   using bullet::RobustController;
   return io::run_app("robustness_rabbit", [&] {
-    std::string policy_file, out = "out/robustness";
+    std::vector<std::string> policy_files;
+    std::string out = "out/robustness";
     // Noise levels (standard deviations per 1 ms period), each varied alone with the others at zero: zero, a
     // middle level and one at which the true-model controller fails at x2. Measured at x2 (3 seeds, 30-step
     // cap), true-model / learned (train_rabbit --seed 0) steps: q 1e-4: 30 / 30, 3e-4: 22 / 30, 1e-3: 8 / 6; qdot 1e-3: 30 / 30,
@@ -50,7 +37,8 @@ int main(int argc, char** argv) {
                 "Steps walked (cap --max-steps) by the nominal, true-model and learned RABBIT controllers on the\n"
                 "Bullet plant over mass scales and sensor (q, qdot) / actuator (u) noise, each noise varied alone.\n"
                 "The learned controller is trained once at x2 (train_rabbit's defaults, --train-seed) or loaded.");
-    cli.add("policy", policy_file, "policy.ckpt of train_rabbit; empty: train one at x2 (about 1-2 minutes)")
+    cli.add_list("policy", policy_files, "policy.ckpt files of train_rabbit, comma-separated, one learned panel each; "
+                 "empty: train one with train_rabbit's defaults (about 1 minute)")
         .add("train-seed", train_seed, "seed of that training (without --policy)", 0L, std::numeric_limits<long>::max())
         .add("mass-min", mass_min, "smallest plant mass scale", 0.1, 10.0)
         .add("mass-max", mass_max, "largest plant mass scale", 0.1, 10.0)
@@ -86,9 +74,9 @@ int main(int argc, char** argv) {
     tc.threads = threads;
     bullet::use_model_files(tc.env, files);
     rc.env = tc.env;
-    policy::SquashedGaussianPolicy<float> actor;
-    if (!policy_file.empty())  // checked before any work
-      io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
+    std::vector<policy::SquashedGaussianPolicy<float>> actors(std::max<size_t>(1, policy_files.size()));
+    for (size_t i = 0; i < policy_files.size(); ++i)  // checked before any work
+      io::load_flag_file("--policy", [&] { actors[i] = bullet::load_rabbit_actor(policy_files[i]); });
     const auto dir = io::prepare_out_dir(out);
     // All outputs (a policy trained here too) are published together at the end (io/atomic_file.hpp).
     io::OutputSet outputs(dir);
@@ -96,7 +84,7 @@ int main(int argc, char** argv) {
 
     // The learned controller: loaded, or trained here (the best policy by evaluation walks, as train_rabbit).
     double train_seconds = 0;
-    if (policy_file.empty()) {
+    if (policy_files.empty()) {
       tc.best_path = outputs.path("policy.ckpt");
       learn::Sac<float> trainer(bullet::rabbit_sac_config(tc.seed));
       io::ProgressBar bar(tc.env_steps, "train", !quiet);
@@ -105,80 +93,51 @@ int main(int argc, char** argv) {
       });
       bar.finish();
       train_seconds = tr.wall_seconds;
-      actor = bullet::load_rabbit_actor(tc.best_path);
+      actors[0] = bullet::load_rabbit_actor(tc.best_path);
+    }
+    rc.controllers = {RobustController::nominal, RobustController::true_model};
+    bullet::LearnedPolicies learned;
+    std::vector<std::string> learned_titles;
+    for (size_t i = 0; i < actors.size(); ++i) {
+      rc.controllers.push_back(RobustController::learned);
+      learned.push_back(&actors[i]);
+      learned_titles.push_back(policy_files.empty() ? "learned (trained here, seed " + std::to_string(train_seed) + ")"
+                                                    : "learned: " + policy_files[i]);
     }
 
     const auto walks0 = std::chrono::steady_clock::now();
     io::ProgressBar bar(bullet::robustness_walk_count(rc), "walks", !quiet);
     const std::vector<bullet::RobustnessWalk> walks =
-        bullet::run_robustness(rc, &actor, [&](long done, long) { bar.update(done); });
+        bullet::run_robustness(rc, learned, [&](long done, long) { bar.update(done); });
     bar.finish();
     const double walk_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - walks0).count();
 
-    // robustness.csv: one row per (mass, noise, seed); walks come in that order, controllers innermost.
-    const size_t nk = rc.controllers.size(), nm = rc.mass_scales.size(), nn = rc.noises.size();
-    std::vector<std::string> header = {"mass_scale", "sigma_q", "sigma_qdot", "sigma_u", "seed"};
-    for (RobustController k : rc.controllers) header.push_back(std::string("steps_") + bullet::robust_controller_name(k));
-    for (RobustController k : rc.controllers) header.push_back(std::string("torque_rms_") + bullet::robust_controller_name(k));
-    io::CsvWriter csv(outputs.path("robustness.csv"), header);
-    // mean[k][noise][mass]: mean steps over seeds.
-    std::vector<std::vector<std::vector<double>>> mean(nk, std::vector<std::vector<double>>(nn, std::vector<double>(nm, 0)));
-    for (size_t i = 0; i < walks.size(); i += nk) {
-      const bullet::RobustnessWalk& w = walks[i];
-      std::vector<double> row = {w.mass_scale, w.noise.sigma_q, w.noise.sigma_qdot, w.noise.sigma_u,
-                                 static_cast<double>(w.seed_index)};
-      for (size_t k = 0; k < nk; ++k) row.push_back(walks[i + k].steps_walked);
-      for (size_t k = 0; k < nk; ++k) row.push_back(walks[i + k].torque_rms);
-      csv.row(row);
-      for (size_t k = 0; k < nk; ++k)
-        mean[k][static_cast<size_t>(w.noise_index)][static_cast<size_t>(w.mass_index)] +=
-            walks[i + k].steps_walked / static_cast<double>(rc.seeds);
-    }
-    csv.close();
-
-    io::Heatmap hm;
-    hm.title = "RABBIT on Bullet: steps walked (mean of " + std::to_string(seeds) + " seeds, cap " +
-               std::to_string(max_steps) + ")";
-    hm.xlabel = "plant mass scale";
-    hm.colorbar_label = "steps";
-    hm.vmin = 0, hm.vmax = max_steps;
-    for (double m : rc.mass_scales) hm.col_labels.push_back(io::short_number(m));
-    for (const auto& n : rc.noises) hm.row_labels.push_back(level_label(n));
-    const char* titles[] = {"nominal (x1 model)", "true model (x mass)", "learned (trained at x2)"};
-    for (size_t k = 0; k < nk; ++k) hm.panels.push_back({titles[static_cast<int>(rc.controllers[k])], mean[k]});
-    hm.notes = {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the controller sees,",
-                "actuator noise added to u before the 150 N m box. Every walk starts from the published gait state.",
-                std::string("Learned: ") + (policy_file.empty() ? "trained here by train_rabbit (seed " +
-                                                                      std::to_string(train_seed) + ")"
-                                                                : policy_file)};
-    io::write_heatmap_svg(outputs.path("robustness.svg"), hm);
+    const bullet::RobustnessSummary sum = bullet::summarize_robustness(rc, walks, learned_titles);
+    bullet::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
+    io::write_heatmap_svg(
+        outputs.path("robustness.svg"),
+        bullet::robustness_heatmap(rc, sum,
+                                   {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the "
+                                    "controller sees,",
+                                    "actuator noise added to u before the 150 N m box. Every walk starts from the "
+                                    "published gait state."}));
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;
-    j.set("mass_scales", rc.mass_scales);
-    std::vector<double> sq, sv, su;
-    for (const auto& n : rc.noises) sq.push_back(n.sigma_q), sv.push_back(n.sigma_qdot), su.push_back(n.sigma_u);
-    j.set("sigma_q", sq).set("sigma_qdot", sv).set("sigma_u", su);
+    bullet::set_robustness_json(j, rc, sum);
     j.set("seeds", seeds).set("seed", seed).set("max_steps", max_steps).set("threads", threads);
-    j.set("policy", policy_file.empty() ? (dir / "policy.ckpt").string() : policy_file);
-    j.set("trained_here", policy_file.empty()).set("train_seed", train_seed);
-    j.set("walks", bullet::robustness_walk_count(rc)).set("results", static_cast<long>(walks.size())).set("wall_seconds", wall).set("train_seconds", train_seconds);
-    j.set("walk_seconds", walk_seconds);
+    std::vector<std::string> used = policy_files;
+    if (used.empty()) used.push_back((dir / "policy.ckpt").string());
+    j.set("policies", used).set("trained_here", policy_files.empty()).set("train_seed", train_seed);
+    j.set("walks", bullet::robustness_walk_count(rc)).set("results", static_cast<long>(walks.size()));
+    j.set("wall_seconds", wall).set("train_seconds", train_seconds).set("walk_seconds", walk_seconds);
     std::printf("%-8s %s\n", "", "mean steps over seeds, by noise level (rows) and mass scale (columns)");
-    for (size_t k = 0; k < nk; ++k) {
-      io::Json m;
-      double total = 0;
-      int full = 0;
-      for (size_t i = k; i < walks.size(); i += nk) total += walks[i].steps_walked, full += walks[i].steps_walked >= max_steps;
-      const double cells = static_cast<double>(walks.size() / nk);
-      m.set("mean_steps", total / cells).set("fraction_at_cap", full / cells);
-      for (size_t n = 0; n < nn; ++n) m.set(level_label(rc.noises[n]), mean[k][n]);
-      j.set(bullet::robust_controller_name(rc.controllers[k]), m);
-      std::printf("%s (mean %.1f steps, %.0f%% of walks at the cap)\n", titles[static_cast<int>(rc.controllers[k])],
-                  total / cells, 100 * full / cells);
-      for (size_t n = 0; n < nn; ++n) {
-        std::printf("  %-24s", level_label(rc.noises[n]).c_str());
-        for (size_t mi = 0; mi < nm; ++mi) std::printf(" %5.1f", mean[k][n][mi]);
+    for (size_t k = 0; k < sum.keys.size(); ++k) {
+      std::printf("%s (mean %.1f steps, %.0f%% of walks at the cap)\n", sum.titles[k].c_str(),
+                  sum.overall_mean_steps[k], 100 * sum.fraction_at_cap[k]);
+      for (size_t n = 0; n < rc.noises.size(); ++n) {
+        std::printf("  %-24s", bullet::noise_level_label(rc.noises[n]).c_str());
+        for (double v : sum.mean_steps[k][n]) std::printf(" %5.1f", v);
         std::printf("\n");
       }
     }

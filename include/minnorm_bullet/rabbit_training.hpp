@@ -40,9 +40,9 @@ struct RabbitTrainConfig {
   std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
 };
 
-// train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (8,000 env steps, starts at
-// the full perturbation, half the stepped episodes chained, 2 updates per env step at batch 128, selection on
-// 8 starts x 10 steps every 1,000 env steps); RabbitTrainConfig{} keeps the older values.
+// train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (20,000 env steps, robots
+// that are not the model, starts at the full perturbation, half the stepped episodes chained, 2 updates per env step
+// at batch 128, selection on 8 starts x 10 steps every 1,000 env steps); RabbitTrainConfig{} keeps older values.
 RabbitTrainConfig default_rabbit_train_config();
 
 // The SAC settings for RABBIT: 2 x 64 tanh + LayerNorm, the paper's networks (Westenbroek et al., CDC 2020,

@@ -1,6 +1,6 @@
 // Robustness of the RABBIT controllers: steps walked on the Bullet plant across plant mass
 // scales and noise, for the nominal controller (law (a) on the x1 model), the true-model controller (law (a)
-// on the plant's own model, x mass) and the learned one (u_m + the SAC residual, trained once at x2).
+// on the plant's own model, x mass) and learned ones (u_m + a SAC residual; several policies side by side).
 // Noise (walk.hpp's NoiseLevel and noisy_controller), i.i.d. normal each 1 ms period: sensor noise on what the
 // controller sees, q + N(0, sigma_q^2) on every coordinate of q (m for x, z; rad for angles) and qdot +
 // N(0, sigma_qdot^2); actuator noise on what the plant gets, u + N(0, sigma_u^2) before the 150 N m box.
@@ -46,6 +46,7 @@ struct RobustnessConfig {
 struct RobustnessWalk {
   int mass_index = 0, noise_index = 0, seed_index = 0;
   RobustController controller = RobustController::nominal;
+  int learned_index = -1;  // which learned policy (the i-th learned entry of RobustnessConfig::controllers)
   double mass_scale = 1;
   NoiseLevel noise{};
   int steps_walked = 0;
@@ -61,11 +62,13 @@ inline std::uint64_t robustness_walk_seed(const RobustnessConfig& c, int mass_in
   return derive_seed(c.seed, cell);
 }
 
-// One walk of the study (any thread; builds its own plant and controller).
+// One walk of the study (any thread; builds its own plant and controller); `learned` is the policy of a learned walk.
 inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::SquashedGaussianPolicy<float>* learned,
-                                      int mass_index, int noise_index, int seed_index, RobustController which) {
+                                      int mass_index, int noise_index, int seed_index, RobustController which,
+                                      int learned_index = 0) {
   RobustnessWalk w;
   w.mass_index = mass_index, w.noise_index = noise_index, w.seed_index = seed_index, w.controller = which;
+  if (which == RobustController::learned) w.learned_index = learned_index;
   w.mass_scale = c.mass_scales[static_cast<size_t>(mass_index)];
   w.noise = c.noises[static_cast<size_t>(noise_index)];
   RabbitEnvConfig ec = c.env;
@@ -95,10 +98,12 @@ inline long robustness_walk_count(const RobustnessConfig& c) {
   return n * static_cast<long>(c.mass_scales.size() * c.controllers.size());
 }
 
+// learned[i]: the policy of the i-th RobustController::learned entry of RobustnessConfig::controllers.
+using LearnedPolicies = std::vector<const policy::SquashedGaussianPolicy<float>*>;
+
 // Every walk of the grid, in the order (mass, noise, seed, controller); progress(done, total) is called
 // (serialized) after each walk. Runs on c.threads threads (core/parallel.hpp).
-inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
-                                                  const policy::SquashedGaussianPolicy<float>* learned,
+inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, const LearnedPolicies& learned,
                                                   const std::function<void(long, long)>& progress = {}) {
   MINNORM_REQUIRE(!c.mass_scales.empty() && !c.noises.empty() && c.seeds >= 1 && c.max_steps >= 1 &&
                       c.threads >= 1 && !c.controllers.empty(),
@@ -109,27 +114,34 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
   for (const NoiseLevel& n : c.noises)
     MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
                     n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");
-  for (RobustController k : c.controllers)
-    MINNORM_REQUIRE(k != RobustController::learned || learned != nullptr,
-                    "run_robustness: the learned controller needs a policy");
+  size_t n_learned = 0;
+  for (RobustController k : c.controllers) n_learned += k == RobustController::learned;
+  MINNORM_REQUIRE(learned.size() == n_learned, "run_robustness: ", n_learned, " learned controllers, ",
+                  learned.size(), " policies");
+  for (const auto* p : learned) MINNORM_REQUIRE(p != nullptr, "run_robustness: the learned controller needs a policy");
   // The jobs: noiseless cells once (seed index 0).
   struct Job {
     int m, n, s;
     RobustController k;
+    int l;  // learned index
   };
   std::vector<Job> jobs;
   const int nm = static_cast<int>(c.mass_scales.size()), nn = static_cast<int>(c.noises.size());
   for (int m = 0; m < nm; ++m)
     for (int n = 0; n < nn; ++n)
       for (int s = 0; s < (c.noises[static_cast<size_t>(n)].noiseless() ? 1 : c.seeds); ++s)
-        for (RobustController k : c.controllers) jobs.push_back({m, n, s, k});
+        for (int l = 0; RobustController k : c.controllers) {
+          jobs.push_back({m, n, s, k, k == RobustController::learned ? l : -1});
+          l += k == RobustController::learned;
+        }
   // One block per walk (core/parallel.hpp): each writes its own slot, so the thread count changes nothing.
   std::vector<RobustnessWalk> done(jobs.size());
   std::mutex mu;
   long finished = 0;
   parallel_for_blocks(static_cast<int>(jobs.size()), c.threads, [&](int b) {
     const Job& job = jobs[static_cast<size_t>(b)];
-    done[static_cast<size_t>(b)] = robustness_walk(c, learned, job.m, job.n, job.s, job.k);
+    const auto* policy = job.l >= 0 ? learned[static_cast<size_t>(job.l)] : nullptr;
+    done[static_cast<size_t>(b)] = robustness_walk(c, policy, job.m, job.n, job.s, job.k, job.l);
     const std::lock_guard<std::mutex> lock(mu);
     ++finished;
     if (progress) progress(finished, static_cast<long>(jobs.size()));
@@ -152,6 +164,15 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
       }
     }
   return out;
+}
+
+// One policy for every learned entry (nullptr: none; refused if c has a learned controller).
+inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
+                                                  const policy::SquashedGaussianPolicy<float>* learned,
+                                                  const std::function<void(long, long)>& progress = {}) {
+  size_t n_learned = 0;
+  for (RobustController k : c.controllers) n_learned += k == RobustController::learned;
+  return run_robustness(c, LearnedPolicies(n_learned, learned), progress);
 }
 
 }  // namespace minnorm::bullet

@@ -11,7 +11,7 @@ if(NOT BulletFloat64_FOUND)
     "to build without the Bullet plant.")
 endif()
 
-add_library(minnorm_bullet STATIC rabbit_plant.cpp walk.cpp walk_report.cpp perturbed_start.cpp rabbit_env.cpp
+add_library(minnorm_bullet STATIC rabbit_plant.cpp walk.cpp walk_report.cpp robustness_report.cpp perturbed_start.cpp rabbit_env.cpp
   rabbit_training.cpp walk_study.cpp rabbit_report.cpp)
 add_library(minnorm::bullet ALIAS minnorm_bullet)
 target_include_directories(minnorm_bullet PUBLIC

@@ -40,7 +40,9 @@ learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
 
 RabbitTrainConfig default_rabbit_train_config() {
   RabbitTrainConfig c;
-  c.env_steps = 8'000;
+  // 20,000 env steps (the paper's budget): the robust recipe below keeps its best policy at 8,000 to 12,000 of them
+  // (seeds 1 to 3), and its selection scores swing from one evaluation to the next, so more evaluations help.
+  c.env_steps = 20'000;
   // Selection on many starts: 8 perturbed starts (seeds 100..107) x 10 steps every 1,000 env steps. Learned falls
   // come within the first 8 steps (walk_study); 6-step selection walks kept policies that fell by step 12.
   c.eval_interval = 1'000;
@@ -50,6 +52,12 @@ RabbitTrainConfig default_rabbit_train_config() {
   // episodes that end in a step go on from there (the policy's own post-impact states).
   c.env.start_sq = 0.025, c.env.start_sv = 0.1;
   c.env.chain_prob = 0.5;
+  // A robot that is not the model: each link's mass drawn in [1.5, 2.5] x the model's at every start, and the
+  // policy sees q and qdot through sensor noise (1e-3 rad, a 12-bit encoder; 2e-2 rad/s). Measured (walk_study,
+  // 8 starts x 100 steps, seeds 1 to 3): the x2-only policy walked from 0 of 8 starts with either noise, where this
+  // one walks from 6 to 7 of 8 with q noise and 1 to 7 with qdot noise, and as before at x1.5, x2 and mixed masses.
+  c.env.link_mass_min = 1.5, c.env.link_mass_max = 2.5;
+  c.env.noise = {1e-3, 2e-2, 0};
   return c;
 }
 

@@ -14,7 +14,7 @@ static bool same(const RobustnessWalk& a, const RobustnessWalk& b) {
 
 int main() {
   // An untrained residual of train_rabbit's shape: what matters here is determinism, not walking.
-  const learn::Sac<float> sac(rabbit_sac_config(3));
+  const policy::SquashedGaussianPolicy<float> actor = learn::make_sac_actor<float>(rabbit_sac_config(3));
   RobustnessConfig c;
   c.mass_scales = {1.0, 2.0};
   c.noises = {NoiseLevel{}, NoiseLevel{1e-3, 0, 0}, NoiseLevel{0, 0, 20}};
@@ -24,10 +24,10 @@ int main() {
   CHECK(robustness_walk_count(c) == 2 * (1 + 2 * 2) * 3);
 
   c.threads = 1;
-  const std::vector<RobustnessWalk> one = run_robustness(c, &sac.actor());
+  const std::vector<RobustnessWalk> one = run_robustness(c, &actor);
   c.threads = 2;
   long calls = 0, last = 0;
-  const std::vector<RobustnessWalk> two = run_robustness(c, &sac.actor(), [&](long done, long total) {
+  const std::vector<RobustnessWalk> two = run_robustness(c, &actor, [&](long done, long total) {
     ++calls;
     last = done;
     CHECK(total == robustness_walk_count(c));
@@ -66,10 +66,10 @@ int main() {
   // Bad grids.
   RobustnessConfig bad = c;
   bad.seeds = 0;
-  CHECK_THROWS(run_robustness(bad, &sac.actor()));
+  CHECK_THROWS(run_robustness(bad, &actor));
   bad = c;
   bad.noises = {NoiseLevel{-1, 0, 0}};
-  CHECK_THROWS(run_robustness(bad, &sac.actor()));
+  CHECK_THROWS(run_robustness(bad, &actor));
   bad = c;
   CHECK_THROWS(run_robustness(bad, nullptr));  // the learned controller without a policy
   bad.controllers = {RobustController::nominal};

@@ -38,6 +38,11 @@ class Json {
     for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
     return put(key, s + "]");
   }
+  Json& set(const std::string& key, const std::vector<std::string>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + quote(v[i]);
+    return put(key, s + "]");
+  }
 
   std::string dump(int indent_level = 0) const {
     const std::string pad(2 * (indent_level + 1), ' '), end_pad(2 * indent_level, ' ');
