@@ -109,12 +109,8 @@ int main(int argc, char** argv) {
           const std::string tag = curve ? " @" + std::to_string(curve_steps[cs.size()]) : "";
           cs.push_back(bullet::learned_study_controller("learned " + run + tag, actor, sc.env));
         }
-      } else if (c == "nominal") {
-        cs.push_back(bullet::nominal_study_controller(sc.env));
-      } else if (c == "true") {
-        cs.push_back(bullet::true_model_study_controller(sc.env));
       } else {
-        throw io::UsageError("--controllers: '" + c + "' is not one of learned, nominal, true");
+        cs.push_back(bullet::reference_study_controller(c, sc.env));  // --controllers allows only these
       }
     }
     if (cs.empty()) throw io::UsageError("--controllers: none given");

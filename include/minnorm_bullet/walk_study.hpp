@@ -38,6 +38,8 @@ struct StudyController {
 // learned residual policy, as study controllers on the environment's plant and torque box.
 StudyController nominal_study_controller(const RabbitEnvConfig& ec);
 StudyController true_model_study_controller(const RabbitEnvConfig& ec);
+// The two references by name: "nominal" or "true" (anything else is refused).
+StudyController reference_study_controller(const std::string& name, const RabbitEnvConfig& ec);
 StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec);
 

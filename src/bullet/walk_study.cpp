@@ -46,6 +46,11 @@ StudyController nominal_study_controller(const RabbitEnvConfig& ec) { return mod
 StudyController true_model_study_controller(const RabbitEnvConfig& ec) {
   return model_controller("true", ec, ec.plant_mass_scale);
 }
+StudyController reference_study_controller(const std::string& name, const RabbitEnvConfig& ec) {
+  MINNORM_REQUIRE(name == "nominal" || name == "true", "reference_study_controller: '", name,
+                  "' is not nominal or true");
+  return name == "nominal" ? nominal_study_controller(ec) : true_model_study_controller(ec);
+}
 StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec) {
   return {std::move(name), [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit,

@@ -93,5 +93,14 @@ int main() {
   bullet::WalkStudyConfig empty = c;
   empty.start_seeds.clear();
   CHECK_THROWS(bullet::run_walk_study(empty, cs));
+  // The milestones of a study: 100 steps and the cap, or the cap alone up to 100.
+  CHECK(bullet::walk_milestones(1000) == std::vector<int>({100, 1000}));
+  CHECK(bullet::walk_milestones(100) == std::vector<int>({100}));
+  CHECK(bullet::walk_milestones(20) == std::vector<int>({20}));
+  CHECK_THROWS(bullet::walk_milestones(0));
+  // The references by name.
+  CHECK(bullet::reference_study_controller("nominal", ec).name == "nominal");
+  CHECK(bullet::reference_study_controller("true", ec).name == "true");
+  CHECK_THROWS(bullet::reference_study_controller("learned", ec));
   return minnorm_test::report();
 }
