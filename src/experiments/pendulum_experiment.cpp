@@ -51,18 +51,11 @@ template <template <class> class... Ls>
 std::vector<std::string> names(LearnerList<Ls...>) {
   return {std::string(Ls<PendulumRbfProblem>::name)...};
 }
-// A learner whose answer does not depend on the basis says so with `static constexpr bool uses_basis = false`.
-template <class L>
-constexpr bool uses_basis() {
-  if constexpr (requires { L::uses_basis; })
-    return L::uses_basis;
-  else
-    return true;
-}
+// A learner whose answer does not depend on the basis says so (LearnerTraits, learn/learner.hpp).
 template <template <class> class... Ls>
 bool uses_basis_by_name(LearnerList<Ls...>, const std::string& name) {
   bool uses = true;
-  ((name == Ls<PendulumRbfProblem>::name ? (uses = uses_basis<Ls<PendulumRbfProblem>>()) : false), ...);
+  ((name == Ls<PendulumRbfProblem>::name ? (uses = LearnerTraits<Ls<PendulumRbfProblem>>::uses_basis) : false), ...);
   return uses;
 }
 
@@ -309,7 +302,7 @@ PendulumResult train_and_evaluate(const PendulumExperimentConfig& cfg, const Set
   // Learning-curve points: every `every` epochs; a learner whose answer costs a solve (`solves_on_demand`) gets a
   // few, spaced by doubling the data back from the end (about one extra final solve in all).
   const int every = std::max(1, cfg.epochs / std::max(1, cfg.curve_points));
-  constexpr bool solves_per_point = requires { L::solves_on_demand; };
+  constexpr bool solves_per_point = LearnerTraits<L>::solves_on_demand;  // by value: false means false
   const auto on_curve = [&](int e) {
     if (e == cfg.epochs) return true;
     if (!solves_per_point && !cfg.curve_by_doubling) return e % every == 0;

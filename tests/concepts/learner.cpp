@@ -22,6 +22,29 @@ struct CountingLearner {
   long steps = 0;
 };
 
+// The optional traits are read by value: false means false, absent means the default; a trait that is not a
+// bool is refused by the concept.
+struct OnDemandOff : CountingLearner {
+  using CountingLearner::CountingLearner;
+  static constexpr bool solves_on_demand = false;
+  static constexpr bool uses_basis = false;
+};
+struct OnDemandOn : CountingLearner {
+  using CountingLearner::CountingLearner;
+  static constexpr bool solves_on_demand = true;
+};
+struct OnDemandInt : CountingLearner {
+  using CountingLearner::CountingLearner;
+  static constexpr int solves_on_demand = 1;
+};
+#ifndef MISSING_MEMBER
+static_assert(!minnorm::LearnerTraits<OnDemandOff>::solves_on_demand);
+static_assert(!minnorm::LearnerTraits<OnDemandOff>::uses_basis);
+static_assert(minnorm::LearnerTraits<OnDemandOn>::solves_on_demand && minnorm::LearnerTraits<OnDemandOn>::uses_basis);
+static_assert(!minnorm::LearnerTraits<CountingLearner>::solves_on_demand);
+static_assert(!minnorm::Learner<OnDemandInt>);
+#endif
+
 int main() {
   minnorm::Rng rng(1);
   CountingLearner l(Problem{}, {}, rng);

@@ -58,7 +58,20 @@ class PolicyController {
   VectorX theta_;
 };
 
+namespace detail {
+// An optional learner trait is absent, or a static constexpr bool.
+template <class T>
+concept BoolTrait = std::same_as<std::remove_cvref_t<T>, bool>;
+template <class L>
+concept OptionalBoolTraits =
+    (!requires { L::solves_on_demand; } || requires { requires BoolTrait<decltype(L::solves_on_demand)>; }) &&
+    (!requires { L::uses_basis; } || requires { requires BoolTrait<decltype(L::uses_basis)>; });
+}  // namespace detail
+
 // The contract of a learner. One constructor shape, L(problem, config, rng); name is what apps call it.
+// Two optional traits, each a `static constexpr bool` when present (read by value through LearnerTraits):
+// solves_on_demand (controller() costs a solve when the data changed; default false) and uses_basis (the
+// answer depends on the problem's basis; default true).
 template <class L>
 concept Learner = requires(L& l, const L& cl, Rng& rng) {
   typename L::Problem;
@@ -68,6 +81,20 @@ concept Learner = requires(L& l, const L& cl, Rng& rng) {
   l.epoch(rng);
   { cl.env_steps() } -> std::convertible_to<long>;
   { l.controller() } -> Controller<typename L::Problem::State, typename L::Problem::Input>;
+  requires detail::OptionalBoolTraits<L>;
+};
+
+// What the drivers read of a learner beyond its members, by value, with the defaults above.
+template <Learner L>
+struct LearnerTraits {
+  static constexpr bool solves_on_demand = [] {
+    if constexpr (requires { L::solves_on_demand; }) return L::solves_on_demand;
+    else return false;
+  }();
+  static constexpr bool uses_basis = [] {
+    if constexpr (requires { L::uses_basis; }) return L::uses_basis;
+    else return true;
+  }();
 };
 
 // A learner whose answer is the theta of the problem's linear policy.
