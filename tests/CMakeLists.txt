@@ -1,25 +1,122 @@
-# One executable per tested header, mirroring include/: tests/<dir>/<name>_test.cpp.
-# A test whose first lines contain "// label: slow" is labelled slow (ctest -LE slow skips it).
+# How a test is added:
+# - a unit test: a file tests/<dir>/<name>_test.cpp whose `int main()` returns minnorm_test::report() (check.hpp).
+#   The glob below picks it up (no list to edit); ctest names it <dir>/<name>_test. A file whose first lines
+#   contain "// label: slow" is labelled slow (ctest -LE slow skips it; the sanitized build does not compile it).
+# - an app's end-to-end test: a script in tests/apps/ registered below with minnorm_app_test or add_test.
+#
+# The unit tests of a folder are linked into one program, tests_<dir>, rather than one program per file: linking
+# ~70 programs of Eigen-heavy objects was a large part of .ci/run's build. Each file keeps its own object and its
+# own main, renamed minnorm_test_main_<name> (-Dmain=...); a generated dispatcher runs `tests_<dir> <name>_test`, so
+# ctest still runs one test per file, in a process of its own, and reports a failure per file. A folder gets more
+# than one program when its files link different compiled parts (minnorm_link_for_source decides per program, and
+# a part that is not built must skip only the files that need it) or configure the headers with #define / #undef
+# lines before their first #include (EIGEN_RUNTIME_NO_MALLOC, NDEBUG: the inline Eigen code of such a file differs
+# from the others', and the linker would keep one copy for all). Helpers of a test file must have internal linkage
+# (static or an anonymous namespace): a template or inline function of the same name in two files of one program
+# would be merged silently, so the build refuses it (one_definition.cmake, run after each program is linked).
 file(GLOB_RECURSE minnorm_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER minnorm_tests EXCLUDE REGEX "/consumer/")
+set(minnorm_test_programs "")
 foreach(src ${minnorm_tests})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   get_filename_component(dir ${rel} DIRECTORY)
   get_filename_component(name ${src} NAME_WE)
   string(REPLACE "/" "_" prefix "${dir}")
-  set(target ${prefix}_${name})
   file(STRINGS ${src} slow REGEX "^// label: slow")
   if(slow AND MINNORM_SANITIZE)
     continue()  # the sanitized run skips slow tests, so do not spend its build time on them
   endif()
-  add_executable(${target} ${src})
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  minnorm_link_for_source(${target} ${src})
-  if(NOT ${target}_SKIPPED)
-    add_test(NAME ${prefix}/${name} COMMAND ${target})
-    if(slow)
-      set_tests_properties(${prefix}/${name} PROPERTIES LABELS slow)
+  set(program tests_${prefix})
+  file(STRINGS ${src} includes REGEX "#include [<\"]minnorm(/rabbit|/experiments|_bullet)/")
+  foreach(part rabbit experiments bullet)
+    if(includes MATCHES "minnorm(/${part}|_${part})/")
+      string(APPEND program _${part})
     endif()
+  endforeach()
+  file(STRINGS ${src} directives REGEX "^#(define|undef|include)")
+  set(preamble "")
+  foreach(line ${directives})
+    if(line MATCHES "^#include")
+      break()
+    endif()
+    string(APPEND preamble "${line}\n")
+  endforeach()
+  if(preamble)
+    string(MD5 hash "${preamble}")
+    string(SUBSTRING ${hash} 0 8 hash)
+    string(APPEND program _configured_${hash})
+  endif()
+  if(NOT program IN_LIST minnorm_test_programs)
+    list(APPEND minnorm_test_programs ${program})
+    set(${program}_prefix ${prefix})
+    set(${program}_sources "")
+    set(${program}_names "")
+  endif()
+  list(APPEND ${program}_sources ${src})
+  list(APPEND ${program}_names ${name})
+  set_property(SOURCE ${src} APPEND PROPERTY COMPILE_DEFINITIONS main=minnorm_test_main_${name})
+  set(${name}_${prefix}_slow "${slow}")
+endforeach()
+# The namespaces our headers (and the tests' shared headers) declare: their inline code is in every file that
+# includes them, so one_definition.cmake lets them be defined more than once.
+file(GLOB_RECURSE minnorm_headers CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/include/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+set(minnorm_header_namespaces "")
+foreach(header ${minnorm_headers})
+  file(STRINGS ${header} declared REGEX "^namespace [A-Za-z_][A-Za-z_0-9]*")
+  foreach(line ${declared})
+    string(REGEX REPLACE "^namespace ([A-Za-z_][A-Za-z_0-9]*).*" "\\1" namespace "${line}")
+    list(APPEND minnorm_header_namespaces ${namespace})
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES minnorm_header_namespaces)
+foreach(program ${minnorm_test_programs})
+  set(prefix ${${program}_prefix})
+  set(declarations "")
+  set(table "")
+  foreach(name ${${program}_names})
+    string(APPEND declarations "int minnorm_test_main_${name}();\n")
+    string(APPEND table "    {\"${name}\", minnorm_test_main_${name}},\n")
+  endforeach()
+  set(dispatcher ${CMAKE_CURRENT_BINARY_DIR}/${program}_main.cpp)
+  # file(CONFIGURE) rewrites the file only when its text changes, so a re-configure does not relink every program.
+  file(CONFIGURE OUTPUT ${dispatcher} @ONLY CONTENT "\
+// Generated by tests/CMakeLists.txt: `${program} NAME` runs the test file NAME.cpp (its main, renamed).
+#include <cstdio>
+#include <cstring>
+
+${declarations}
+int main(int argc, char** argv) {
+  struct Test {
+    const char* name;
+    int (*run)();
+  };
+  static const Test tests[] = {
+${table}  };
+  if (argc == 2)
+    for (const Test& t : tests)
+      if (std::strcmp(argv[1], t.name) == 0) return t.run();
+  std::fprintf(stderr, \"usage: %s TEST, one of:\", argv[0]);
+  for (const Test& t : tests) std::fprintf(stderr, \" %s\", t.name);
+  std::fprintf(stderr, \"\\n\");
+  return 2;
+}
+")
+  add_executable(${program} ${${program}_sources} ${dispatcher})
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  list(GET ${program}_sources 0 first)
+  minnorm_link_for_source(${program} ${first})  # the same parts for every file of the program
+  add_custom_command(TARGET ${program} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:${program}>"
+            -DPROGRAM=$<TARGET_FILE:${program}> "-DNAMESPACES=${minnorm_header_namespaces}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/one_definition.cmake VERBATIM)
+  if(NOT ${program}_SKIPPED)
+    foreach(name ${${program}_names})
+      add_test(NAME ${prefix}/${name} COMMAND ${program} ${name})
+      if(${name}_${prefix}_slow)
+        set_tests_properties(${prefix}/${name} PROPERTIES LABELS slow)
+      endif()
+    endforeach()
   endif()
 endforeach()
 
@@ -377,6 +474,5 @@ if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND TARGET simulate_rabbit AND NOT
 endif()
 
 # Checkpoint fixtures written by earlier versions (kept small: each under 100 KB).
-if(TARGET learn_sac_checkpoint_test)
-  target_compile_definitions(learn_sac_checkpoint_test PRIVATE MINNORM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/learn/data")
-endif()
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/learn/sac_checkpoint_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  MINNORM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/learn/data")
