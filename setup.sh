@@ -61,7 +61,7 @@ case "$mode" in
     # Sanitized code is slow: the slow learning tests are left to the Release run above.
     # -O1 without debug info: a quicker build that still runs the learning tests at a usable speed.
     cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1" -DMINNORM_SANITIZE=ON \
-      -DMINNORM_NATIVE=OFF -DMINNORM_BUILD_APPS=OFF >/dev/null
+      -DMINNORM_TEST_PCH=OFF -DMINNORM_NATIVE=OFF -DMINNORM_BUILD_APPS=OFF >/dev/null
     cmake --build build-sanitize -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE slow -E packaging

@@ -14,6 +14,9 @@
 # from the others', and the linker would keep one copy for all). Helpers of a test file must have internal linkage
 # (static or an anonymous namespace): a template or inline function of the same name in two files of one program
 # would be merged silently, so the build refuses it (one_definition.cmake, run after each program is linked).
+# Off in the sanitized build, so that one build still compiles each test file as written: the precompiled header
+# comes before a file's first #include, and would hide a tested header that forgot one of its own includes.
+option(MINNORM_TEST_PCH "Precompile the headers of each test program" ON)
 file(GLOB_RECURSE minnorm_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER minnorm_tests EXCLUDE REGEX "/consumer/")
 set(minnorm_test_programs "")
@@ -51,9 +54,19 @@ foreach(src ${minnorm_tests})
     set(${program}_prefix ${prefix})
     set(${program}_sources "")
     set(${program}_names "")
+    set(${program}_headers "")
   endif()
   list(APPEND ${program}_sources ${src})
   list(APPEND ${program}_names ${name})
+  if(NOT preamble)
+    file(STRINGS ${src} headers REGEX "^#include [<\"]")
+    foreach(header ${headers})
+      string(REGEX REPLACE "^#include [<\"]([^>\"]+)[>\"].*" "<\\1>" header "${header}")
+      if(NOT header IN_LIST ${program}_headers)
+        list(APPEND ${program}_headers ${header})
+      endif()
+    endforeach()
+  endif()
   set_property(SOURCE ${src} APPEND PROPERTY COMPILE_DEFINITIONS main=minnorm_test_main_${name})
   set(${name}_${prefix}_slow "${slow}")
 endforeach()
@@ -106,6 +119,14 @@ ${table}  };
   target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   list(GET ${program}_sources 0 first)
   minnorm_link_for_source(${program} ${first})  # the same parts for every file of the program
+  # Every header the program's files include, parsed once into a precompiled header: parsing Eigen, the standard
+  # library and our headers and instantiating their templates is about 40% of a test file's CPU time (clang 14,
+  # learn/oracle_test.cpp: 13.5 of 34.8 s; with the header precompiled, -fpch-instantiate-templates being CMake's
+  # default with clang, the file takes 25.6 s). Not for a program whose files configure the headers first (the
+  # precompiled header would come before their #define), nor with MINNORM_TEST_PCH off.
+  if(MINNORM_TEST_PCH AND ${program}_headers)
+    target_precompile_headers(${program} PRIVATE ${${program}_headers})
+  endif()
   add_custom_command(TARGET ${program} POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:${program}>"
             -DPROGRAM=$<TARGET_FILE:${program}> "-DNAMESPACES=${minnorm_header_namespaces}"
