@@ -38,8 +38,8 @@ endfunction()
 
 set(objects "")
 foreach(object ${OBJECTS})
-  if(object MATCHES "_main\\.cpp\\.o$")
-    continue()  # the generated dispatcher defines only main
+  if(object MATCHES "_main\\.cpp\\.o$" OR NOT object MATCHES "\\.o(bj)?$")
+    continue()  # the generated dispatcher defines only main; a precompiled header (.pch, .gch) is no object
   endif()
   list(APPEND objects ${object})
   execute_process(COMMAND ${NM} --defined-only -g ${object} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
