@@ -122,8 +122,9 @@ ${table}  };
   # Every header the program's files include, parsed once into a precompiled header: parsing Eigen, the standard
   # library and our headers and instantiating their templates is about 40% of a test file's CPU time (clang 14,
   # learn/oracle_test.cpp: 13.5 of 34.8 s; with the header precompiled, -fpch-instantiate-templates being CMake's
-  # default with clang, the file takes 25.6 s). Not for a program whose files configure the headers first (the
-  # precompiled header would come before their #define), nor with MINNORM_TEST_PCH off.
+  # default with clang, the file takes 25.6 s). So each file also sees the headers its folder's other files
+  # include. Not for a program whose files configure the headers first (the precompiled header would come before
+  # their #define), nor with MINNORM_TEST_PCH off.
   if(MINNORM_TEST_PCH AND ${program}_headers)
     target_precompile_headers(${program} PRIVATE ${${program}_headers})
   endif()
