@@ -198,6 +198,8 @@ if(MINNORM_BUILD_APPS)
     "train_rabbit|--bogus"
     "train_rabbit|--lambda|-1"
     "train_rabbit|--torque-limit|0"
+    "train_rabbit|--mass-min|1.5|--mass-max|0"
+    "walk_study|--mass-min|2|--mass-max|1.5"
     "simulate_rabbit|--controller|learned|--policy|/nonexistent/policy.ckpt"
     "simulate_rabbit|--controller|learned"
     "simulate_rabbit|--mass-scale|abc"
