@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     files.load();
     if (ec.published_start_prob + ec.buffer_start_prob > 1)
       throw io::UsageError("--published-prob plus --buffer-prob must not exceed 1");
-    if ((ec.link_mass_max > 0) != (ec.link_mass_min > 0) || ec.link_mass_min > ec.link_mass_max)
+    if (!bullet::valid_link_mass_range(ec.link_mass_min, ec.link_mass_max))
       throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     // Both output folders are checked before any work (a bad --snapshots used to fail after the whole training).
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     if (!policies.empty() && !learned)
       throw io::UsageError("--policy is given but --controllers has no 'learned' to walk it");
     if (curve && !learned) throw io::UsageError("--curve needs the learned controller in --controllers");
-    if ((sc.link_mass_max > 0) != (sc.link_mass_min > 0) || sc.link_mass_min > sc.link_mass_max)
+    if (!bullet::valid_link_mass_range(sc.link_mass_min, sc.link_mass_max))
       throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     sc.mass_seed = static_cast<std::uint64_t>(mass_seed);
 

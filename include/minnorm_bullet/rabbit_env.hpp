@@ -75,6 +75,11 @@ struct RabbitEnvConfig {
   rabbit::Model base_model{};
 };
 
+// A link-mass range as RabbitEnvConfig and WalkStudyConfig take it: both ends 0 (off), or 0 < lo <= hi.
+inline bool valid_link_mass_range(double lo, double hi) {
+  return (lo == 0 && hi == 0) || (lo > 0 && lo <= hi);
+}
+
 // A robot whose five links are each scaled alike in mass and inertia, drawn independently and uniformly in
 // [lo, hi] x the model's, as RabbitPlantConfig::link_mass_factors on a plant built at plant_mass_scale.
 std::array<double, 5> draw_link_mass_factors(double lo, double hi, double plant_mass_scale, Rng& rng);

@@ -98,6 +98,13 @@ inline long robustness_walk_count(const RobustnessConfig& c) {
   return n * static_cast<long>(c.mass_scales.size() * c.controllers.size());
 }
 
+// How many RobustController::learned entries c.controllers has (each walks its own policy).
+inline size_t robustness_learned_count(const RobustnessConfig& c) {
+  size_t n = 0;
+  for (RobustController k : c.controllers) n += k == RobustController::learned;
+  return n;
+}
+
 // learned[i]: the policy of the i-th RobustController::learned entry of RobustnessConfig::controllers.
 using LearnedPolicies = std::vector<const policy::SquashedGaussianPolicy<float>*>;
 
@@ -114,8 +121,7 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
   for (const NoiseLevel& n : c.noises)
     MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
                     n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");
-  size_t n_learned = 0;
-  for (RobustController k : c.controllers) n_learned += k == RobustController::learned;
+  const size_t n_learned = robustness_learned_count(c);
   MINNORM_REQUIRE(learned.size() == n_learned, "run_robustness: ", n_learned, " learned controllers, ",
                   learned.size(), " policies");
   for (const auto* p : learned) MINNORM_REQUIRE(p != nullptr, "run_robustness: the learned controller needs a policy");
@@ -170,9 +176,7 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
 inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
                                                   const policy::SquashedGaussianPolicy<float>* learned,
                                                   const std::function<void(long, long)>& progress = {}) {
-  size_t n_learned = 0;
-  for (RobustController k : c.controllers) n_learned += k == RobustController::learned;
-  return run_robustness(c, LearnedPolicies(n_learned, learned), progress);
+  return run_robustness(c, LearnedPolicies(robustness_learned_count(c), learned), progress);
 }
 
 }  // namespace minnorm::bullet

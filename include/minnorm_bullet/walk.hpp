@@ -49,6 +49,17 @@ struct NoiseLevel {
   bool noiseless() const { return sigma_q == 0 && sigma_qdot == 0 && sigma_u == 0; }
 };
 
+// The sensor noise on (q, qdot): 7 normals for q, then 7 for qdot, drawn whatever the levels (a fixed count, so a
+// level of zero does not shift the later draws).
+inline void add_sensor_noise(const NoiseLevel& n, Q& q, Q& qdot, Rng& rng) {
+  for (int i = 0; i < 7; ++i) q(i) += n.sigma_q * standard_normal(rng);
+  for (int i = 0; i < 7; ++i) qdot(i) += n.sigma_qdot * standard_normal(rng);
+}
+// The actuator noise on u: 4 normals.
+inline void add_actuator_noise(const NoiseLevel& n, U& u, Rng& rng) {
+  for (int i = 0; i < 4; ++i) u(i) += n.sigma_u * standard_normal(rng);
+}
+
 // A controller seen through the noise: u = inner(q + n_q, qdot + n_qdot) + n_u, drawing 18 normals a period
 // from its own generator seeded with `seed` (copies of the function share it); the same seed gives the same
 // walk. Noiseless: inner itself, so the walk is the noise-free one bit for bit.
@@ -57,10 +68,9 @@ inline WalkController noisy_controller(WalkController inner, const NoiseLevel& n
   auto rng = std::make_shared<Rng>(seed);
   return [inner = std::move(inner), n, rng](const Q& q, const Q& qdot) {
     Q qn = q, vn = qdot;
-    for (int i = 0; i < 7; ++i) qn(i) += n.sigma_q * standard_normal(*rng);
-    for (int i = 0; i < 7; ++i) vn(i) += n.sigma_qdot * standard_normal(*rng);
+    add_sensor_noise(n, qn, vn, *rng);
     U u = inner(qn, vn);
-    for (int i = 0; i < 4; ++i) u(i) += n.sigma_u * standard_normal(*rng);
+    add_actuator_noise(n, u, *rng);
     return u;
   };
 }

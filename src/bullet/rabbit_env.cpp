@@ -21,8 +21,8 @@ RabbitObservation rabbit_observation(const Q& q, const Q& qdot, const U& u_m, do
 }
 
 std::array<double, 5> draw_link_mass_factors(double lo, double hi, double plant_mass_scale, Rng& rng) {
-  MINNORM_REQUIRE(lo > 0 && lo <= hi && plant_mass_scale > 0, "draw_link_mass_factors: [", lo, ", ", hi,
-                  "] x at plant scale ", plant_mass_scale, ": expected 0 < lo <= hi");
+  MINNORM_REQUIRE(valid_link_mass_range(lo, hi) && hi > 0 && plant_mass_scale > 0, "draw_link_mass_factors: [", lo,
+                  ", ", hi, "] x at plant scale ", plant_mass_scale, ": expected 0 < lo <= hi");
   std::array<double, 5> f{};
   for (double& x : f) x = uniform(rng, lo, hi) / plant_mass_scale;
   return f;
@@ -38,8 +38,7 @@ RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
                       prob(config.buffer_start_prob) && prob(config.chain_prob) &&
                       config.published_start_prob + config.buffer_start_prob <= 1 &&
                       config.start_buffer_capacity >= 1 && config.end_on_stance_lift >= 0 &&
-                      (config.link_mass_max == 0 ||
-                       (config.link_mass_min > 0 && config.link_mass_min <= config.link_mass_max)) &&
+                      valid_link_mass_range(config.link_mass_min, config.link_mass_max) &&
                       config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0,
                   "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
                   ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
@@ -114,9 +113,8 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   s.rate0 = rate_;
   s.u = bound_.compose(s.u_m, a);
   if (config_.noise.sigma_u > 0) {
-    const double box = config_.torque_limit;
-    for (int i = 0; i < 4; ++i)
-      s.u(i) = std::clamp(s.u(i) + config_.noise.sigma_u * standard_normal(noise_rng_), -box, box);
+    add_actuator_noise(config_.noise, s.u, noise_rng_);
+    s.u = s.u.cwiseMax(-config_.torque_limit).cwiseMin(config_.torque_limit);
   }
   const auto t0 = std::chrono::steady_clock::now();
   const StepEvent ev = plant_.step(s.u);
@@ -166,8 +164,7 @@ void RabbitEnv::evaluate_nominal() {
   seen_q_ = plant_.q(), seen_qdot_ = plant_.qdot();
   const NoiseLevel& n = config_.noise;
   if (n.sigma_q > 0 || n.sigma_qdot > 0) {
-    for (int i = 0; i < 7; ++i) seen_q_(i) += n.sigma_q * standard_normal(noise_rng_);
-    for (int i = 0; i < 7; ++i) seen_qdot_(i) += n.sigma_qdot * standard_normal(noise_rng_);
+    add_sensor_noise(n, seen_q_, seen_qdot_, noise_rng_);
     nominal_out_ = nominal_.evaluate(seen_q_, seen_qdot_);
     V_ = nominal_.clf_value(plant_.q(), plant_.qdot());
     rate_ = nominal_.clf_rate(plant_.q(), plant_.qdot());

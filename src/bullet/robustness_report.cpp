@@ -23,8 +23,7 @@ RobustnessSummary summarize_robustness(const RobustnessConfig& c, const std::vec
   const size_t nk = c.controllers.size(), nm = c.mass_scales.size(), nn = c.noises.size();
   MINNORM_REQUIRE(walks.size() == nk * nm * nn * static_cast<size_t>(c.seeds), "summarize_robustness: ",
                   walks.size(), " walks for a grid of ", nk * nm * nn * static_cast<size_t>(c.seeds));
-  size_t n_learned = 0;
-  for (RobustController k : c.controllers) n_learned += k == RobustController::learned;
+  const size_t n_learned = robustness_learned_count(c);
   MINNORM_REQUIRE(learned_titles.size() == n_learned, "summarize_robustness: ", learned_titles.size(),
                   " titles for ", n_learned, " learned controllers");
   RobustnessSummary s;
