@@ -125,7 +125,9 @@ ${table}  };
   # default with clang, the file takes 25.6 s). So each file also sees the headers its folder's other files
   # include. Not for a program whose files configure the headers first (the precompiled header would come before
   # their #define), nor with MINNORM_TEST_PCH off.
-  if(MINNORM_TEST_PCH AND ${program}_headers)
+  # Clang only: GCC refuses a precompiled header whose macros differ from the file's (each file's -Dmain), warns
+  # (-Winvalid-pch) and parses the headers anyway.
+  if(MINNORM_TEST_PCH AND ${program}_headers AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     target_precompile_headers(${program} PRIVATE ${${program}_headers})
   endif()
   add_custom_command(TARGET ${program} POST_BUILD
