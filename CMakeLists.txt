@@ -1,8 +1,9 @@
 # minnorm: learning min-norm stabilizing controllers for systems with unknown dynamics.
 # Core: header-only INTERFACE target minnorm::minnorm (Eigen only).
-# Compiled (Eigen only): minnorm::rabbit (src/rabbit), minnorm::experiments (src/experiments).
-# Optional: minnorm::bullet, the compiled Bullet plant for RABBIT (src/bullet). All four install and export
-# (find_package(minnorm CONFIG COMPONENTS bullet)), with the apps and models/ (docs/architecture.md, "Installing").
+# Compiled (Eigen only): minnorm::rabbit (src/rabbit). Optional: minnorm::bullet, the compiled Bullet plant for
+# RABBIT (src/bullet). These three install and export (find_package(minnorm CONFIG COMPONENTS bullet)), with the
+# apps and models/ (docs/architecture.md, "Installing"). minnorm::experiments (src/experiments, headers in
+# include/minnorm_experiments): the apps' experiment drivers and report writers, linked into the apps, not installed.
 cmake_minimum_required(VERSION 3.20)
 project(minnorm VERSION 0.1.0 LANGUAGES CXX)
 
@@ -20,7 +21,7 @@ option(MINNORM_NATIVE "Compile our own apps and tests that link no compiled part
 option(MINNORM_EXPORT_NATIVE "Compile minnorm::rabbit, ::experiments and ::bullet with -march=native and propagate it to everything linking them (installed consumers included)" OFF)
 option(MINNORM_BUILD_TESTS "Build the tests" ${MINNORM_TOP_LEVEL})
 option(MINNORM_BUILD_APPS "Build the apps" ${MINNORM_TOP_LEVEL})
-option(MINNORM_BUILD_LIBS "Build the compiled parts minnorm::rabbit and minnorm::experiments" ON)
+option(MINNORM_BUILD_LIBS "Build the compiled parts minnorm::rabbit, minnorm::experiments (and minnorm::bullet)" ON)
 option(MINNORM_WITH_BULLET "Build the Bullet plant (needs libbullet-dev, double precision; needs MINNORM_BUILD_LIBS)" ON)
 option(MINNORM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MINNORM_FUZZ "Build libFuzzer targets (clang only)" OFF)
@@ -75,22 +76,24 @@ function(minnorm_compiled_library name)
   minnorm_native_library(minnorm_${name})
   set_target_properties(minnorm_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
 endfunction()
-foreach(part rabbit experiments)
-  if(MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
-    add_subdirectory(src/${part})
-  endif()
-endforeach()
+if(MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/rabbit/CMakeLists.txt)
+  add_subdirectory(src/rabbit)
+endif()
 if(MINNORM_WITH_BULLET AND MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet/CMakeLists.txt)
   add_subdirectory(src/bullet)
 endif()
+# The apps' experiment drivers and report writers (not installed): after the Bullet part, whose reports it holds.
+if(MINNORM_BUILD_LIBS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiments/CMakeLists.txt)
+  add_subdirectory(src/experiments)
+endif()
 
 # Helper: link an app or test against the compiled parts whose headers its source includes
-# (minnorm/rabbit/ -> minnorm::rabbit, minnorm/experiments/ -> minnorm::experiments, minnorm_bullet/ ->
-# minnorm::bullet); when such a part is not built, the target is left out of the build and its test skipped.
+# (minnorm/rabbit/ -> minnorm::rabbit, minnorm_bullet/ -> minnorm::bullet, minnorm_experiments/ ->
+# minnorm::experiments); when such a part is not built, the target is left out of the build and its test skipped.
 # It gets -march=native with MINNORM_NATIVE only when it links no compiled part (which decide for themselves).
 function(minnorm_link_for_source target source)
   target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)
-  file(STRINGS ${source} includes REGEX "#include [<\"]minnorm(/rabbit|/experiments|_bullet)/")
+  file(STRINGS ${source} includes REGEX "#include [<\"]minnorm(/rabbit|_experiments|_bullet)/")
   if(includes)
     if(MINNORM_EXPORT_NATIVE)
       target_link_libraries(${target} PRIVATE minnorm_native_warnings)
@@ -101,8 +104,8 @@ function(minnorm_link_for_source target source)
   endif()
   foreach(part rabbit experiments bullet)
     set(dir minnorm/${part}/)
-    if(part STREQUAL "bullet")
-      set(dir minnorm_bullet/)
+    if(NOT part STREQUAL "rabbit")
+      set(dir minnorm_${part}/)
     endif()
     string(FIND "${includes}" "${dir}" at)
     if(at EQUAL -1)
@@ -131,18 +134,17 @@ if(MINNORM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Packaging: find_package(minnorm CONFIG [COMPONENTS rabbit experiments bullet]) gives minnorm::minnorm and the
-# compiled parts that were built; the apps go to bin/, the models to share/minnorm/models (where the installed
-# apps look for them: rabbit/models_dir.hpp).
+# Packaging: find_package(minnorm CONFIG [COMPONENTS rabbit bullet]) gives minnorm::minnorm and the compiled
+# parts that were built; the apps go to bin/, the models to share/minnorm/models (where the installed apps look
+# for them: rabbit/models_dir.hpp). minnorm::experiments (the apps' drivers and report writers) is linked into the
+# apps and not installed.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/minnorm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/minnorm/models)
 set(minnorm_installed minnorm)
-foreach(part rabbit experiments)
-  if(TARGET minnorm_${part})
-    list(APPEND minnorm_installed minnorm_${part})
-  endif()
-endforeach()
+if(TARGET minnorm_rabbit)
+  list(APPEND minnorm_installed minnorm_rabbit)
+endif()
 install(TARGETS ${minnorm_installed} EXPORT minnormTargets)
 install(EXPORT minnormTargets NAMESPACE minnorm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
 # The Bullet part has its own export file, read only when the bullet component is asked for: a consumer of the
@@ -166,7 +168,7 @@ configure_package_config_file(cmake/minnormConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minnorm)
 # Arch-independent only while nothing compiled is installed (a 32-bit consumer cannot link 64-bit libraries).
 set(minnorm_arch_independent ARCH_INDEPENDENT)
-if(TARGET minnorm_rabbit OR TARGET minnorm_experiments OR TARGET minnorm_bullet)
+if(TARGET minnorm_rabbit OR TARGET minnorm_bullet)
   set(minnorm_arch_independent "")
 endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/minnormConfigVersion.cmake

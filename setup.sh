@@ -10,7 +10,9 @@ mode=${1:-}
 case "$mode" in run|test|sanitize|paper) ;; *) echo "usage: bash setup.sh run|test|sanitize|paper" >&2; exit 2 ;; esac
 
 need=()
-for pkg in cmake g++ make libeigen3-dev libbullet-dev; do
+pkgs=(cmake g++ make libeigen3-dev libbullet-dev)
+[ "$mode" = test ] && pkgs+=(clang-format)  # ctest repo/clang_format: the tree follows .clang-format
+for pkg in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

@@ -25,7 +25,7 @@
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
-#include "minnorm_bullet/walk_report.hpp"
+#include "minnorm_experiments/walk_report.hpp"
 
 namespace {
 using namespace minnorm;
@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
     files.load();
     // The learned controller: a train_rabbit checkpoint (checked before any work), or an untrained network
     // of the same shape.
-    policy::SquashedGaussianPolicy<float> actor =
-        learn::make_sac_actor<float>(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
+    SquashedGaussianPolicy<float> actor =
+        make_sac_actor<float>(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
     if (!policy_file.empty()) io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
     const auto dir = io::prepare_out_dir(out);
     io::OutputSet outputs(dir);  // clears what a killed run left; summary.json appears at publish()

@@ -7,7 +7,7 @@
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/policy/rbf_policy.hpp"

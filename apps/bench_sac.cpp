@@ -36,9 +36,9 @@ std::pair<double, double> gemm_gflops(int repeats) {
 
 template <class S>
 void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
-  learn::SacConfig c;
+  SacConfig c;
   c.obs_dim = 14, c.act_dim = 4, c.hidden = {64, 64}, c.layer_norm = true, c.replay_capacity = 20000;
-  learn::Sac<S> sac(c);
+  Sac<S> sac(c);
   Rng rng(1);
   Eigen::VectorXd o(14), a(4), n(14);
   for (int i = 0; i < 20000; ++i) {
@@ -101,16 +101,16 @@ int main(int argc, char** argv) {
     if (scalar != "float") bench_updates<double>("double", updates, repeats, out);
 
     // Swing-up with the (untrained) stochastic policy acting at every step, no learning.
-    learn::SacConfig c;
+    SacConfig c;
     c.obs_dim = 3, c.act_dim = 1;
-    learn::Sac<float> sac(c);
-    systems::PendulumSwingup env;
+    Sac<float> sac(c);
+    PendulumSwingup env;
     Rng rng(2);
     auto obs = env.reset(rng);
     const auto t = io::BenchClock::now();
     double sum = 0;
     for (long i = 0; i < env_steps; ++i) {
-      const auto r = env.step(systems::PendulumSwingup::Action(sac.act(obs, rng)(0)));
+      const auto r = env.step(PendulumSwingup::Action(sac.act(obs, rng)(0)));
       sum += r.reward;
       obs = r.truncated ? env.reset(rng) : r.observation;
     }

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "minnorm/experiments/learner_comparison_report.hpp"
+#include "minnorm_experiments/learner_comparison_report.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/memory_budget.hpp"
 

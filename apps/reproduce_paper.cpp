@@ -8,15 +8,15 @@
 #include <filesystem>
 #include <thread>
 
-#include "minnorm/experiments/pendulum_report.hpp"
+#include "minnorm_experiments/pendulum_report.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/format.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
-#include "minnorm_bullet/rabbit_report.hpp"
-#include "minnorm_bullet/walk_report.hpp"
+#include "minnorm_experiments/rabbit_report.hpp"
+#include "minnorm_experiments/walk_report.hpp"
 
 namespace {
 using namespace minnorm;
@@ -115,17 +115,17 @@ int main(int argc, char** argv) {
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(rabbit_seed);
     bullet::use_model_files(tc.env, files);
-    bullet::RabbitEvaluationConfig evc;
+    experiments::RabbitEvaluationConfig evc;
     evc.threads = threads;
     const fs::path rabbit_dir = io::prepare_out_dir((run_dir / "rabbit").string());
     io::OutputSet outputs(rabbit_dir);
     tc.best_path = outputs.path("policy.ckpt");
-    learn::SacConfig sc = bullet::rabbit_sac_config(tc.seed);
+    SacConfig sc = bullet::rabbit_sac_config(tc.seed);
     std::printf("train_rabbit --seed %ld ...\n", rabbit_seed);
     std::fflush(stdout);
-    const bullet::RabbitRun rr = bullet::run_rabbit_experiment(tc, sc, evc);
-    const bullet::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, rr.sac, files.model_path, files.gait_path};
-    bullet::write_rabbit_report(outputs, tc, rr.train, rr.evaluation, info);
+    const experiments::RabbitRun rr = experiments::run_rabbit_experiment(tc, sc, evc);
+    const experiments::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, rr.sac, files.model_path, files.gait_path};
+    experiments::write_rabbit_report(outputs, tc, rr.train, rr.evaluation, info);
     outputs.publish();
 
     bullet::WalkStudyConfig ws;
@@ -151,9 +151,9 @@ int main(int argc, char** argv) {
     for (const auto& [from, name] : figures)
       fs::copy_file(from, results.path("figures/" + std::string(name)), fs::copy_options::overwrite_existing);
     // The learned walk on the x2 plant from the first evaluation start, animated (plays in a browser).
-    bullet::WalkAnimation anim;
+    experiments::WalkAnimation anim;
     anim.title = "learned controller, RABBIT with every mass x2 (Bullet, 1 ms)";
-    bullet::write_walk_animation(results.path("figures/rabbit_walk_animation.svg"),
+    experiments::write_walk_animation(results.path("figures/rabbit_walk_animation.svg"),
                                  tc.env.base_model.scaled(tc.env.plant_mass_scale), rr.evaluation.first_walk(0), anim);
 
     io::Json j, rabbit, long_walks;

@@ -13,11 +13,11 @@
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/model_files.hpp"
-#include "minnorm_bullet/robustness_report.hpp"
+#include "minnorm_experiments/robustness_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
-  using bullet::RobustController;
+  using experiments::RobustController;
   return io::run_app("robustness_rabbit", [&] {
     std::vector<std::string> policy_files;
     std::string out = "out/robustness";
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     files.load();
     if (mass_max < mass_min) throw io::UsageError("--mass-max is below --mass-min");
-    bullet::RobustnessConfig rc;
+    experiments::RobustnessConfig rc;
     rc.mass_scales.clear();
     for (int i = 0; mass_min + i * mass_step <= mass_max + 1e-9; ++i) rc.mass_scales.push_back(mass_min + i * mass_step);
     rc.noises = {bullet::NoiseLevel{}};
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     tc.threads = threads;
     bullet::use_model_files(tc.env, files);
     rc.env = tc.env;
-    std::vector<policy::SquashedGaussianPolicy<float>> actors(std::max<size_t>(1, policy_files.size()));
+    std::vector<SquashedGaussianPolicy<float>> actors(std::max<size_t>(1, policy_files.size()));
     for (size_t i = 0; i < policy_files.size(); ++i)  // checked before any work
       io::load_flag_file("--policy", [&] { actors[i] = bullet::load_rabbit_actor(policy_files[i]); });
     const auto dir = io::prepare_out_dir(out);
@@ -86,17 +86,18 @@ int main(int argc, char** argv) {
     double train_seconds = 0;
     if (policy_files.empty()) {
       tc.best_path = outputs.path("policy.ckpt");
-      learn::Sac<float> trainer(bullet::rabbit_sac_config(tc.seed));
+      Sac<float> trainer(bullet::rabbit_sac_config(tc.seed));
       io::ProgressBar bar(tc.env_steps, "train", !quiet);
-      const bullet::RabbitTrainResult tr = bullet::train_rabbit(trainer, tc, [&](long long k, long, double, int walk) {
-        bar.update(static_cast<long>(k), "eval walk " + std::to_string(walk));
-      });
+      const bullet::RabbitTrainResult tr = bullet::train_rabbit(trainer, tc,
+          end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
+            if (i.progress_due) bar.update(static_cast<long>(i.sac.env_step), "eval walk " + std::to_string(i.last_eval_walk));
+          }));
       bar.finish();
       train_seconds = tr.wall_seconds;
       actors[0] = bullet::load_rabbit_actor(tc.best_path);
     }
     rc.controllers = {RobustController::nominal, RobustController::true_model};
-    bullet::LearnedPolicies learned;
+    experiments::LearnedPolicies learned;
     std::vector<std::string> learned_titles;
     for (size_t i = 0; i < actors.size(); ++i) {
       rc.controllers.push_back(RobustController::learned);
@@ -106,17 +107,17 @@ int main(int argc, char** argv) {
     }
 
     const auto walks0 = std::chrono::steady_clock::now();
-    io::ProgressBar bar(bullet::robustness_walk_count(rc), "walks", !quiet);
-    const std::vector<bullet::RobustnessWalk> walks =
-        bullet::run_robustness(rc, learned, [&](long done, long) { bar.update(done); });
+    io::ProgressBar bar(experiments::robustness_walk_count(rc), "walks", !quiet);
+    const std::vector<experiments::RobustnessWalk> walks =
+        experiments::run_robustness(rc, learned, [&](long done, long) { bar.update(done); });
     bar.finish();
     const double walk_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - walks0).count();
 
-    const bullet::RobustnessSummary sum = bullet::summarize_robustness(rc, walks, learned_titles);
-    bullet::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
+    const experiments::RobustnessSummary sum = experiments::summarize_robustness(rc, walks, learned_titles);
+    experiments::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
     io::write_heatmap_svg(
         outputs.path("robustness.svg"),
-        bullet::robustness_heatmap(rc, sum,
+        experiments::robustness_heatmap(rc, sum,
                                    {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the "
                                     "controller sees,",
                                     "actuator noise added to u before the 150 N m box. Every walk starts from the "
@@ -124,19 +125,19 @@ int main(int argc, char** argv) {
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;
-    bullet::set_robustness_json(j, rc, sum);
+    experiments::set_robustness_json(j, rc, sum);
     j.set("seeds", seeds).set("seed", seed).set("max_steps", max_steps).set("threads", threads);
     std::vector<std::string> used = policy_files;
     if (used.empty()) used.push_back((dir / "policy.ckpt").string());
     j.set("policies", used).set("trained_here", policy_files.empty()).set("train_seed", train_seed);
-    j.set("walks", bullet::robustness_walk_count(rc)).set("results", static_cast<long>(walks.size()));
+    j.set("walks", experiments::robustness_walk_count(rc)).set("results", static_cast<long>(walks.size()));
     j.set("wall_seconds", wall).set("train_seconds", train_seconds).set("walk_seconds", walk_seconds);
     std::printf("%-8s %s\n", "", "mean steps over seeds, by noise level (rows) and mass scale (columns)");
     for (size_t k = 0; k < sum.keys.size(); ++k) {
       std::printf("%s (mean %.1f steps, %.0f%% of walks at the cap)\n", sum.titles[k].c_str(),
                   sum.overall_mean_steps[k], 100 * sum.fraction_at_cap[k]);
       for (size_t n = 0; n < rc.noises.size(); ++n) {
-        std::printf("  %-24s", bullet::noise_level_label(rc.noises[n]).c_str());
+        std::printf("  %-24s", experiments::noise_level_label(rc.noises[n]).c_str());
         for (double v : sum.mean_steps[k][n]) std::printf(" %5.1f", v);
         std::printf("\n");
       }
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
     outputs.publish();
     std::printf("%ld walks (%zu results: noiseless cells are copied to every seed) on %d threads in %.1f s "
                 "(training %.1f s); wall %.1f s; wrote %s\n",
-                bullet::robustness_walk_count(rc), walks.size(), threads, walk_seconds, train_seconds, wall, out.c_str());
+                experiments::robustness_walk_count(rc), walks.size(), threads, walk_seconds, train_seconds, wall, out.c_str());
     return 0;
   });
 }

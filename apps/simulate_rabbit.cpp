@@ -11,7 +11,7 @@
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
-#include "minnorm_bullet/walk_report.hpp"
+#include "minnorm_experiments/walk_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     if (controller == "learned") {
       if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
-      policy::SquashedGaussianPolicy<float> actor;
+      SquashedGaussianPolicy<float> actor;
       io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
       learned = std::make_shared<bullet::LearnedRabbitController<float>>(
           actor, gait, residual_limit, box, files.model());
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     wc.torque_limit = box;
     io::ProgressBar bar(steps, "walk", !quiet);
     bullet::LearnedRabbitController<float>::Workspace learned_ws;
-    const bullet::WalkController control = bullet::noisy_controller(
+    const rabbit::TorqueLaw control = bullet::noisy_controller(
         [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, noise,
         static_cast<std::uint64_t>(noise_seed));
     const auto r = bullet::walk(
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     bar.finish();
 
     const rabbit::GaitDesign design = rabbit::gait_design(files.model(1.0), gait);
-    io::Json j = bullet::walk_summary(r, plant_model.total_mass(), design);
+    io::Json j = experiments::walk_summary(r, plant_model.total_mass(), design);
     j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
                                                                                       ctrl_model.mass_scale);
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
@@ -126,15 +126,15 @@ int main(int argc, char** argv) {
     j.set("model", files.model_path).set("gait", files.gait_path);
     j.write(outputs.path("summary.json"));
     const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms
-    bullet::write_walk_log(outputs.path("log.csv"), r, every);
+    experiments::write_walk_log(outputs.path("log.csv"), r, every);
     const std::string title = controller + " controller (" + law + "), plant mass x" + io::short_number(mass_scale);
-    bullet::write_walk_plots(outputs.path("tracking.svg"), r, title, every);
-    bullet::write_stick_strip(outputs.path("walk.svg"), plant_model, r, 0.1);
-    bullet::WalkAnimation anim;
+    experiments::write_walk_plots(outputs.path("tracking.svg"), r, title, every);
+    experiments::write_stick_strip(outputs.path("walk.svg"), plant_model, r, 0.1);
+    experiments::WalkAnimation anim;
     anim.t0 = std::min(anim_start, std::max(0.0, r.sim_seconds - 0.04));
     anim.seconds = anim_seconds;
     anim.title = title;
-    bullet::write_walk_animation(outputs.path("walk_animation.svg"), plant_model, r, anim);
+    experiments::write_walk_animation(outputs.path("walk_animation.svg"), plant_model, r, anim);
     outputs.publish();
 
     std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
                 "(after step 20: median %.2g, p90 %.2g, max %.2g)\n",
                 r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
                 r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
-    std::printf("%s\n", bullet::gait_metrics_line(r, design).c_str());
+    std::printf("%s\n", experiments::gait_metrics_line(r, design).c_str());
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

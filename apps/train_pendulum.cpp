@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "minnorm/experiments/pendulum_controller_file.hpp"
-#include "minnorm/experiments/pendulum_report.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
+#include "minnorm_experiments/pendulum_report.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/memory_budget.hpp"
 

@@ -8,14 +8,14 @@
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/model_files.hpp"
-#include "minnorm_bullet/rabbit_report.hpp"
+#include "minnorm_experiments/rabbit_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
   return io::run_app("train_rabbit", [&] {
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
-    learn::SacConfig sc = bullet::rabbit_sac_config(0);
-    bullet::RabbitEvaluationConfig evc;
+    SacConfig sc = bullet::rabbit_sac_config(0);
+    experiments::RabbitEvaluationConfig evc;
     long env_steps = static_cast<long>(tc.env_steps), seed = 0, eval_interval = static_cast<long>(tc.eval_interval);
     long eval_start_seed = static_cast<long>(evc.first_start_seed), warmup = sc.warmup_steps;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -96,17 +96,19 @@ int main(int argc, char** argv) {
     evc.threads = threads;
     sc.warmup_steps = warmup;
     io::ProgressBar bar(env_steps, "train", !quiet);
-    const bullet::RabbitRun run =
-        bullet::run_rabbit_experiment(tc, sc, evc, [&](long long k, long episodes, double mean_r, int walk) {
+    const experiments::RabbitRun run =
+        experiments::run_rabbit_experiment(tc, sc, evc, end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
+          if (!i.progress_due) return;
           char info[160];
-          std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d", episodes, mean_r, walk);
-          bar.update(static_cast<long>(k), info);
-        });
+          std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d", i.sac.episodes, i.mean_reward_recent,
+                        i.last_eval_walk);
+          bar.update(static_cast<long>(i.sac.env_step), info);
+        }));
     bar.finish();
-    const bullet::RabbitRunInfo info{seed, threads, run.wall_seconds, run.sac, files.model_path, files.gait_path};
-    bullet::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
+    const experiments::RabbitRunInfo info{seed, threads, run.wall_seconds, run.sac, files.model_path, files.gait_path};
+    experiments::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
     outputs.publish();
-    bullet::print_rabbit_report(run.train, run.evaluation, info);
+    experiments::print_rabbit_report(run.train, run.evaluation, info);
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

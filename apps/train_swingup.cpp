@@ -47,10 +47,10 @@ int main(int argc, char** argv) {
         .add("max-memory-gb", max_memory_gb, "refuse a run whose estimated memory exceeds this many GB", 0.01, 1e6)
         .add_switch("quiet", quiet, "no progress bar");
     if (!cli.parse(argc, argv)) return 0;
-    learn::SacConfig cfg;
+    SacConfig cfg;
     cfg.obs_dim = 3, cfg.act_dim = 1;
     cfg.hidden.assign(layers, hidden);
-    io::require_memory(learn::sac_memory_bytes(cfg, sizeof(float)), max_memory_gb,
+    io::require_memory(sac_memory_bytes(cfg, sizeof(float)), max_memory_gb,
                        "--hidden " + std::to_string(hidden) + " --layers " + std::to_string(layers));
     const auto dir = io::prepare_out_dir(out);
     // Outputs are written into a staging folder and published together at the end (io/atomic_file.hpp): an
@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
     cfg.warmup_steps = warmup;
     cfg.updates_per_step = updates_per_step;
     cfg.seed = derive_seed(static_cast<std::uint64_t>(seed), 0);
-    learn::Sac<float> sac(cfg);
-    systems::PendulumSwingup env, eval_env;
+    Sac<float> sac(cfg);
+    PendulumSwingup env, eval_env;
     Rng rng(derive_seed(static_cast<std::uint64_t>(seed), 1));
 
     std::vector<double> curve_step, curve_mean, curve_std, ep_step, ep_return;
@@ -72,18 +72,18 @@ int main(int argc, char** argv) {
                       {"env_step", "eval_return_mean", "eval_return_std", "alpha", "critic_loss", "entropy"});
     io::ProgressBar bar(env_steps, "train_swingup", !quiet);
     double last_eval = std::nan("");
-    auto run_eval = [&](long long step, const learn::SacUpdateStats* st) {
+    auto run_eval = [&](long long step, const SacUpdateStats* st) {
       Rng eval_rng(derive_seed(static_cast<std::uint64_t>(seed), 1000 + static_cast<std::uint64_t>(step)));
-      const auto [m, s] = mean_std(learn::evaluate(sac, eval_env, eval_episodes, eval_rng));
+      const auto [m, s] = mean_std(evaluate_sac(sac, eval_env, eval_episodes, eval_rng));
       curve_step.push_back(static_cast<double>(step)), curve_mean.push_back(m), curve_std.push_back(s);
       csv.row({static_cast<double>(step), m, s, sac.alpha(), st ? st->critic_loss : std::nan(""),
                st ? st->entropy : std::nan("")});
       last_eval = m;
     };
-    learn::SacUpdateStats last{};
+    SacUpdateStats last{};
     bool have_stats = false;
     const auto t0 = bar.seconds();
-    learn::train(sac, env, env_steps, rng, [&](const learn::SacStepInfo& info) {
+    train_sac(sac, env, env_steps, rng, end_step_callback([&](auto&, const SacStepInfo& info) {
       if (info.update) last = *info.update, have_stats = true;
       if (info.episode_end) ep_step.push_back(static_cast<double>(info.env_step)), ep_return.push_back(info.episode_return);
       if (info.env_step % eval_every == 0) run_eval(info.env_step, have_stats ? &last : nullptr);
@@ -92,13 +92,13 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "eval %.0f  alpha %.3f", last_eval, sac.alpha());
         bar.update(static_cast<long>(info.env_step), buf);
       }
-    });
+    }));
     bar.finish();
     csv.close();
 
     // Final evaluation: 10 (or --eval-episodes) deterministic episodes from fresh seeded starts.
     Rng final_rng(derive_seed(static_cast<std::uint64_t>(seed), 999));
-    const auto returns = learn::evaluate(sac, eval_env, eval_episodes, final_rng);
+    const auto returns = evaluate_sac(sac, eval_env, eval_episodes, final_rng);
     const auto [mean, stdev] = mean_std(returns);
     const double wall = bar.seconds() - t0;
 

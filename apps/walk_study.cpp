@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
         for (const std::string& p : policies) {
-          policy::SquashedGaussianPolicy<float> actor;
+          SquashedGaussianPolicy<float> actor;
           io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(p); });
           std::filesystem::path parent = std::filesystem::path(p).parent_path();
           if (curve) {

@@ -30,7 +30,7 @@ foreach(src ${minnorm_tests})
     continue()  # the sanitized run skips slow tests, so do not spend its build time on them
   endif()
   set(program tests_${prefix})
-  file(STRINGS ${src} includes REGEX "#include [<\"]minnorm(/rabbit|/experiments|_bullet)/")
+  file(STRINGS ${src} includes REGEX "#include [<\"]minnorm(/rabbit|_experiments|_bullet)/")
   foreach(part rabbit experiments bullet)
     if(includes MATCHES "minnorm(/${part}|_${part})/")
       string(APPEND program _${part})
@@ -164,6 +164,32 @@ add_test(NAME repo/no_outside_pointers
 add_test(NAME repo/no_outside_pointers_catches
   COMMAND ${CMAKE_COMMAND} -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/repo_plants
           -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/no_outside_pointers_catches.cmake)
+# One namespace per folder (docs/architecture.md, "Namespaces"), and that check can fail.
+add_test(NAME repo/namespaces
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/namespaces.cmake)
+add_test(NAME repo/namespaces_catches
+  COMMAND ${CMAKE_COMMAND} -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/repo_namespaces
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/namespaces_catches.cmake)
+# The tree follows .clang-format, checked with the clang-format it was written for (major version 14, Debian's
+# clang-format package on bookworm; setup.sh test installs it): another version lays code out otherwise.
+find_program(MINNORM_CLANG_FORMAT NAMES clang-format-14 clang-format)
+set(minnorm_clang_format_ok OFF)
+if(MINNORM_CLANG_FORMAT)
+  execute_process(COMMAND ${MINNORM_CLANG_FORMAT} --version OUTPUT_VARIABLE minnorm_cf_version ERROR_QUIET)
+  if(minnorm_cf_version MATCHES "version 14\\.")
+    set(minnorm_clang_format_ok ON)
+  endif()
+endif()
+if(minnorm_clang_format_ok)
+  add_test(NAME repo/clang_format
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${MINNORM_CLANG_FORMAT}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/clang_format.cmake)
+  add_test(NAME repo/clang_format_catches
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/repo_format
+            -DCLANG_FORMAT=${MINNORM_CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/clang_format_catches.cmake)
+else()
+  message(STATUS "minnorm: clang-format 14 not found: the layout test repo/clang_format is not registered")
+endif()
 
 # Packaging cannot rot: install to a scratch prefix, then configure and build a consumer with
 # find_package, and another with add_subdirectory.

@@ -155,7 +155,7 @@ class RabbitEnv {
   rabbit::Model plant_model_;
   rabbit::RabbitController nominal_;
   RabbitPlant plant_;
-  policy::ResidualBound bound_;  // u = clip(u_m + S a) in the actuator box
+  ResidualBound bound_;  // u = clip(u_m + S a) in the actuator box
   rabbit::ControlOutput nominal_out_{};
   RabbitStepInfo info_{};
   double t_ = 0, plant_seconds_ = 0, controller_seconds_ = 0;
@@ -179,8 +179,8 @@ static_assert(Environment<RabbitEnv>);
 template <class Scalar>
 class LearnedRabbitController {
  public:
-  using Workspace = typename policy::ResidualMlpPolicy<Scalar>::Workspace;
-  LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
+  using Workspace = typename ResidualMlpPolicy<Scalar>::Workspace;
+  LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
                           double residual_limit, double torque_limit = 150,
                           const rabbit::Model& nominal_model = rabbit::default_model());
   // In the caller's workspace (reused across calls, no allocation once sized).
@@ -190,10 +190,10 @@ class LearnedRabbitController {
     Workspace ws;
     return act(q, qdot, ws);
   }
-  const policy::SquashedGaussianPolicy<Scalar>& actor() const { return residual_.actor(); }
+  const SquashedGaussianPolicy<Scalar>& actor() const { return residual_.actor(); }
 
  private:
-  policy::ResidualMlpPolicy<Scalar> residual_;
+  ResidualMlpPolicy<Scalar> residual_;
   rabbit::RabbitController nominal_;
 };
 

@@ -11,9 +11,12 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "minnorm/core/callbacks.hpp"
 #include "minnorm/learn/sac.hpp"
+#include "minnorm/learn/sac_train.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
 #include "minnorm_bullet/rabbit_env.hpp"
 
@@ -47,7 +50,7 @@ RabbitTrainConfig default_rabbit_train_config();
 
 // The SAC settings for RABBIT: 2 x 64 tanh + LayerNorm, the paper's networks (Westenbroek et al., CDC 2020,
 // sec. IV-B), the residual's mean starting near 0; batch 128 with 2 updates per env step (rabbit_training.cpp).
-learn::SacConfig rabbit_sac_config(std::uint64_t seed);
+SacConfig rabbit_sac_config(std::uint64_t seed);
 
 struct RabbitCurvePoint {
   long long env_step = 0;
@@ -79,20 +82,42 @@ struct RabbitTrainResult {
 };
 
 // Walk from (q0, qdot0) on a plant at the environment's mass scale with any controller.
-WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const Q& q0, const Q& qdot0, int max_steps,
+WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0, int max_steps,
                        bool record);
 
-// The actor of a train_rabbit policy.ckpt (or snapshot), read without building a trainer (learn::load_sac_actor).
-policy::SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path);
+// The actor of a train_rabbit policy.ckpt (or snapshot), read without building a trainer (load_sac_actor).
+SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path);
 
 // The deterministic policy of `sac` as a walking controller (a LearnedRabbitController<float>).
-WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec);
+rabbit::TorqueLaw learned_walk_controller(const Sac<float>& sac, const RabbitEnvConfig& ec);
 
-// on_progress(env_step, episodes, mean_reward_recent, last_eval_walk) is called every 250 env steps
-// (if set). SAC runs in src/bullet/rabbit_training.cpp with learn::train (learn/sac_train.hpp).
-using RabbitTrainProgress = std::function<void(long long env_step, long episodes, double mean_reward_recent,
-                                                int last_eval_walk)>;
-RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& cfg,
-                               const RabbitTrainProgress& on_progress = {});
+// What a train_rabbit callback's end_step(sac, info) sees after every env step (core/callbacks.hpp).
+struct RabbitTrainStep {
+  SacStepInfo sac;                 // the SAC loop's own (env step, reward, episode end, update)
+  bool progress_due = false;       // every 250 env steps: a progress line is due, mean_reward_recent is new
+  double mean_reward_recent = 0;   // mean reward over the latest 250 env steps (0 before the first 250)
+  int last_eval_walk = -1;         // fewest steps walked by the latest finished selection walk (-1: none yet)
+};
+// The callbacks of train_rabbit as one (the compiled loop's form): true stops training.
+using RabbitTrainHook = std::function<bool(Sac<float>&, const RabbitTrainStep&)>;
+template <class... Callbacks>
+  requires(EndStepCallback<Callbacks, Sac<float>, RabbitTrainStep> && ...)
+RabbitTrainHook rabbit_train_hook(Callbacks&... callbacks) {
+  if constexpr (sizeof...(Callbacks) == 0) {
+    return {};
+  } else {
+    return [cbs = std::tuple<Callbacks&...>(callbacks...)](Sac<float>& sac, const RabbitTrainStep& info) {
+      return std::apply([&](auto&... c) { return end_step_all(sac, info, c...); }, cbs);
+    };
+  }
+}
+
+// Trains `sac` on the RABBIT environment, calling each callback's end_step(sac, info) after every env step (SAC
+// runs in src/bullet/rabbit_training.cpp with train_sac, learn/sac_train.hpp).
+RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cfg, const RabbitTrainHook& hook);
+template <class... Callbacks>
+RabbitTrainResult train_rabbit(Sac<float>& sac, const RabbitTrainConfig& cfg, Callbacks&&... callbacks) {
+  return train_rabbit_with(sac, cfg, rabbit_train_hook(callbacks...));
+}
 
 }  // namespace minnorm::bullet

@@ -23,13 +23,11 @@
 
 namespace minnorm::bullet {
 
-using WalkController = std::function<U(const Q& q, const Q& qdot)>;
-
-// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller; copies of the function share c. A
+// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller (a rabbit::TorqueLaw); copies of the function share c. A
 // controller with a Workspace (act(q, qdot, ws), e.g. the learned one) is called in a workspace of each copy, so
 // copies on several threads never share one and no call allocates once it is sized.
 template <rabbit::WalkingController C>
-WalkController as_walk_controller(std::shared_ptr<C> c) {
+rabbit::TorqueLaw as_torque_law(std::shared_ptr<C> c) {
   using Plain = std::remove_const_t<C>;
   if constexpr (requires { typename Plain::Workspace; }) {
     return [c = std::move(c), ws = typename Plain::Workspace()](const Q& q, const Q& qdot) mutable -> U {
@@ -63,7 +61,7 @@ inline void add_actuator_noise(const NoiseLevel& n, U& u, Rng& rng) {
 // A controller seen through the noise: u = inner(q + n_q, qdot + n_qdot) + n_u, drawing 18 normals a period
 // from its own generator seeded with `seed` (copies of the function share it); the same seed gives the same
 // walk. Noiseless: inner itself, so the walk is the noise-free one bit for bit.
-inline WalkController noisy_controller(WalkController inner, const NoiseLevel& n, std::uint64_t seed) {
+inline rabbit::TorqueLaw noisy_controller(rabbit::TorqueLaw inner, const NoiseLevel& n, std::uint64_t seed) {
   if (n.noiseless()) return inner;
   auto rng = std::make_shared<Rng>(seed);
   return [inner = std::move(inner), n, rng](const Q& q, const Q& qdot) {
@@ -173,7 +171,7 @@ struct WalkResult {
 };
 
 // Walks from the plant's current state. `clf` and `gait` only measure (y, V); the controller decides.
-WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
+WalkResult walk(RabbitPlant& plant, const rabbit::TorqueLaw& control, const rabbit::Gait& gait, const ResClf<4>& clf,
                 const WalkConfig& cfg = {}, const std::function<void(const WalkSample&)>& on_sample = {});
 
 }  // namespace minnorm::bullet

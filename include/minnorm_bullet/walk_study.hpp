@@ -31,7 +31,7 @@ std::vector<std::uint64_t> start_seed_range(std::uint64_t first, int count);
 // A controller of the study: its name and a factory that gives each walk its own instance.
 struct StudyController {
   std::string name;
-  std::function<WalkController()> make;
+  std::function<rabbit::TorqueLaw()> make;
 };
 
 // The nominal (law (a) on the x1 model) and true-model (law (a) on the plant's model) references, and a
@@ -40,7 +40,7 @@ StudyController nominal_study_controller(const RabbitEnvConfig& ec);
 StudyController true_model_study_controller(const RabbitEnvConfig& ec);
 // The two references by name: "nominal" or "true" (anything else is refused).
 StudyController reference_study_controller(const std::string& name, const RabbitEnvConfig& ec);
-StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
+StudyController learned_study_controller(std::string name, const SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec);
 
 // The milestones a study of walks capped at max_steps reports: 100 steps and the cap (one of them if equal).

@@ -1,6 +1,6 @@
-# minnorm::bullet: the compiled Bullet (btMultiBody) plant for RABBIT, and what runs on it (walks and
-# their reports, the learning environment, SAC training). Its public headers (include/minnorm_bullet/)
-# contain no Bullet types, so consumers need Bullet only at link time (LINK_ONLY below).
+# minnorm::bullet: the compiled Bullet (btMultiBody) plant for RABBIT, and what runs on it (walks, walk
+# studies, the learning environment, SAC training); their reports are in minnorm::experiments. Its public
+# headers (include/minnorm_bullet/) contain no Bullet types, so consumers need Bullet only at link time.
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(BulletFloat64)
 if(NOT BulletFloat64_FOUND)
@@ -11,8 +11,8 @@ if(NOT BulletFloat64_FOUND)
     "to build without the Bullet plant.")
 endif()
 
-add_library(minnorm_bullet STATIC rabbit_plant.cpp walk.cpp walk_report.cpp robustness_report.cpp perturbed_start.cpp rabbit_env.cpp
-  rabbit_training.cpp walk_study.cpp rabbit_report.cpp)
+add_library(minnorm_bullet STATIC rabbit_plant.cpp walk.cpp perturbed_start.cpp rabbit_env.cpp rabbit_training.cpp
+  walk_study.cpp)
 add_library(minnorm::bullet ALIAS minnorm_bullet)
 target_include_directories(minnorm_bullet PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

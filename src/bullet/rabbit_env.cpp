@@ -184,10 +184,10 @@ rabbit::ControllerConfig learned_nominal_config(double torque_limit) {
 }  // namespace
 
 template <class Scalar>
-LearnedRabbitController<Scalar>::LearnedRabbitController(policy::SquashedGaussianPolicy<Scalar> actor,
+LearnedRabbitController<Scalar>::LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor,
                                                          const rabbit::Gait& gait, double residual_limit,
                                                          double torque_limit, const rabbit::Model& nominal_model)
-    : residual_(std::move(actor), policy::ResidualBound(4, residual_limit, torque_limit)),
+    : residual_(std::move(actor), ResidualBound(4, residual_limit, torque_limit)),
       nominal_(nominal_model, gait, learned_nominal_config(torque_limit)) {
   MINNORM_REQUIRE(residual_.actor().obs_dim() == rabbit_obs_dim && residual_.actor().act_dim() == 4,
                   "LearnedRabbitController: actor has obs ", residual_.actor().obs_dim(), ", act ",

@@ -21,8 +21,8 @@
 
 namespace minnorm::bullet {
 
-learn::SacConfig rabbit_sac_config(std::uint64_t seed) {
-  learn::SacConfig c;
+SacConfig rabbit_sac_config(std::uint64_t seed) {
+  SacConfig c;
   c.obs_dim = rabbit_obs_dim, c.act_dim = 4;
   c.hidden = {64, 64};
   c.activation = nn::Activation::tanh, c.layer_norm = true;
@@ -61,7 +61,7 @@ RabbitTrainConfig default_rabbit_train_config() {
   return c;
 }
 
-WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const Q& q0, const Q& qdot0, int max_steps,
+WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0, int max_steps,
                        bool record) {
   RabbitPlant plant(ec.base_model.scaled(ec.plant_mass_scale), ec.plant);
   plant.set_state(q0, qdot0);
@@ -74,12 +74,12 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const WalkController& c, const
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
 }
 
-policy::SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path) {
-  return learn::load_sac_actor<float>(path, rabbit_sac_config(0));
+SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path) {
+  return load_sac_actor<float>(path, rabbit_sac_config(0));
 }
 
-WalkController learned_walk_controller(const learn::Sac<float>& sac, const RabbitEnvConfig& ec) {
-  return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(
+rabbit::TorqueLaw learned_walk_controller(const Sac<float>& sac, const RabbitEnvConfig& ec) {
+  return as_torque_law(std::make_shared<const LearnedRabbitController<float>>(
       sac.actor(), ec.plant.gait, ec.residual_limit, ec.torque_limit, ec.base_model));
 }
 
@@ -195,8 +195,7 @@ class BackgroundQueue {
 };
 }  // namespace
 
-RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& cfg,
-                               const RabbitTrainProgress& on_progress) {
+RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cfg, const RabbitTrainHook& hook) {
   using clock = std::chrono::steady_clock;
   MINNORM_REQUIRE(cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 &&
                       !cfg.eval_start_seeds.empty(),
@@ -209,8 +208,8 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   env_cfg.noise_seed = derive_seed(cfg.seed, cfg.env.noise_seed);
   RabbitEnv env(env_cfg);
   Rng rng(cfg.seed);
-  double ep_reward = 0, recent = 0;
-  long ep_len = 0, recent_n = 0;
+  double recent = 0;  // reward over the latest env steps, for progress lines
+  long recent_n = 0;
   // Selection walks: a snapshot of the policy (its actor and the learner's checkpoint record) walks on the
   // background thread (threads >= 2) or at once. Results land in their own slot. Memory stays bounded: at
   // most two snapshots wait for their walk, and a walked snapshot's record is written to --snapshots at once
@@ -279,9 +278,8 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
   };
   const long long warmup = sac.config().warmup_steps;
   const auto train0 = clock::now();
-  learn::train(sac, env, cfg.env_steps, rng, [&](const learn::SacStepInfo& info) {
-    ep_reward += info.reward;
-    ++ep_len;
+  RabbitTrainStep step;
+  train_sac(sac, env, cfg.env_steps, rng, end_step_callback([&](Sac<float>& learner, const SacStepInfo& info) {
     recent += info.reward;
     ++recent_n;
     if (info.episode_end) {
@@ -290,20 +288,22 @@ RabbitTrainResult train_rabbit(learn::Sac<float>& sac, const RabbitTrainConfig& 
       p.length = info.episode_length, p.mean_reward = info.episode_return / std::max(1L, info.episode_length);
       p.fell = env.last_step().fell, p.stepped = env.last_step().stepped, p.start = env.last_start();
       res.curve.push_back(p);
-      ep_reward = 0, ep_len = 0;
     }
     const long long k = info.env_step;
     if (k >= warmup && (k - warmup) % cfg.eval_interval == 0 && k != cfg.env_steps) run_eval(k);
-    if (k % 250 == 0) {
-      int walk = -1;
-      {
-        const std::lock_guard<std::mutex> lock(mu);
-        walk = last_walk;
-      }
-      if (on_progress) on_progress(k, info.episodes, recent / std::max(1L, recent_n), walk);
+    step.sac = info;
+    step.progress_due = k % 250 == 0;
+    if (step.progress_due) {
+      step.mean_reward_recent = recent / std::max(1L, recent_n);
       recent = 0, recent_n = 0;
     }
-  });
+    if (!hook) return false;
+    {
+      const std::lock_guard<std::mutex> lock(mu);
+      step.last_eval_walk = last_walk;
+    }
+    return hook(learner, step);
+  }));
   const double train_loop = std::chrono::duration<double>(clock::now() - train0).count();
   const double wait_in_loop = wait_seconds;
   run_eval(sac.env_steps());

@@ -78,7 +78,7 @@ PeriodCheck WalkResult::period(int skip, double tol) const {
   return classify_period(section_changes(*this, skip, 1), section_changes(*this, skip, 2), tol);
 }
 
-WalkResult walk(RabbitPlant& plant, const WalkController& control, const rabbit::Gait& gait, const ResClf<4>& clf,
+WalkResult walk(RabbitPlant& plant, const rabbit::TorqueLaw& control, const rabbit::Gait& gait, const ResClf<4>& clf,
                 const WalkConfig& cfg, const std::function<void(const WalkSample&)>& on_sample) {
   MINNORM_REQUIRE(cfg.max_steps >= 0 && cfg.stall_time > 0 && cfg.torque_limit >= 0 && cfg.post_impact_periods >= 1 &&
                       cfg.section_toe_height > 0 && cfg.contact_grace_periods >= 0 && cfg.lift_periods >= 1 &&

@@ -31,7 +31,7 @@ StudyController model_controller(std::string name, const RabbitEnvConfig& ec, do
   const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
   const rabbit::Gait gait = ec.plant.gait;
   return {std::move(name), [cc, gait, model = ec.base_model.scaled(model_scale)] {
-            return as_walk_controller(std::make_shared<const rabbit::RabbitController>(model, gait, cc));
+            return as_torque_law(std::make_shared<const rabbit::RabbitController>(model, gait, cc));
           }};
 }
 }  // namespace
@@ -51,11 +51,11 @@ StudyController reference_study_controller(const std::string& name, const Rabbit
                   "' is not nominal or true");
   return name == "nominal" ? nominal_study_controller(ec) : true_model_study_controller(ec);
 }
-StudyController learned_study_controller(std::string name, const policy::SquashedGaussianPolicy<float>& actor,
+StudyController learned_study_controller(std::string name, const SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec) {
   return {std::move(name), [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit,
                             model = ec.base_model] {
-            return as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(actor, gait, S, box, model));
+            return as_torque_law(std::make_shared<const LearnedRabbitController<float>>(actor, gait, S, box, model));
           }};
 }
 
@@ -78,7 +78,7 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
     w.controller = b / ns, w.start = b % ns;
     w.start_seed = cfg.start_seeds[static_cast<size_t>(w.start)];
     w.start_state = starts[static_cast<size_t>(w.start)];
-    const WalkController c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
+    const rabbit::TorqueLaw c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
                                               derive_seed(cfg.noise_seed, w.start_seed));
     RabbitEnvConfig ec = cfg.env;
     if (cfg.link_mass_max > 0) {

@@ -1,2 +1,11 @@
-# minnorm::experiments: the experiment drivers behind the apps (Eigen only), compiled once.
-minnorm_compiled_library(experiments pendulum_experiment.cpp pendulum_controller_file.cpp learner_comparison.cpp)
+# minnorm::experiments: the experiment drivers and report writers behind the apps (headers in
+# include/minnorm_experiments), compiled once and linked into the apps; not installed. The RABBIT reports need
+# the Bullet part and are left out when it is not built.
+set(minnorm_experiment_sources pendulum_experiment.cpp pendulum_controller_file.cpp learner_comparison.cpp)
+if(TARGET minnorm_bullet)
+  list(APPEND minnorm_experiment_sources rabbit_report.cpp walk_report.cpp robustness_report.cpp)
+endif()
+minnorm_compiled_library(experiments ${minnorm_experiment_sources})
+if(TARGET minnorm_bullet)
+  target_link_libraries(minnorm_experiments PUBLIC minnorm::bullet)
+endif()

@@ -1,6 +1,6 @@
-// The learners side by side (include/minnorm/experiments/learner_comparison.hpp): one job per oracle
+// The learners side by side (include/minnorm_experiments/learner_comparison.hpp): one job per oracle
 // (basis) and per run (learner, basis, seed), longest first, on deterministic parallel blocks.
-#include "minnorm/experiments/learner_comparison.hpp"
+#include "minnorm_experiments/learner_comparison.hpp"
 
 #include <algorithm>
 #include <chrono>

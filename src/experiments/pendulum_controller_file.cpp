@@ -1,6 +1,6 @@
-// Saving and loading a learned pendulum controller (include/minnorm/experiments/pendulum_controller_file.hpp). One
+// Saving and loading a learned pendulum controller (include/minnorm_experiments/pendulum_controller_file.hpp). One
 // description of the records (describe) serves both directions, so save and load cannot disagree.
-#include "minnorm/experiments/pendulum_controller_file.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// The pendulum experiment's driver (include/minnorm/experiments/pendulum_experiment.hpp): the learners of
+// The pendulum experiment's driver (include/minnorm_experiments/pendulum_experiment.hpp): the learners of
 // PendulumLearners, both bases and the evaluation are instantiated here once, not in every app and test.
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
-#include "minnorm/experiments/pendulum_controller_file.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/learn/oracle.hpp"
 #include "minnorm/policy/rbf_policy.hpp"

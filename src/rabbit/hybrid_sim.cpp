@@ -22,7 +22,7 @@ void pin_stance_toe(const Model& m, Q& q, Q& qdot, const Vec2& toe0) {
 }
 }  // namespace
 
-HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Controller& control, const Q& q0,
+HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const TorqueLaw& control, const Q& q0,
                                 const Q& qdot0, const HybridSimConfig& cfg, const SampleCallback& on_sample) {
   MINNORM_REQUIRE(cfg.dt > 0.0 && cfg.max_steps >= 0 && cfg.max_time > 0.0, "simulate_hybrid: dt ", cfg.dt,
                   ", max_steps ", cfg.max_steps, ", max_time ", cfg.max_time);

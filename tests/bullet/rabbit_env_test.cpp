@@ -57,20 +57,20 @@ void reward_by_hand(const bullet::RabbitEnv::Action& a, int pre_steps, bool expe
   CHECK_MATRIX_NEAR(o.segment<4>(14), nominal.act(q1, v1) / ec.residual_limit, 1e-12);
 }
 
-learn::SacConfig tiny_config() {
-  learn::SacConfig c = bullet::rabbit_sac_config(3);
+SacConfig tiny_config() {
+  SacConfig c = bullet::rabbit_sac_config(3);
   c.warmup_steps = 100, c.batch_size = 32, c.hidden = {16, 16};
   return c;
 }
 
-void tiny_run(learn::Sac<float>& sac, std::uint64_t seed) {
+void tiny_run(Sac<float>& sac, std::uint64_t seed) {
   bullet::RabbitEnv env;
   Rng rng(seed);
-  learn::train(sac, env, 400, rng);
+  train_sac(sac, env, 400, rng);
 }
 
 // One learned controller called from two std::threads at once, each with its own workspace (and through
-// as_walk_controller copies), acts bitwise as on one thread: act only reads the controller.
+// as_torque_law copies), acts bitwise as on one thread: act only reads the controller.
 void shared_controller(const bullet::LearnedRabbitController<float>& c, const rabbit::Gait& gait) {
   constexpr int n = 600;
   std::vector<std::pair<Q, Q>> states(n);
@@ -82,12 +82,12 @@ void shared_controller(const bullet::LearnedRabbitController<float>& c, const ra
   auto run = [&](int threads) {
     std::vector<U> out(n), walk_out(n);
     const auto shared = std::make_shared<const bullet::LearnedRabbitController<float>>(c);
-    const bullet::WalkController walk = bullet::as_walk_controller(shared);
+    const rabbit::TorqueLaw walk = bullet::as_torque_law(shared);
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
         bullet::LearnedRabbitController<float>::Workspace ws;
-        const bullet::WalkController mine = walk;  // a copy: its own workspace
+        const rabbit::TorqueLaw mine = walk;  // a copy: its own workspace
         for (int i = t; i < n; i += threads) {
           out[static_cast<size_t>(i)] = c.act(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second, ws);
           walk_out[static_cast<size_t>(i)] = mine(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second);
@@ -104,7 +104,7 @@ void shared_controller(const bullet::LearnedRabbitController<float>& c, const ra
 }
 
 void deterministic_and_checkpoint() {
-  learn::Sac<float> a(tiny_config()), b(tiny_config());
+  Sac<float> a(tiny_config()), b(tiny_config());
   tiny_run(a, 11);
   tiny_run(b, 11);
   CHECK(a.updates() == b.updates() && a.updates() > 0);
@@ -112,9 +112,9 @@ void deterministic_and_checkpoint() {
   CHECK_MATRIX_NEAR(a.q1().params(), b.q1().params(), 0.0);
 
   const std::string path = (std::filesystem::temp_directory_path() / "minnorm_rabbit_env_test.ckpt").string();
-  learn::save_sac_checkpoint(path, a, nullptr, false);
-  learn::Sac<float> c(tiny_config());
-  learn::load_sac_checkpoint(path, c, nullptr);
+  save_sac_checkpoint(path, a, nullptr, false);
+  Sac<float> c(tiny_config());
+  load_sac_checkpoint(path, c, nullptr);
   const rabbit::Gait gait = rabbit::published_gait();
   bullet::RabbitEnv env;
   Eigen::VectorXd o = env.reset_to(gait.q0, gait.dq0);
@@ -126,17 +126,17 @@ void deterministic_and_checkpoint() {
   }
   shared_controller(la, gait);
   // Other shapes and corrupt files are refused with an error.
-  learn::SacConfig other = tiny_config();
+  SacConfig other = tiny_config();
   other.hidden = {16, 8};
-  learn::Sac<float> d(other);
-  CHECK_THROWS(learn::load_sac_checkpoint(path, d, nullptr));
+  Sac<float> d(other);
+  CHECK_THROWS(load_sac_checkpoint(path, d, nullptr));
   {
     const auto n = std::filesystem::file_size(path);
     std::filesystem::resize_file(path, n / 2);
   }
-  learn::Sac<float> e(tiny_config());
-  CHECK_THROWS(learn::load_sac_checkpoint(path, e, nullptr));
-  CHECK_THROWS(learn::load_sac_checkpoint(path + ".missing", e, nullptr));
+  Sac<float> e(tiny_config());
+  CHECK_THROWS(load_sac_checkpoint(path, e, nullptr));
+  CHECK_THROWS(load_sac_checkpoint(path + ".missing", e, nullptr));
   std::filesystem::remove(path);
 }
 // Starts: chaining goes on from the plant's state after a step; the start buffer holds the post-impact states

@@ -1,4 +1,4 @@
-// Loading a train_rabbit policy as the apps do (io::load_flag_file with learn::load_sac_checkpoint):
+// Loading a train_rabbit policy as the apps do (io::load_flag_file with load_sac_checkpoint):
 // a saved policy loads; one whose weights hold NaN, Inf or 3e38 behind a valid checksum is refused as a usage
 // error naming the flag, the record and the entry; so are a directory and /dev/zero, at once.
 #include <unistd.h>
@@ -15,9 +15,9 @@ using namespace minnorm;
 namespace fs = std::filesystem;
 
 static std::string usage_error(const std::string& path) {
-  learn::Sac<float> sac(bullet::rabbit_sac_config(0));
+  Sac<float> sac(bullet::rabbit_sac_config(0));
   try {
-    io::load_flag_file("--policy", [&] { learn::load_sac_checkpoint(path, sac, nullptr); });
+    io::load_flag_file("--policy", [&] { load_sac_checkpoint(path, sac, nullptr); });
   } catch (const io::UsageError& e) {
     return e.what();
   }
@@ -29,13 +29,13 @@ int main() {
   const fs::path dir = fs::temp_directory_path() / ("minnorm_policy_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "policy.ckpt").string();
-  learn::Sac<float> sac(bullet::rabbit_sac_config(1));
-  learn::save_sac_checkpoint(path, sac, nullptr, false);
+  Sac<float> sac(bullet::rabbit_sac_config(1));
+  save_sac_checkpoint(path, sac, nullptr, false);
   CHECK(usage_error(path).empty());
   for (const float bad : {std::nanf(""), HUGE_VALF, 3e38f}) {
-    learn::Sac<float> broken(bullet::rabbit_sac_config(1));
+    Sac<float> broken(bullet::rabbit_sac_config(1));
     broken.model().actor.net().params()(7) = bad;
-    learn::save_sac_checkpoint(path, broken, nullptr, false);
+    save_sac_checkpoint(path, broken, nullptr, false);
     const std::string e = usage_error(path);
     std::cout << "  error: " << e << "\n";
     CHECK_MSG(has(e, "--policy: checkpoint '" + path + "': record 'actor' entry (7, 0) is") &&

@@ -23,7 +23,7 @@ Peaks run(double torque_limit, int steps) {
   bullet::RabbitEnvConfig ec;
   ec.torque_limit = torque_limit;
   bullet::RabbitEnv env(ec);
-  learn::Sac<float> sac(bullet::rabbit_sac_config(7));
+  Sac<float> sac(bullet::rabbit_sac_config(7));
   bullet::LearnedRabbitController<float> learned(sac.actor(), env.gait(), ec.residual_limit, torque_limit);
   Rng rng(11);
   env.reset(rng);
@@ -53,7 +53,7 @@ int main() {
   // A whole walk of the learned controller under the limit: the applied torque stays inside the box.
   bullet::RabbitEnvConfig ec;
   ec.torque_limit = limit;
-  learn::Sac<float> sac(bullet::rabbit_sac_config(7));
+  Sac<float> sac(bullet::rabbit_sac_config(7));
   const rabbit::Gait& gait = ec.plant.gait;
   const bullet::WalkResult w = bullet::rabbit_walk(ec, bullet::learned_walk_controller(sac, ec), gait.q0, gait.dq0, 2,
                                                    false);

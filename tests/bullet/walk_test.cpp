@@ -163,7 +163,7 @@ void noise() {
     plant.set_state(gait.q0, gait.dq0);
     bullet::WalkConfig wc;
     wc.max_steps = 4;
-    const bullet::WalkController c = bullet::noisy_controller(
+    const rabbit::TorqueLaw c = bullet::noisy_controller(
         [&](const Q& q, const Q& v) {
           q_seen = q, v_seen = v;
           return u_ctrl = ctrl.act(q, v);

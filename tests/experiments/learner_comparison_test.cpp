@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "check.hpp"
-#include "minnorm/experiments/learner_comparison.hpp"
+#include "minnorm_experiments/learner_comparison.hpp"
 
 using namespace minnorm;
 

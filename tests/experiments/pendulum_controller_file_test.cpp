@@ -8,7 +8,7 @@
 
 #include "check.hpp"
 #include "minnorm/clf/mechanical_clf_terms.hpp"
-#include "minnorm/experiments/pendulum_controller_file.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
 #include "minnorm/io/checkpoint.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
 

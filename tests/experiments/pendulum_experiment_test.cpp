@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "check.hpp"
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
 using namespace minnorm;
 

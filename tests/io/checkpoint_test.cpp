@@ -46,8 +46,8 @@ static std::string with_checksum(std::string body) {
   return body;
 }
 
-static learn::SacConfig config() {
-  learn::SacConfig c;
+static SacConfig config() {
+  SacConfig c;
   c.obs_dim = 3, c.act_dim = 1, c.hidden = {16, 16}, c.batch_size = 32, c.warmup_steps = 100;
   c.replay_capacity = 2000, c.seed = 5;
   return c;
@@ -173,22 +173,22 @@ int main() {
   }
 
   // SAC resume: 1000 steps straight vs 600 (3 episodes), save, load into a fresh learner, 400 more.
-  systems::PendulumSwingup env;
-  learn::Sac<float> straight(config());
+  PendulumSwingup env;
+  Sac<float> straight(config());
   Rng rng_a(11);
-  learn::train(straight, env, 1000, rng_a);
+  train_sac(straight, env, 1000, rng_a);
 
-  learn::Sac<float> first(config());
+  Sac<float> first(config());
   Rng rng_b(11);
-  learn::train(first, env, 600, rng_b);
+  train_sac(first, env, 600, rng_b);
   const std::string ck = (dir / "sac.ckpt").string();
-  learn::save_sac_checkpoint(ck, first, &rng_b, true);
-  learn::Sac<float> resumed(config());
+  save_sac_checkpoint(ck, first, &rng_b, true);
+  Sac<float> resumed(config());
   Rng rng_c(999);
-  learn::load_sac_checkpoint(ck, resumed, &rng_c);
+  load_sac_checkpoint(ck, resumed, &rng_c);
   CHECK(resumed.actor().net().params() == first.actor().net().params());
   CHECK(resumed.env_steps() == 600 && resumed.replay().size() == 600 && resumed.updates() == first.updates());
-  learn::train(resumed, env, 400, rng_c);
+  train_sac(resumed, env, 400, rng_c);
   CHECK(resumed.actor().net().params() == straight.actor().net().params());
   CHECK(resumed.q1().params() == straight.q1().params() && resumed.q2().params() == straight.q2().params());
   CHECK(resumed.q1_target().params() == straight.q1_target().params());
@@ -197,43 +197,43 @@ int main() {
 
   // Mid-episode too: the cursor is saved, and Pendulum's state is restored by the caller here.
   {
-    learn::Sac<float> s1(config()), s2(config());
-    systems::PendulumSwingup e1, e2;
+    Sac<float> s1(config()), s2(config());
+    PendulumSwingup e1, e2;
     Rng r1(3), r2(3);
-    learn::train(s1, e1, 750, r1);
-    learn::train(s2, e2, 650, r2);
-    learn::save_sac_checkpoint(ck, s2, &r2, true);
-    learn::Sac<float> s3(config());
+    train_sac(s1, e1, 750, r1);
+    train_sac(s2, e2, 650, r2);
+    save_sac_checkpoint(ck, s2, &r2, true);
+    Sac<float> s3(config());
     Rng r3;
-    learn::load_sac_checkpoint(ck, s3, &r3);
-    systems::PendulumSwingup e3 = e2;  // the environment's own state
-    learn::train(s3, e3, 100, r3);
+    load_sac_checkpoint(ck, s3, &r3);
+    PendulumSwingup e3 = e2;  // the environment's own state
+    train_sac(s3, e3, 100, r3);
     CHECK(s3.actor().net().params() == s1.actor().net().params());
   }
 
   // Without replay contents: the buffer comes back empty; everything else is the same.
-  learn::save_sac_checkpoint(ck, first, &rng_b, false);
+  save_sac_checkpoint(ck, first, &rng_b, false);
   {
-    learn::Sac<float> s(config());
-    learn::load_sac_checkpoint(ck, s, nullptr);
+    Sac<float> s(config());
+    load_sac_checkpoint(ck, s, nullptr);
     CHECK(s.replay().size() == 0 && s.actor().net().params() == first.actor().net().params());
   }
   // A learner of another shape refuses the file, naming the record.
   {
-    learn::SacConfig other = config();
+    SacConfig other = config();
     other.hidden = {16, 8};
-    learn::Sac<float> s(other);
-    const std::string e = error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); });
+    Sac<float> s(other);
+    const std::string e = error_of([&] { load_sac_checkpoint(ck, s, nullptr); });
     CHECK_MSG(contains(e, "record 'actor'") && contains(e, "different configuration"), e);
-    learn::Sac<double> sd(config());
-    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, sd, nullptr); }), "float vs double"));
+    Sac<double> sd(config());
+    CHECK(contains(error_of([&] { load_sac_checkpoint(ck, sd, nullptr); }), "float vs double"));
   }
   // A truncated SAC checkpoint fails cleanly.
   const std::string sac_bytes = slurp(ck);
   dump(ck, sac_bytes.substr(0, sac_bytes.size() / 2));
   {
-    learn::Sac<float> s(config());
-    CHECK(contains(error_of([&] { learn::load_sac_checkpoint(ck, s, nullptr); }), "truncated"));
+    Sac<float> s(config());
+    CHECK(contains(error_of([&] { load_sac_checkpoint(ck, s, nullptr); }), "truncated"));
   }
   fs::remove_all(dir);
   return minnorm_test::report();

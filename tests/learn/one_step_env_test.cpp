@@ -32,7 +32,9 @@ int main() {
     const double dt = 1e-3, next = x(0) + dt * u(0);
     CHECK_NEAR(r.observation(0), next, 1e-15);
     const double delta = (next * next - x(0) * x(0)) / dt + x(0) * x(0);
-    CHECK_NEAR(r.reward, -0.5 * (u(0) * u(0) + 100.0 * std::max(0.0, delta)), 1e-12);
+    // delta divides a difference of squares by dt = 1e-3: a rounding of 1e-16 in x^2 becomes about 1e-11 in the
+    // reward's 50 delta, and where the compiler fuses multiply-adds decides which rounding.
+    CHECK_NEAR(r.reward, -0.5 * (u(0) * u(0) + 100.0 * std::max(0.0, delta)), 1e-10);
     CHECK(r.terminated && !r.truncated);
   }
   CHECK(env.env_steps() == 20);

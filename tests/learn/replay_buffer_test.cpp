@@ -8,10 +8,10 @@
 using Eigen::VectorXd;
 
 int main() {
-  minnorm::learn::ReplayBuffer<float> buf(2, 1, 5);
+  minnorm::ReplayBuffer<float> buf(2, 1, 5);
   CHECK(buf.size() == 0);
   minnorm::Rng rng(1);
-  minnorm::learn::TransitionBatch<float> b;
+  minnorm::TransitionBatch<float> b;
   CHECK_THROWS(buf.sample(4, rng, b));
   for (int i = 0; i < 8; ++i) {
     VectorXd o(2), n(2), a(1);
@@ -36,7 +36,7 @@ int main() {
   for (int i = 3; i < 8; ++i) CHECK_MSG(counts[i] > 150 && counts[i] < 250, "count " << i << " = " << counts[i]);
   // Same seed, same batch.
   minnorm::Rng r1(9), r2(9);
-  minnorm::learn::TransitionBatch<float> b1, b2;
+  minnorm::TransitionBatch<float> b1, b2;
   buf.sample(16, r1, b1);
   buf.sample(16, r2, b2);
   CHECK(b1.reward == b2.reward && b1.obs == b2.obs);
@@ -45,6 +45,6 @@ int main() {
   buf.sample(16, r1, b1);
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK_THROWS(buf.add(VectorXd(3), VectorXd(1), 0.0, VectorXd(2), false));
-  CHECK_THROWS(minnorm::learn::ReplayBuffer<float>(2, 1, 0));
+  CHECK_THROWS(minnorm::ReplayBuffer<float>(2, 1, 0));
   return minnorm_test::report();
 }

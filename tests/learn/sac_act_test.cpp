@@ -1,5 +1,5 @@
 // Acting with a shared SAC model (learn/sac_act.hpp): a briefly trained actor evaluated at 2000 observations
-// on one thread and on two std::threads (each with its own SacActData, or its own workspace of the
+// on one thread and on two std::threads (each with its own SacActWorkspace, or its own workspace of the
 // learner's SacResidualController) gives bitwise the same actions; acting never changes the model.
 #include <thread>
 #include <vector>
@@ -14,10 +14,10 @@ namespace {
 constexpr int kObs = 14, kAct = 4, kInputs = 2000;
 
 // A trained (not initial) actor: 20 updates on random transitions, every seed fixed.
-learn::Sac<float> trained() {
-  learn::SacConfig c;
+Sac<float> trained() {
+  SacConfig c;
   c.obs_dim = kObs, c.act_dim = kAct, c.batch_size = 64, c.replay_capacity = 500, c.seed = 5;
-  learn::Sac<float> sac(c);
+  Sac<float> sac(c);
   Rng rng(6);
   Eigen::VectorXd o(kObs), a(kAct), n(kObs);
   for (int i = 0; i < 500; ++i) {
@@ -49,18 +49,18 @@ std::vector<Eigen::Vector4d> run(int threads, F f) {
 }  // namespace
 
 int main() {
-  const learn::Sac<float> sac = trained();
+  const Sac<float> sac = trained();
   CHECK(sac.updates() == 20);
-  const learn::SacModel<float>& model = sac.model();
+  const SacModel<float>& model = sac.model();
   const Eigen::VectorXf actor_before = model.actor.net().params();
   std::vector<Vector<kObs>> xs(kInputs);
   Rng rng(7);
   for (auto& x : xs) fill_normal(x, rng, 2.0);
 
-  auto act = [&](int i, learn::SacActData<float>& d) {
-    return Eigen::Vector4d(learn::sac_act_deterministic(model, d, xs[static_cast<size_t>(i)]).cast<double>());
+  auto act = [&](int i, SacActWorkspace<float>& d) {
+    return Eigen::Vector4d(sac_act_deterministic(model, d, xs[static_cast<size_t>(i)]).cast<double>());
   };
-  const auto one = run<learn::SacActData<float>>(1, act), two = run<learn::SacActData<float>>(2, act);
+  const auto one = run<SacActWorkspace<float>>(1, act), two = run<SacActWorkspace<float>>(2, act);
   int differ = 0;
   for (int i = 0; i < kInputs; ++i) differ += one[static_cast<size_t>(i)] != two[static_cast<size_t>(i)];
   CHECK_MSG(differ == 0, differ << " of " << kInputs << " actions differ between 1 and 2 threads");
@@ -70,31 +70,31 @@ int main() {
   // The learner's controller: one value called from both threads, each call in its caller's workspace, and
   // the convenience call (a workspace of its thread) agrees, also after that workspace served another actor.
   const SacResidualController<ZeroBase, kObs, kAct> ctrl(
-      std::make_shared<const policy::ResidualMlpPolicy<float>>(model.actor, policy::ResidualBound(kAct, 1.0)),
+      std::make_shared<const ResidualMlpPolicy<float>>(model.actor, ResidualBound(kAct, 1.0)),
       ZeroBase{});
-  auto call = [&](int i, policy::SquashedGaussianEval<float>& ws) { return ctrl(xs[static_cast<size_t>(i)], ws); };
-  const auto c1 = run<policy::SquashedGaussianEval<float>>(1, call), c2 = run<policy::SquashedGaussianEval<float>>(2, call);
+  auto call = [&](int i, SquashedGaussianEvalWorkspace<float>& ws) { return ctrl(xs[static_cast<size_t>(i)], ws); };
+  const auto c1 = run<SquashedGaussianEvalWorkspace<float>>(1, call), c2 = run<SquashedGaussianEvalWorkspace<float>>(2, call);
   differ = 0;
   for (int i = 0; i < kInputs; ++i)
     differ += c1[static_cast<size_t>(i)] != c2[static_cast<size_t>(i)] || c1[static_cast<size_t>(i)] != one[static_cast<size_t>(i)];
   CHECK_MSG(differ == 0, differ << " controller outputs differ (threads or from sac_act_deterministic)");
   CHECK(ctrl(xs[3]) == c1[3]);
   {
-    policy::SquashedGaussianConfig small = model.actor.config();
+    SquashedGaussianConfig small = model.actor.config();
     for (int& h : small.hidden) h = 7;  // same depth, other widths
-    policy::SquashedGaussianPolicy<float> other(small);
+    SquashedGaussianPolicy<float> other(small);
     Rng r2(3);
     other.init(r2);
     const SacResidualController<ZeroBase, kObs, kAct> ctrl2(
-        std::make_shared<const policy::ResidualMlpPolicy<float>>(other, policy::ResidualBound(kAct, 1.0)), ZeroBase{});
-    policy::SquashedGaussianEval<float> fresh;
+        std::make_shared<const ResidualMlpPolicy<float>>(other, ResidualBound(kAct, 1.0)), ZeroBase{});
+    SquashedGaussianEvalWorkspace<float> fresh;
     CHECK(ctrl2(xs[3]) == ctrl2(xs[3], fresh));
     CHECK(ctrl(xs[3]) == c1[3]);
   }
   CHECK(model.actor.net().params() == actor_before);
 
-  // The facade acts through the same functions: same action as a caller-owned SacActData.
-  learn::Sac<float> copy = sac;
+  // The facade acts through the same functions: same action as a caller-owned SacActWorkspace.
+  Sac<float> copy = sac;
   CHECK(Eigen::Vector4d(copy.act_deterministic(xs[9]).cast<double>()) == one[9]);
   return minnorm_test::report();
 }

@@ -21,15 +21,15 @@ static std::string slurp(const std::string& p) {
 
 // The fixture's learner: 150 pendulum steps (40 warm-up) from seeds 11 (networks) and 12 (training), so the
 // 64-transition replay has wrapped (head 22) and the cursor is inside an episode.
-static learn::SacConfig fixture_config() {
-  learn::SacConfig c;
+static SacConfig fixture_config() {
+  SacConfig c;
   c.obs_dim = 3, c.act_dim = 1, c.hidden = {8, 8}, c.batch_size = 16, c.replay_capacity = 64, c.warmup_steps = 40;
   c.seed = 11;
   return c;
 }
 
 template <class Scalar>
-static void check_same(const learn::Sac<Scalar>& a, const learn::Sac<Scalar>& b) {
+static void check_same(const Sac<Scalar>& a, const Sac<Scalar>& b) {
   const auto &ma = a.model(), &mb = b.model();
   CHECK(ma.actor.net().params() == mb.actor.net().params());
   CHECK(ma.q1.params() == mb.q1.params() && ma.q2.params() == mb.q2.params());
@@ -61,23 +61,23 @@ int main() {
   // Save with the facade, load into a fresh learner: every record equal, the generator restored, the
   // same bytes when saved again, and training goes on as it would have.
   for (bool with_replay : {true, false}) {
-    learn::Sac<float> a(fixture_config());
-    systems::PendulumSwingup env;
+    Sac<float> a(fixture_config());
+    PendulumSwingup env;
     Rng rng(12);
-    learn::train(a, env, 150, rng);
+    train_sac(a, env, 150, rng);
     CHECK(!a.cursor().need_reset && a.replay().head() == 22);
-    learn::save_sac_checkpoint(ck, a, &rng, with_replay);
-    learn::Sac<float> b(fixture_config());
+    save_sac_checkpoint(ck, a, &rng, with_replay);
+    Sac<float> b(fixture_config());
     Rng rng_b(999);
-    learn::load_sac_checkpoint(ck, b, &rng_b);
+    load_sac_checkpoint(ck, b, &rng_b);
     if (with_replay) {
       check_same(a, b);
-      learn::save_sac_checkpoint(ck2, b, &rng_b, true);
+      save_sac_checkpoint(ck2, b, &rng_b, true);
       CHECK(slurp(ck) == slurp(ck2));
-      systems::PendulumSwingup env_b = env;
+      PendulumSwingup env_b = env;
       Rng rng_a = rng;
-      learn::train(a, env, 30, rng_a);
-      learn::train(b, env_b, 30, rng_b);
+      train_sac(a, env, 30, rng_a);
+      train_sac(b, env_b, 30, rng_b);
       check_same(a, b);
     } else {
       CHECK(b.replay().size() == 0 && b.model().actor.net().params() == a.model().actor.net().params());
@@ -90,41 +90,41 @@ int main() {
   // gives the file back byte for byte. Its counters are those the writing program printed.
   {
     const std::string fixture = std::string(MINNORM_TEST_DATA) + "/sac_v2_pendulum.ckpt";
-    learn::Sac<float> s(fixture_config());
+    Sac<float> s(fixture_config());
     Rng rng;
-    learn::load_sac_checkpoint(fixture, s, &rng);
+    load_sac_checkpoint(fixture, s, &rng);
     CHECK(s.updates() == 111 && s.env_steps() == 150);
     CHECK(s.replay().size() == 64 && s.replay().head() == 22 && !s.cursor().need_reset);
     CHECK_NEAR(s.alpha(), 0.96539307, 1e-7);
-    learn::save_sac_checkpoint(ck2, s, &rng, true);
+    save_sac_checkpoint(ck2, s, &rng, true);
     CHECK_MSG(slurp(ck2) == slurp(fixture), "re-saved fixture differs from " << fixture);
-    systems::PendulumSwingup env;
+    PendulumSwingup env;
     env.reset(rng);
-    learn::train(s, env, 20, rng);
+    train_sac(s, env, 20, rng);
     CHECK(s.updates() == 111 + 20 && s.env_steps() == 170);
   }
   // The actor alone (what a controller reads): the saved actor's parameters, with or without the replay;
   // a fresh one as SacModel initializes it; another shape or a non-SAC file refused.
   {
-    learn::Sac<float> a(fixture_config());
-    systems::PendulumSwingup env;
+    Sac<float> a(fixture_config());
+    PendulumSwingup env;
     Rng rng(12);
-    learn::train(a, env, 150, rng);
+    train_sac(a, env, 150, rng);
     for (bool with_replay : {true, false}) {
-      learn::save_sac_checkpoint(ck, a, &rng, with_replay);
-      const auto actor = learn::load_sac_actor<float>(ck, fixture_config());
+      save_sac_checkpoint(ck, a, &rng, with_replay);
+      const auto actor = load_sac_actor<float>(ck, fixture_config());
       CHECK(actor.net().params() == a.model().actor.net().params());
       CHECK(actor.obs_dim() == 3 && actor.act_dim() == 1);
     }
-    CHECK(learn::make_sac_actor<float>(fixture_config()).net().params() ==
-          learn::Sac<float>(fixture_config()).model().actor.net().params());
-    learn::SacConfig other = fixture_config();
+    CHECK(make_sac_actor<float>(fixture_config()).net().params() ==
+          Sac<float>(fixture_config()).model().actor.net().params());
+    SacConfig other = fixture_config();
     other.obs_dim = 4;
-    CHECK_THROWS(learn::load_sac_actor<float>(ck, other));
+    CHECK_THROWS(load_sac_actor<float>(ck, other));
     io::CheckpointWriter w;
     w.text("learner", "ars");
     w.save(ck2);
-    CHECK_THROWS(learn::load_sac_actor<float>(ck2, fixture_config()));
+    CHECK_THROWS(load_sac_actor<float>(ck2, fixture_config()));
   }
   fs::remove_all(dir);
   return minnorm_test::report();

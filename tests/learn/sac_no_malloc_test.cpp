@@ -7,9 +7,9 @@
 template <class S>
 void run() {
   using namespace minnorm;
-  learn::SacConfig c;
+  SacConfig c;
   c.obs_dim = 14, c.act_dim = 4, c.replay_capacity = 1000;
-  learn::Sac<S> sac(c);
+  Sac<S> sac(c);
   Rng rng(1);
   Eigen::VectorXd o(14), a(4), n(14);
   for (int i = 0; i < 300; ++i) {

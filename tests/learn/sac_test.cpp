@@ -29,8 +29,8 @@ struct Bandit {
 };
 static_assert(Environment<Bandit>);
 
-static learn::SacConfig small_config() {
-  learn::SacConfig c;
+static SacConfig small_config() {
+  SacConfig c;
   c.obs_dim = 2, c.act_dim = 1, c.hidden = {16, 16}, c.batch_size = 32, c.warmup_steps = 64;
   c.replay_capacity = 5000, c.seed = 3;
   c.actor_lr = c.critic_lr = c.alpha_lr = 3e-3;
@@ -39,9 +39,9 @@ static learn::SacConfig small_config() {
 
 // The gradients inside update() equal finite differences of the losses it states.
 static void check_update_gradients() {
-  learn::SacConfig c = small_config();
+  SacConfig c = small_config();
   c.obs_dim = 3, c.act_dim = 2, c.hidden = {6, 5}, c.batch_size = 7;
-  learn::Sac<double> sac(c);
+  Sac<double> sac(c);
   Rng rng(1);
   for (int i = 0; i < 20; ++i) {
     VectorXd o(3), a(2), n(3);
@@ -50,14 +50,14 @@ static void check_update_gradients() {
     sac.add_transition(o, a, standard_normal(rng), n, i % 4 == 0);
   }
   for (int i = 0; i < 3; ++i) sac.update(rng);  // move away from the initial state
-  const learn::Sac<double> before = sac;
+  const Sac<double> before = sac;
   Rng replay_rng = rng;
   sac.update(rng);
 
   // Re-draw the same minibatch and noise (update's order: batch, eps(s), eps(s')).
-  learn::TransitionBatch<double> batch;
+  TransitionBatch<double> batch;
   sac.replay().sample(7, replay_rng, batch);
-  policy::SquashedGaussianBatch<double> pi, next_pi;
+  SquashedGaussianSampleWorkspace<double> pi, next_pi;
   before.actor().sample(batch.obs, replay_rng, pi);
   before.actor().sample(batch.next_obs, replay_rng, next_pi);
   const double alpha = std::exp(before.log_alpha());
@@ -74,7 +74,7 @@ static void check_update_gradients() {
     nn::MlpWorkspace<double> w;
     return 0.5 * (net.forward(sa, w) - y).squaredNorm() / 7.0;
   };
-  learn::Sac<double> b2 = before;
+  Sac<double> b2 = before;
   const VectorXd f1 = minnorm_test::fd_gradient([&](const VectorXd& p) { return critic_loss(b2.q1(), p); }, b2.q1().params());
   CHECK_MSG((sac.last_q1_grad() - f1).cwiseAbs().maxCoeff() <= minnorm_test::fd_tolerance(f1),
             "critic grad err " << (sac.last_q1_grad() - f1).cwiseAbs().maxCoeff());
@@ -83,9 +83,9 @@ static void check_update_gradients() {
 
   // Actor loss mean(alpha log pi - min Q) through the critics after their step, same eps.
   auto actor_loss = [&](const VectorXd& p) {
-    policy::SquashedGaussianPolicy<double> a = before.actor();
+    SquashedGaussianPolicy<double> a = before.actor();
     a.net().params() = p;
-    policy::SquashedGaussianBatch<double> s;
+    SquashedGaussianSampleWorkspace<double> s;
     a.make_batch(s, 7);
     s.eps = pi.eps;
     a.sample_with_noise(batch.obs, s);
@@ -104,9 +104,9 @@ static void check_update_gradients() {
 }
 
 int main() {
-  learn::SacConfig c = small_config();
+  SacConfig c = small_config();
   {
-    learn::Sac<float> sac(c);
+    Sac<float> sac(c);
     CHECK(sac.config().target_entropy == -1.0);
     Rng rng(1);
     for (int i = 0; i < 50; ++i) {
@@ -118,22 +118,22 @@ int main() {
     CHECK(sac.flops_per_update() > 0);
   }
   {
-    learn::SacConfig bad = c;
+    SacConfig bad = c;
     bad.replay_capacity = 10;
-    CHECK_THROWS(learn::Sac<float>{bad});
+    CHECK_THROWS(Sac<float>{bad});
     bad = c, bad.tau = 0;
-    CHECK_THROWS(learn::Sac<float>{bad});
+    CHECK_THROWS(Sac<float>{bad});
   }
   check_update_gradients();
 
   // Truncated steps are stored as not terminated (they bootstrap); terminated ones as terminated.
   for (bool trunc : {false, true}) {
-    learn::Sac<float> sac(c);
+    Sac<float> sac(c);
     Bandit env;
     env.truncate_instead = trunc;
     Rng rng(2);
     long ends = 0;
-    learn::train(sac, env, 100, rng, [&](const learn::SacStepInfo& i) { ends += i.episode_end; });
+    train_sac(sac, env, 100, rng, end_step_callback([&](auto&, const SacStepInfo& i) { ends += i.episode_end; }));
     CHECK(ends == 100 && sac.cursor().episodes == 100);
     const float stored = sac.replay().terminated_storage().leftCols(100).sum();
     CHECK(stored == (trunc ? 0.0f : 100.0f));
@@ -142,12 +142,12 @@ int main() {
 
   // Determinism: same seeds, same numbers; another seed, other numbers.
   auto run = [&](std::uint64_t seed, std::uint64_t rng_seed) {
-    learn::SacConfig k = c;
+    SacConfig k = c;
     k.seed = seed;
-    learn::Sac<float> sac(k);
+    Sac<float> sac(k);
     Bandit env;
     Rng rng(rng_seed);
-    learn::train(sac, env, 300, rng);
+    train_sac(sac, env, 300, rng);
     return sac.actor().net().params();
   };
   const auto p1 = run(3, 4), p2 = run(3, 4), p3 = run(3, 5), p4 = run(4, 4);
@@ -156,14 +156,14 @@ int main() {
 
   // The one-step task: the policy finds a = 0.5, and Q(s, 0.5) is near r = 0 (no bootstrap).
   {
-    learn::Sac<float> sac(c);
+    Sac<float> sac(c);
     Bandit env;
     Rng rng(7);
-    learn::SacUpdateStats last;
-    learn::train(sac, env, 3000, rng, [&](const learn::SacStepInfo& i) {
+    SacUpdateStats last;
+    train_sac(sac, env, 3000, rng, end_step_callback([&](auto&, const SacStepInfo& i) {
       if (i.update) last = *i.update;
       return false;
-    });
+    }));
     double worst = 0;
     for (double o : {-0.8, 0.0, 0.7}) {
       worst = std::max(worst, std::abs(sac.act_deterministic(Vector<2>(o, -o))(0) - 0.5));
@@ -175,7 +175,7 @@ int main() {
     const float q = sac.q1().forward(x, w)(0);
     CHECK_MSG(std::abs(q) < 0.1, "Q(s, 0.5) = " << q);
     CHECK(last.alpha > 0 && last.alpha < 1.0);
-    const auto returns = learn::evaluate(sac, env, 5, rng);
+    const auto returns = evaluate_sac(sac, env, 5, rng);
     CHECK(returns.size() == 5 && returns[0] > -0.01);
   }
   return minnorm_test::report();

@@ -5,7 +5,7 @@
 #include "minnorm/policy/residual_mlp_policy.hpp"
 
 using Eigen::VectorXd;
-using namespace minnorm::policy;
+using namespace minnorm;
 
 int main() {
   SquashedGaussianPolicy<float> actor(residual_actor_config(14, 4));
@@ -33,7 +33,7 @@ int main() {
   const Eigen::Vector4d ub = boxed.compose(Eigen::Vector4d(0, 1, -1, 10), Eigen::Vector4d(1, -1, -1, 0.1));
   CHECK_NEAR((ub - Eigen::Vector4d(38, -38, -38, 14)).norm(), 0.0, 1e-12);
   // Sampled actions stay inside u_m +- scale even with large noise.
-  SquashedGaussianBatch<float> batch;
+  SquashedGaussianSampleWorkspace<float> batch;
   for (int k = 0; k < 50; ++k) CHECK(((p.act_sample(obs, um, rng, batch) - um).array().abs() <= 40.0).all());
   // A full-size actor (output_scale 1) gives residuals of order the scale: the small init matters.
   SquashedGaussianConfig full = residual_actor_config(14, 4, {64, 64}, 1.0);

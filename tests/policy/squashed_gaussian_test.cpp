@@ -8,7 +8,7 @@
 using Eigen::MatrixXd;
 using Eigen::RowVectorXd;
 using Eigen::VectorXd;
-using namespace minnorm::policy;
+using namespace minnorm;
 
 int main() {
   SquashedGaussianConfig cfg;
@@ -20,7 +20,7 @@ int main() {
   const int B = 6;
   MatrixXd obs(3, B);
   minnorm::fill_normal(obs, rng);
-  SquashedGaussianBatch<double> s;
+  SquashedGaussianSampleWorkspace<double> s;
   pi.sample(obs, rng, s);
   const MatrixXd eps = s.eps;
 
@@ -41,7 +41,7 @@ int main() {
   }
   // Far in the tail the stable formula stays finite where log(1 - tanh^2) is -inf.
   {
-    SquashedGaussianBatch<double> t;
+    SquashedGaussianSampleWorkspace<double> t;
     pi.make_batch(t, B);
     t.eps.setConstant(50.0);
     SquashedGaussianPolicy<double> big = pi;
@@ -59,7 +59,7 @@ int main() {
   auto loss = [&](const VectorXd& p) {
     SquashedGaussianPolicy<double> q = pi;
     q.net().params() = p;
-    SquashedGaussianBatch<double> t;
+    SquashedGaussianSampleWorkspace<double> t;
     q.make_batch(t, B);
     t.eps = eps;
     q.sample_with_noise(obs, t);
@@ -74,7 +74,7 @@ int main() {
     SquashedGaussianPolicy<double> q = pi;
     const size_t last = q.net().num_layers() - 1;
     q.net().b(last)(2) = -100;
-    SquashedGaussianBatch<double> t;
+    SquashedGaussianSampleWorkspace<double> t;
     q.sample(obs, rng, t);
     CHECK((t.std_dev.row(0).array() == std::exp(-20.0)).all());
     VectorXd g(q.net().num_params());
@@ -84,7 +84,7 @@ int main() {
 
   // Determinism and deterministic mode.
   minnorm::Rng r1(5), r2(5);
-  SquashedGaussianBatch<double> s1, s2;
+  SquashedGaussianSampleWorkspace<double> s1, s2;
   pi.sample(obs, r1, s1);
   pi.sample(obs, r2, s2);
   CHECK(s1.a == s2.a && s1.log_prob == s2.log_prob);

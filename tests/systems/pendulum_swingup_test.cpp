@@ -4,7 +4,7 @@
 #include "check.hpp"
 #include "minnorm/systems/pendulum_swingup.hpp"
 
-using minnorm::systems::PendulumSwingup;
+using minnorm::PendulumSwingup;
 
 int main() {
   PendulumSwingup env;

@@ -44,8 +44,8 @@ class ClfTermsFit {
   using State = typename Problem::State;
   using Input = typename Problem::Input;
   using Model = std::remove_cvref_t<decltype(std::declval<const typename Problem::Policy&>().base())>;
-  using Controller = ClfTermsController<Model>;
-  using Terms = typename Controller::Terms;
+  using LearnedController = ClfTermsController<Model>;
+  using Terms = typename LearnedController::Terms;
   static constexpr int N = Problem::N, NU = Problem::NU;
   static constexpr std::string_view name = "terms";
   static constexpr bool solves_on_demand = true;  // controller() solves when data has changed
@@ -92,7 +92,7 @@ class ClfTermsFit {
     if (solved_rows_ != rows_ && rows_ > 0) solve();
     return theta_;
   }
-  Controller controller() { return {p_->policy.base(), terms_, terms_theta(), cfg_.input_limit, cfg_.margin}; }
+  LearnedController controller() { return {p_->policy.base(), terms_, terms_theta(), cfg_.input_limit, cfg_.margin}; }
 
   const Problem& problem() const { return *p_; }
   std::shared_ptr<const Terms> terms() const { return terms_; }

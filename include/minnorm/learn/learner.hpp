@@ -1,8 +1,8 @@
 // What every learner of the penalty loss is given, the one shape all learners share, and the loop that trains one.
 // A learner owns its PenaltyProblem (policy, plant, CLF, region W^c, lambda): it sees the plant only through
 // transitions. Constructed as L(problem, config, rng); epoch(rng) gathers one batch of transitions and updates;
-// controller() is the current controller, a value safe to call from several threads at once. Callbacks in the style
-// of ensmallen's are detected at compile time: end_epoch(learner, epoch) (returning true stops training).
+// controller() is the current controller, a value safe to call from several threads at once. train_learner calls each
+// callback's end_epoch(learner, epoch) (core/callbacks.hpp: returning true stops training).
 #pragma once
 
 #include <concepts>
@@ -10,6 +10,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "minnorm/core/callbacks.hpp"
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/core/ellipsoid_sampling.hpp"
 #include "minnorm/core/require.hpp"
@@ -104,28 +105,14 @@ concept LinearLearner = Learner<L> && LinearInParameters<typename L::Problem::Po
                           { l.theta() } -> std::convertible_to<VectorX>;
                         };
 
-// Optional members a callback may have (ensmallen's style): end_epoch(learner, epoch) after each epoch, returning
-// void or bool (true: stop).
-template <class Cb, class L>
-concept EndEpochCallback = requires(Cb& cb, L& l, int e) { cb.end_epoch(l, e); };
-
-// Runs `epochs` epochs; returns the number run (fewer if a callback stopped training).
+// Runs `epochs` epochs; returns the number run (fewer if a callback's end_epoch returned true: core/callbacks.hpp).
 template <Learner L, class... Callbacks>
+  requires(EndEpochCallback<std::remove_reference_t<Callbacks>, L> && ...)
 int train_learner(L& learner, int epochs, Rng& rng, Callbacks&&... callbacks) {
   MINNORM_REQUIRE(epochs >= 0, "train_learner: epochs is ", epochs, ", expected >= 0");
   for (int e = 1; e <= epochs; ++e) {
     learner.epoch(rng);
-    bool stop = false;
-    [[maybe_unused]] const auto call = [&](auto& cb) {  // unused when there are no callbacks
-      if constexpr (EndEpochCallback<std::remove_cvref_t<decltype(cb)>, L>) {
-        if constexpr (std::is_same_v<decltype(cb.end_epoch(learner, e)), bool>)
-          stop = cb.end_epoch(learner, e) || stop;
-        else
-          cb.end_epoch(learner, e);
-      }
-    };
-    (call(callbacks), ...);
-    if (stop) return e;
+    if (end_epoch_all(learner, e, callbacks...)) return e;
   }
   return epochs;
 }

@@ -44,14 +44,14 @@ class OneStepResidualEnv {
   Vector<NU> input(const Vector<N>& x, const Action& a) const { return bound_.compose(u_m_.act(x), a); }
   long env_steps() const { return steps_; }
   const Base& base() const { return u_m_; }
-  const policy::ResidualBound& bound() const { return bound_; }
+  const ResidualBound& bound() const { return bound_; }
 
  private:
   Base u_m_;
   Plant plant_;
   C clf_;
   EllipsoidSampler<N> region_;
-  policy::ResidualBound bound_;
+  ResidualBound bound_;
   double lambda_, reward_scale_;
   Vector<N> x_ = Vector<N>::Zero();
   long steps_ = 0;

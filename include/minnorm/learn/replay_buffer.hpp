@@ -9,7 +9,7 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 template <class Scalar>
 struct TransitionBatch {
@@ -99,4 +99,4 @@ class ReplayBuffer {
   RowS reward_, terminated_;
 };
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

@@ -14,15 +14,15 @@
 #include "minnorm/learn/sac_act.hpp"
 #include "minnorm/learn/sac_checkpoint.hpp"
 #include "minnorm/learn/sac_config.hpp"
-#include "minnorm/learn/sac_data.hpp"
+#include "minnorm/learn/sac_workspace.hpp"
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/learn/sac_state.hpp"
 #include "minnorm/learn/sac_update.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 // One learner on one thread: it owns a model, its training state and one set of workspaces. To act
-// on several threads, share model() read-only and give each thread its own SacActData (sac_act.hpp).
+// on several threads, share model() read-only and give each thread its own SacActWorkspace (sac_act.hpp).
 template <class Scalar>
 class Sac {
  public:
@@ -74,7 +74,7 @@ class Sac {
   long long env_steps() const { return state_.env_steps; }
   const EpisodeCursor<Scalar>& cursor() const { return state_.cursor; }
   const ReplayBuffer<Scalar>& replay() const { return state_.replay; }
-  const policy::SquashedGaussianPolicy<Scalar>& actor() const { return model_.actor; }
+  const SquashedGaussianPolicy<Scalar>& actor() const { return model_.actor; }
   const nn::Mlp<Scalar>& q1() const { return model_.q1; }
   const nn::Mlp<Scalar>& q2() const { return model_.q2; }
   const nn::Mlp<Scalar>& q1_target() const { return model_.q1_target; }
@@ -100,8 +100,8 @@ class Sac {
   SacConfig config_;
   SacModel<Scalar> model_;
   SacState<Scalar> state_;
-  SacUpdateData<Scalar> update_data_;
-  SacActData<Scalar> act_data_;
+  SacUpdateWorkspace<Scalar> update_data_;
+  SacActWorkspace<Scalar> act_data_;
 };
 
 template <class Scalar>
@@ -114,4 +114,4 @@ void load_sac_checkpoint(const std::string& path, Sac<Scalar>& sac, Rng* rng) {
   load_sac_checkpoint(path, sac.model(), sac.state(), rng);
 }
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

@@ -12,7 +12,7 @@
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/learn/sac_state.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 namespace detail {
 // Saving side of describe_sac: every record goes to the writer; model and state are const.
@@ -202,15 +202,15 @@ void load_sac_checkpoint(const std::string& path, SacModel<Scalar>& model, SacSt
 // checksum is checked on open, then its learner name, shapes (against c) and actor record, the first of
 // describe_sac's records; what follows them is left unread.
 template <class Scalar>
-policy::SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const SacConfig& c) {
+SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const SacConfig& c) {
   io::CheckpointReader r(path);
   if (r.text("learner") != "sac") r.fail("not a SAC checkpoint");
   const auto n = r.integer("obs_dim"), m = r.integer("act_dim");
   if (n != c.obs_dim || m != c.act_dim)
     r.fail("saved for obs_dim ", n, ", act_dim ", m, "; this controller has ", c.obs_dim, ", ", c.act_dim);
-  policy::SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
+  SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
   r.matrix("actor", a.net().params());
   return a;
 }
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

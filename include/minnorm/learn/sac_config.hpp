@@ -11,7 +11,7 @@
 #include "minnorm/core/require.hpp"
 #include "minnorm/nn/activations.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 // Every hyper-parameter, with SB3's defaults unless said otherwise.
 struct SacConfig {
@@ -65,4 +65,4 @@ inline SacConfig resolved_sac_config(SacConfig c) {
   return c;
 }
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

@@ -15,7 +15,7 @@
 namespace minnorm {
 
 struct SacLearnerConfig {
-  learn::SacConfig sac;      // obs_dim and act_dim are set from the problem
+  SacConfig sac;      // obs_dim and act_dim are set from the problem
   int rollouts = 50;         // env steps (one-step episodes) per epoch
   double scale = 10;         // residual range per input (N m)
   double reward_scale = 0.1;
@@ -27,8 +27,8 @@ template <class Base, int N, int NU>
   requires Policy<Base, Vector<N>>
 class SacResidualController {
  public:
-  using Workspace = policy::ResidualMlpPolicy<float>::Workspace;
-  SacResidualController(std::shared_ptr<const policy::ResidualMlpPolicy<float>> residual, Base base)
+  using Workspace = ResidualMlpPolicy<float>::Workspace;
+  SacResidualController(std::shared_ptr<const ResidualMlpPolicy<float>> residual, Base base)
       : residual_(std::move(residual)), base_(std::move(base)) {}
   // In the caller's workspace (reused across calls, no allocation once sized).
   Vector<NU> operator()(const Vector<N>& x, Workspace& ws) const { return residual_->act(x, base_.act(x), ws); }
@@ -39,7 +39,7 @@ class SacResidualController {
   }
 
  private:
-  std::shared_ptr<const policy::ResidualMlpPolicy<float>> residual_;
+  std::shared_ptr<const ResidualMlpPolicy<float>> residual_;
   Base base_;
 };
 
@@ -62,18 +62,18 @@ class SacLearner {
   using Base = std::remove_cvref_t<decltype(std::declval<const typename Problem::Policy&>().base())>;
 
   SacLearner(ProblemT problem, Config cfg, Rng& /*rng: SAC's networks are seeded by cfg.sac.seed*/)
-      : cfg_(with_dims(cfg)), sac_(std::make_unique<learn::Sac<float>>(cfg_.sac)),
+      : cfg_(with_dims(cfg)), sac_(std::make_unique<Sac<float>>(cfg_.sac)),
         env_(problem.policy.base(), std::move(problem.plant), std::move(problem.clf), std::move(problem.region),
              problem.lambda, cfg_.scale, cfg_.reward_scale) {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "SacLearner: rollouts is ", cfg.rollouts, ", expected >= 1");
   }
 
-  void epoch(Rng& rng) { learn::train(*sac_, env_, cfg_.rollouts, rng); }
+  void epoch(Rng& rng) { train_sac(*sac_, env_, cfg_.rollouts, rng); }
   long env_steps() const { return static_cast<long>(sac_->env_steps()); }
   SacResidualController<Base, N, NU> controller() const {
-    return {std::make_shared<const policy::ResidualMlpPolicy<float>>(sac_->actor(), env_.bound()), env_.base()};
+    return {std::make_shared<const ResidualMlpPolicy<float>>(sac_->actor(), env_.bound()), env_.base()};
   }
-  const learn::Sac<float>& sac() const { return *sac_; }
+  const Sac<float>& sac() const { return *sac_; }
 
  private:
   static Config with_dims(Config c) {
@@ -81,7 +81,7 @@ class SacLearner {
     return c;
   }
   Config cfg_;
-  std::unique_ptr<learn::Sac<float>> sac_;
+  std::unique_ptr<Sac<float>> sac_;
   OneStepResidualEnv<Base, typename Problem::Plant, typename Problem::ClfType> env_;
 };
 

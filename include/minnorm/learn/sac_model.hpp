@@ -1,6 +1,6 @@
 // What a trained Soft Actor-Critic is: the actor, the twin critics, their Polyak targets and the
 // log temperature (SacModel). Only parameters: optimizer moments, replay and counters are in
-// sac_state.hpp, workspaces in sac_data.hpp, so a model can be copied, saved and evaluated alone.
+// sac_state.hpp, workspaces in sac_workspace.hpp, so a model can be copied, saved and evaluated alone.
 #pragma once
 
 #include <cmath>
@@ -10,11 +10,11 @@
 #include "minnorm/nn/mlp.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 // The actor's shape of a SAC configuration (SacModel's actor, and what load_sac_actor builds).
-inline policy::SquashedGaussianConfig sac_actor_config(const SacConfig& c) {
-  policy::SquashedGaussianConfig pc;
+inline SquashedGaussianConfig sac_actor_config(const SacConfig& c) {
+  SquashedGaussianConfig pc;
   pc.obs_dim = c.obs_dim, pc.act_dim = c.act_dim, pc.hidden = c.hidden, pc.activation = c.activation;
   pc.layer_norm = c.layer_norm, pc.log_std_min = c.log_std_min, pc.log_std_max = c.log_std_max;
   pc.output_scale = c.actor_output_scale;
@@ -23,8 +23,8 @@ inline policy::SquashedGaussianConfig sac_actor_config(const SacConfig& c) {
 
 // A fresh actor exactly as SacModel(c) initializes its own (the first draws of Rng(c.seed)).
 template <class Scalar>
-policy::SquashedGaussianPolicy<Scalar> make_sac_actor(const SacConfig& c) {
-  policy::SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
+SquashedGaussianPolicy<Scalar> make_sac_actor(const SacConfig& c) {
+  SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
   Rng init_rng(c.seed);
   a.init(init_rng);
   return a;
@@ -34,7 +34,7 @@ template <class Scalar>
 struct SacModel {
   using VecS = nn::Vec<Scalar>;
 
-  policy::SquashedGaussianPolicy<Scalar> actor;
+  SquashedGaussianPolicy<Scalar> actor;
   nn::Mlp<Scalar> q1, q2, q1_target, q2_target;  // Q(s, a) on the stacked (s; a)
   VecS log_alpha;                                 // 1 entry: the temperature is learned in log space
 
@@ -42,7 +42,7 @@ struct SacModel {
   // Networks initialized from config.seed (actor, then q1, then q2, from one generator); targets start
   // equal to the critics. `config` as from resolved_sac_config.
   explicit SacModel(const SacConfig& c) {
-    actor = policy::SquashedGaussianPolicy<Scalar>(sac_actor_config(c));
+    actor = SquashedGaussianPolicy<Scalar>(sac_actor_config(c));
     nn::MlpConfig qc;
     qc.widths.push_back(c.obs_dim + c.act_dim);
     for (int h : c.hidden) qc.widths.push_back(h);
@@ -72,4 +72,4 @@ struct SacModel {
   }
 };
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

@@ -8,7 +8,7 @@
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/nn/adam.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 // Where the current training episode stands; part of the learner state so a checkpoint resumes it.
 template <class Scalar>
@@ -36,4 +36,4 @@ struct SacState {
         replay(c.obs_dim, c.act_dim, c.replay_capacity) {}
 };
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

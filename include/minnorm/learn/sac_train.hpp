@@ -6,12 +6,13 @@
 #include <type_traits>
 #include <vector>
 
+#include "minnorm/core/callbacks.hpp"
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/learn/sac.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
-// What the callback sees after every env step.
+// What a callback's end_step(sac, info) sees after every env step (core/callbacks.hpp).
 struct SacStepInfo {
   long long env_step = 0;           // env steps so far (this one included)
   double reward = 0;
@@ -29,12 +30,13 @@ nn::Vec<Scalar> to_vec(const Obs& o) {
 }
 }  // namespace detail
 
-// Runs `steps` environment steps (continuing the learner's current episode, if any). Observations
-// and actions of E must be Eigen column vectors. callback(const SacStepInfo&) may return bool:
-// true stops training after that step. The env is reset lazily (at the first step of an episode),
-// so training split into several calls gives the same numbers as one call.
-template <class Scalar, Environment E, class Callback>
-void train(Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callback&& callback) {
+// Runs `steps` environment steps (continuing the learner's current episode, if any); returns the number run
+// (fewer if a callback's end_step(sac, info) returned true). Observations and actions of E must be Eigen column
+// vectors. The env is reset lazily (at the first step of an episode), so training split into several calls gives
+// the same numbers as one call.
+template <class Scalar, Environment E, class... Callbacks>
+  requires(EndStepCallback<std::remove_reference_t<Callbacks>, Sac<Scalar>, SacStepInfo> && ...)
+long long train_sac(Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callbacks&&... callbacks) {
   MINNORM_REQUIRE(env.observation_dim() == sac.obs_dim() && env.action_dim() == sac.act_dim(),
                   "train: environment has obs ", env.observation_dim(), ", act ", env.action_dim(),
                   "; learner expects ", sac.obs_dim(), ", ", sac.act_dim());
@@ -75,23 +77,15 @@ void train(Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callback&& callb
       cur.obs = next;
     }
     info.episodes = cur.episodes;
-    if constexpr (std::is_same_v<std::invoke_result_t<Callback&, const SacStepInfo&>, bool>) {
-      if (callback(info)) return;
-    } else {
-      callback(info);
-    }
+    if (end_step_all(sac, info, callbacks...)) return k + 1;
   }
-}
-
-template <class Scalar, Environment E>
-void train(Sac<Scalar>& sac, E& env, long long steps, Rng& rng) {
-  train(sac, env, steps, rng, [](const SacStepInfo&) {});
+  return steps;
 }
 
 // Returns of `episodes` episodes with the deterministic action tanh(mu); use a separate env and
 // generator so evaluation does not disturb training. max_steps guards environments without a limit.
 template <class Scalar, Environment E>
-std::vector<double> evaluate(Sac<Scalar>& sac, E& env, int episodes, Rng& rng, long max_steps = 1'000'000) {
+std::vector<double> evaluate_sac(Sac<Scalar>& sac, E& env, int episodes, Rng& rng, long max_steps = 1'000'000) {
   std::vector<double> returns;
   for (int e = 0; e < episodes; ++e) {
     nn::Vec<Scalar> obs = detail::to_vec<typename E::Observation, Scalar>(env.reset(rng));
@@ -108,4 +102,4 @@ std::vector<double> evaluate(Sac<Scalar>& sac, E& env, int episodes, Rng& rng, l
   return returns;
 }
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

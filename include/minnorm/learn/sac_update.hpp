@@ -8,11 +8,11 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/learn/sac_config.hpp"
-#include "minnorm/learn/sac_data.hpp"
+#include "minnorm/learn/sac_workspace.hpp"
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/learn/sac_state.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 struct SacUpdateStats {
   double critic_loss = 0, actor_loss = 0, alpha = 0, entropy = 0, q_mean = 0;
@@ -27,10 +27,10 @@ void sac_update_targets(SacModel<Scalar>& model, double tau) {
 }
 
 // One gradient step on a minibatch of state.replay (needs at least one stored transition); `data`
-// sized for this config and model (SacUpdateData's constructor).
+// sized for this config and model (SacUpdateWorkspace's constructor).
 template <class Scalar>
 SacUpdateStats sac_update(const SacConfig& config, SacModel<Scalar>& model, SacState<Scalar>& state,
-                          SacUpdateData<Scalar>& d, Rng& rng) {
+                          SacUpdateWorkspace<Scalar>& d, Rng& rng) {
   using MatS = nn::Mat<Scalar>;
   const int n = model.obs_dim(), m = model.act_dim();
   const Eigen::Index B = config.batch_size;
@@ -97,4 +97,4 @@ SacUpdateStats sac_update(const SacConfig& config, SacModel<Scalar>& model, SacS
   return st;
 }
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

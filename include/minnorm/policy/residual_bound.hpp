@@ -8,7 +8,7 @@
 
 #include "minnorm/core/require.hpp"
 
-namespace minnorm::policy {
+namespace minnorm {
 
 struct ResidualBound {
   Eigen::VectorXd scale;                                  // S per input, each > 0
@@ -37,4 +37,4 @@ struct ResidualBound {
   }
 };
 
-}  // namespace minnorm::policy
+}  // namespace minnorm

@@ -6,7 +6,7 @@
 #include "minnorm/policy/residual_bound.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
 
-namespace minnorm::policy {
+namespace minnorm {
 
 // The actor configuration for a residual: output layer scaled by 1e-3 so |residual| << scale at start.
 inline SquashedGaussianConfig residual_actor_config(int obs_dim, int act_dim, std::vector<int> hidden = {64, 64},
@@ -22,7 +22,7 @@ inline SquashedGaussianConfig residual_actor_config(int obs_dim, int act_dim, st
 template <class Scalar>
 class ResidualMlpPolicy {
  public:
-  using Workspace = SquashedGaussianEval<Scalar>;
+  using Workspace = SquashedGaussianEvalWorkspace<Scalar>;
 
   // actor: the (trained or fresh) squashed Gaussian; bound: S per input (e.g. 40 N m) and the actuator box.
   ResidualMlpPolicy(SquashedGaussianPolicy<Scalar> actor, ResidualBound bound)
@@ -51,7 +51,7 @@ class ResidualMlpPolicy {
   template <class DO, class DU>
   Eigen::Matrix<double, DU::RowsAtCompileTime, 1> act_sample(const Eigen::MatrixBase<DO>& obs,
                                                              const Eigen::MatrixBase<DU>& u_m, Rng& rng,
-                                                             SquashedGaussianBatch<Scalar>& batch) const {
+                                                             SquashedGaussianSampleWorkspace<Scalar>& batch) const {
     MINNORM_REQUIRE(obs.size() == actor_.obs_dim(), "ResidualMlpPolicy: observation has ", obs.size(),
                     " entries, expected ", actor_.obs_dim());
     actor_.sample(obs.template cast<Scalar>().eval(), rng, batch);
@@ -72,4 +72,4 @@ class ResidualMlpPolicy {
   ResidualBound bound_;
 };
 
-}  // namespace minnorm::policy
+}  // namespace minnorm

@@ -10,7 +10,7 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/nn/mlp.hpp"
 
-namespace minnorm::policy {
+namespace minnorm {
 
 template <class Scalar>
 using Mat = nn::Mat<Scalar>;
@@ -30,7 +30,7 @@ struct SquashedGaussianConfig {
 
 // Everything one batch of samples needs, sized once; reuse it so sampling never allocates.
 template <class Scalar>
-struct SquashedGaussianBatch {
+struct SquashedGaussianSampleWorkspace {
   nn::MlpWorkspace<Scalar> net;
   Mat<Scalar> eps, u, a, std_dev, d_out;  // act_dim x B (d_out: 2 act_dim x B)
   Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> clamped;
@@ -41,7 +41,7 @@ struct SquashedGaussianBatch {
 // several threads share one policy and each brings its own of these. Heap (Eigen-aligned) storage only:
 // a stack buffer of another alignment would change Eigen's packet/scalar split and so the last bits.
 template <class Scalar>
-struct SquashedGaussianEval {
+struct SquashedGaussianEvalWorkspace {
   nn::MlpWorkspace<Scalar> net;
   Mat<Scalar> obs, a;  // obs_dim x 1, act_dim x 1
 };
@@ -75,7 +75,7 @@ class SquashedGaussianPolicy {
   nn::Mlp<Scalar>& net() { return net_; }
   const nn::Mlp<Scalar>& net() const { return net_; }
 
-  void make_batch(SquashedGaussianBatch<Scalar>& s, Eigen::Index B) const {
+  void make_batch(SquashedGaussianSampleWorkspace<Scalar>& s, Eigen::Index B) const {
     const int m = act_dim();
     net_.make_workspace(s.net, B);
     if (s.eps.cols() == B && s.eps.rows() == m) return;
@@ -85,7 +85,7 @@ class SquashedGaussianPolicy {
 
   // Draws eps from rng, then as sample_with_noise. obs: obs_dim x B.
   template <class DO>
-  void sample(const Eigen::MatrixBase<DO>& obs, Rng& rng, SquashedGaussianBatch<Scalar>& s) const {
+  void sample(const Eigen::MatrixBase<DO>& obs, Rng& rng, SquashedGaussianSampleWorkspace<Scalar>& s) const {
     make_batch(s, obs.cols());
     fill_noise(s.eps, rng);
     sample_with_noise(obs, s);
@@ -108,7 +108,7 @@ class SquashedGaussianPolicy {
 
   // With s.eps already set: s.u, s.a = tanh(u), s.log_prob.
   template <class DO>
-  void sample_with_noise(const Eigen::MatrixBase<DO>& obs, SquashedGaussianBatch<Scalar>& s) const {
+  void sample_with_noise(const Eigen::MatrixBase<DO>& obs, SquashedGaussianSampleWorkspace<Scalar>& s) const {
     const int m = act_dim();
     MINNORM_REQUIRE(s.eps.rows() == m && s.eps.cols() == obs.cols(), "SquashedGaussianPolicy: noise is ",
                     s.eps.rows(), "x", s.eps.cols(), ", expected ", m, "x", obs.cols());
@@ -138,7 +138,7 @@ class SquashedGaussianPolicy {
   // d log pi / du = 2 a (from the tanh correction), d log pi / d log_std = -1 at fixed eps.
   template <class DO, class DA, class DL>
   void backward(const Eigen::MatrixBase<DO>& obs, const Eigen::MatrixBase<DA>& d_a,
-                const Eigen::MatrixBase<DL>& d_log_prob, SquashedGaussianBatch<Scalar>& s, VecS& grad) const {
+                const Eigen::MatrixBase<DL>& d_log_prob, SquashedGaussianSampleWorkspace<Scalar>& s, VecS& grad) const {
     const int m = act_dim();
     auto d_mu = s.d_out.topRows(m);
     auto d_log_std = s.d_out.bottomRows(m);
@@ -159,7 +159,7 @@ class SquashedGaussianPolicy {
   // tanh(mu(x)) of one observation x (any Eigen vector of obs_dim entries, cast to Scalar), in the
   // caller's workspace; returns ws.a (act_dim x 1), valid until ws is used again.
   template <class DX>
-  const MatS& mean_action(const Eigen::MatrixBase<DX>& x, SquashedGaussianEval<Scalar>& ws) const {
+  const MatS& mean_action(const Eigen::MatrixBase<DX>& x, SquashedGaussianEvalWorkspace<Scalar>& ws) const {
     MINNORM_REQUIRE(x.size() == obs_dim(), "SquashedGaussianPolicy: observation has ", x.size(), " entries, expected ",
                     obs_dim());
     ws.obs.resize(obs_dim(), 1);
@@ -173,4 +173,4 @@ class SquashedGaussianPolicy {
   nn::Mlp<Scalar> net_;
 };
 
-}  // namespace minnorm::policy
+}  // namespace minnorm

@@ -13,6 +13,7 @@
 #include "minnorm/rabbit/hzd.hpp"
 #include "minnorm/rabbit/impact.hpp"
 #include "minnorm/rabbit/touchdown.hpp"
+#include "minnorm/rabbit/walking_controller.hpp"
 
 namespace minnorm::rabbit {
 
@@ -66,11 +67,10 @@ struct HybridSimResult {
   std::vector<StepRecord> records;
 };
 
-using Controller = std::function<U(const Q& q, const Q& qdot)>;
 using SampleCallback = std::function<void(const HybridSample&)>;
 
 // Runs the closed loop from (q0, qdot0) (right leg in stance, stance toe on the ground).
-HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Controller& control, const Q& q0,
+HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const TorqueLaw& control, const Q& q0,
                                 const Q& qdot0, const HybridSimConfig& cfg = {}, const SampleCallback& on_sample = {});
 
 // What the gait was designed to walk at. The step length is the published orbit's: the landing toe's x from

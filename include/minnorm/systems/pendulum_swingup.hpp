@@ -11,7 +11,7 @@
 #include "minnorm/core/concepts.hpp"
 #include "minnorm/core/require.hpp"
 
-namespace minnorm::systems {
+namespace minnorm {
 
 class PendulumSwingup {
  public:
@@ -68,4 +68,4 @@ class PendulumSwingup {
 
 static_assert(Environment<PendulumSwingup>);
 
-}  // namespace minnorm::systems
+}  // namespace minnorm

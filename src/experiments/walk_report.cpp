@@ -1,5 +1,5 @@
-// Files describing one walk (minnorm_bullet/walk_report.hpp).
-#include "minnorm_bullet/walk_report.hpp"
+// Files describing one walk (minnorm_experiments/walk_report.hpp).
+#include "minnorm_experiments/walk_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +15,9 @@
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
-io::Json walk_outcome(const WalkResult& r, const rabbit::GaitDesign& design) {
+io::Json walk_outcome(const bullet::WalkResult& r, const rabbit::GaitDesign& design) {
   io::Json j;
   j.set("steps_walked", r.steps_walked)
       .set("fell", r.fell)
@@ -33,7 +33,7 @@ io::Json walk_outcome(const WalkResult& r, const rabbit::GaitDesign& design) {
   return j;
 }
 
-void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesign& design) {
+void gait_metrics_json(io::Json& j, const bullet::WalkResult& r, const rabbit::GaitDesign& design) {
   j.set("design_speed", design.speed)
       .set("design_step_length", design.step_length)
       .set("design_step_time", design.step_time)
@@ -51,7 +51,7 @@ void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesig
       .set("torque_power_above_" + io::short_number(r.torque_cut_hz) + "hz", r.torque_power_above);
 }
 
-std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& design) {
+std::string gait_metrics_line(const bullet::WalkResult& r, const rabbit::GaitDesign& design) {
   const Spread st = r.step_time_spread(), sl = r.step_length_spread();
   const PeriodCheck p = r.period();
   char b[600];
@@ -65,7 +65,7 @@ std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& des
   return b;
 }
 
-io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design) {
+io::Json walk_summary(const bullet::WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design) {
   io::Json j = walk_outcome(r, design);
   j.set("plant_total_mass", plant_total_mass)
       .set("wall_seconds", r.wall_seconds)
@@ -80,7 +80,7 @@ io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit
   return j;
 }
 
-void write_walk_log(const std::string& path, const WalkResult& r, int every) {
+void write_walk_log(const std::string& path, const bullet::WalkResult& r, int every) {
   std::vector<std::string> h = {"t", "x_world"};
   for (const char* n : {"x", "z", "thT", "q1R", "q2R", "q1L", "q2L"}) h.push_back(std::string("q_") + n);
   for (const char* n : {"x", "z", "thT", "q1R", "q2R", "q1L", "q2L"}) h.push_back(std::string("qdot_") + n);
@@ -89,7 +89,7 @@ void write_walk_log(const std::string& path, const WalkResult& r, int every) {
     h.push_back(n);
   io::CsvWriter csv(path, h);
   for (size_t k = 0; k < r.samples.size(); k += static_cast<size_t>(std::max(every, 1))) {
-    const WalkSample& s = r.samples[k];
+    const bullet::WalkSample& s = r.samples[k];
     std::vector<double> row = {s.t, s.x_world};
     for (int i = 0; i < 7; ++i) row.push_back(s.q(i));
     for (int i = 0; i < 7; ++i) row.push_back(s.qdot(i));
@@ -101,7 +101,7 @@ void write_walk_log(const std::string& path, const WalkResult& r, int every) {
   csv.close();
 }
 
-void write_walk_plots(const std::string& path, const WalkResult& r, const std::string& title, int every) {
+void write_walk_plots(const std::string& path, const bullet::WalkResult& r, const std::string& title, int every) {
   io::Series y{"||y||", {}, {}}, u{"||u||", {}, {}};
   for (size_t k = 0; k < r.samples.size(); k += static_cast<size_t>(std::max(every, 1))) {
     y.x.push_back(r.samples[k].t), y.y.push_back(r.samples[k].y.norm());
@@ -114,7 +114,7 @@ void write_walk_plots(const std::string& path, const WalkResult& r, const std::s
   io::write_svg(path, fig);
 }
 
-void write_stick_strip(const std::string& path, const rabbit::Model& m, const WalkResult& r, double period) {
+void write_stick_strip(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r, double period) {
   if (r.samples.empty()) return;
   const double x_lo = r.samples.front().x_world - 0.6, x_hi = r.samples.back().x_world + 0.6;
   const double scale = 120, width = std::min(12000.0, (x_hi - x_lo) * scale + 40), height = 1.5 * scale + 40;
@@ -123,10 +123,10 @@ void write_stick_strip(const std::string& path, const rabbit::Model& m, const Wa
   const auto Y = [&](double z) { return height - 20 - z * scale; };
   c.line(0, Y(0), width, Y(0), "#888", 1);
   double next = r.samples.front().t;
-  for (const WalkSample& s : r.samples) {
+  for (const bullet::WalkSample& s : r.samples) {
     if (s.t + 1e-9 < next) continue;
     next += period;
-    Q q = s.q;
+    rabbit::Q q = s.q;
     q(0) = s.x_world;  // draw in the world frame
     const rabbit::Vec2 hip(q(0), q(1)), top = rabbit::torso_top(m, q);
     c.line(X(hip(0)), Y(hip(1)), X(top(0)), Y(top(1)), "#333", 2);
@@ -140,12 +140,12 @@ void write_stick_strip(const std::string& path, const rabbit::Model& m, const Wa
   c.write(path);
 }
 
-void write_walk_animation(const std::string& path, const rabbit::Model& m, const WalkResult& r, const WalkAnimation& a) {
+void write_walk_animation(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r, const WalkAnimation& a) {
   MINNORM_REQUIRE(a.fps > 0 && a.seconds > 0 && a.t0 >= 0, "write_walk_animation: fps ", a.fps, ", seconds ", a.seconds,
                   ", t0 ", a.t0);
   MINNORM_REQUIRE(!r.samples.empty(), "write_walk_animation: the walk has no samples (record it)");
   // The frames: the first sample at or after each frame time.
-  std::vector<const WalkSample*> frames;
+  std::vector<const bullet::WalkSample*> frames;
   size_t k = 0;
   for (int f = 0;; ++f) {
     const double t = a.t0 + f / a.fps;
@@ -178,8 +178,8 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
   const double dur = static_cast<double>(frames.size()) / a.fps;
   for (size_t f = 0; f < frames.size(); ++f) {
     if (a.still_frame >= 0 && static_cast<int>(f) != a.still_frame) continue;
-    const WalkSample& s = *frames[f];
-    Q q = s.q;
+    const bullet::WalkSample& s = *frames[f];
+    rabbit::Q q = s.q;
     q(0) = s.x_world;
     const double cx = s.x_world;  // the view follows the hip
     const auto X = [&](double x) { return fmt2(width / 2 + (x - cx) * scale); };
@@ -224,4 +224,4 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
   out << svg;
 }
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"

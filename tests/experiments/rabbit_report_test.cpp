@@ -1,7 +1,7 @@
 // train_rabbit's training, final evaluation and report (minnorm_bullet/rabbit_training.hpp, rabbit_report.hpp)
 // on a tiny budget: one and two threads give the same selection walks, the same kept policy (byte-identical
 // checkpoint) and the same final evaluation; the report writes its files with the old and the new keys.
-#include "minnorm_bullet/rabbit_report.hpp"
+#include "minnorm_experiments/rabbit_report.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -13,8 +13,8 @@
 using namespace minnorm;
 
 namespace {
-learn::SacConfig tiny_sac() {
-  learn::SacConfig c = bullet::rabbit_sac_config(2);
+SacConfig tiny_sac() {
+  SacConfig c = bullet::rabbit_sac_config(2);
   c.warmup_steps = 100, c.batch_size = 32, c.hidden = {16, 16};
   return c;
 }
@@ -37,7 +37,7 @@ int main() {
   for (int t = 0; t < 2; ++t) {
     tc.threads = t + 1;
     tc.best_path = (dir / ("policy" + std::to_string(t) + ".ckpt")).string();
-    learn::Sac<float> sac(tiny_sac());
+    Sac<float> sac(tiny_sac());
     res[t] = bullet::train_rabbit(sac, tc);
   }
   CHECK(res[0].evals.size() == 5 && res[1].evals.size() == 5);  // at 100, 200, 300, 400 and the end
@@ -53,14 +53,14 @@ int main() {
   for (const auto& e : res[0].evals) kept += e.kept;
   CHECK(kept == 1);
 
-  learn::Sac<float> best(tiny_sac());
-  learn::load_sac_checkpoint((dir / "policy0.ckpt").string(), best, nullptr);
-  bullet::RabbitEvaluationConfig evc;
+  Sac<float> best(tiny_sac());
+  load_sac_checkpoint((dir / "policy0.ckpt").string(), best, nullptr);
+  experiments::RabbitEvaluationConfig evc;
   evc.starts = 2, evc.max_steps = 2;
   evc.threads = 1;
-  const auto e1 = bullet::evaluate_rabbit(best.actor(), tc.env, evc);
+  const auto e1 = experiments::evaluate_rabbit(best.actor(), tc.env, evc);
   evc.threads = 2;
-  const auto e2 = bullet::evaluate_rabbit(best.actor(), tc.env, evc);
+  const auto e2 = experiments::evaluate_rabbit(best.actor(), tc.env, evc);
   CHECK(e1.walks.size() == 6 && e2.walks.size() == 6);
   for (size_t i = 0; i < e1.walks.size() && i < e2.walks.size(); ++i) {
     CHECK(e1.walks[i].result.steps_walked == e2.walks[i].result.steps_walked);
@@ -71,7 +71,7 @@ int main() {
 
   {
     io::OutputSet outputs(dir);
-    bullet::write_rabbit_report(outputs, tc, res[0], e1, {2, 1, 1.0, tiny_sac(), "model.urdf", "gait.txt"});
+    experiments::write_rabbit_report(outputs, tc, res[0], e1, {2, 1, 1.0, tiny_sac(), "model.urdf", "gait.txt"});
     outputs.publish();
   }
   for (const char* f : {"summary.json", "learning_curve.csv", "learning_curve.svg", "eval_walks.csv", "final_walks.csv",

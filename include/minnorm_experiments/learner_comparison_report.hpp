@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "minnorm/experiments/learner_comparison.hpp"
+#include "minnorm_experiments/learner_comparison.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"

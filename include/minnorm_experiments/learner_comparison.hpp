@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
 namespace minnorm {
 

@@ -1,5 +1,5 @@
-// The robustness study's summary, CSV, heat map and JSON (minnorm_bullet/robustness_report.hpp).
-#include "minnorm_bullet/robustness_report.hpp"
+// The robustness study's summary, CSV, heat map and JSON (minnorm_experiments/robustness_report.hpp).
+#include "minnorm_experiments/robustness_report.hpp"
 
 #include <cstdio>
 
@@ -7,9 +7,9 @@
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/format.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
-std::string noise_level_label(const NoiseLevel& n) {
+std::string noise_level_label(const bullet::NoiseLevel& n) {
   char b[64];
   if (n.sigma_q > 0) std::snprintf(b, sizeof b, "q noise %g rad", n.sigma_q);
   else if (n.sigma_qdot > 0) std::snprintf(b, sizeof b, "qdot noise %g rad/s", n.sigma_qdot);
@@ -99,4 +99,4 @@ void set_robustness_json(io::Json& j, const RobustnessConfig& c, const Robustnes
   }
 }
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -1,10 +1,11 @@
-// The robustness study (minnorm_bullet/robustness.hpp) on a tiny grid: --threads 1 and 2 give identical
+// The robustness study (minnorm_experiments/robustness.hpp) on a tiny grid: --threads 1 and 2 give identical
 // walks, noiseless cells are copied to every seed, noise changes a walk, and bad grids are refused.
 #include "check.hpp"
-#include "minnorm_bullet/robustness.hpp"
+#include "minnorm_experiments/robustness.hpp"
 
 using namespace minnorm;
 using namespace minnorm::bullet;
+using namespace minnorm::experiments;
 
 static bool same(const RobustnessWalk& a, const RobustnessWalk& b) {
   return a.mass_index == b.mass_index && a.noise_index == b.noise_index && a.seed_index == b.seed_index &&
@@ -14,7 +15,7 @@ static bool same(const RobustnessWalk& a, const RobustnessWalk& b) {
 
 int main() {
   // An untrained residual of train_rabbit's shape: what matters here is determinism, not walking.
-  const policy::SquashedGaussianPolicy<float> actor = learn::make_sac_actor<float>(rabbit_sac_config(3));
+  const SquashedGaussianPolicy<float> actor = make_sac_actor<float>(rabbit_sac_config(3));
   RobustnessConfig c;
   c.mass_scales = {1.0, 2.0};
   c.noises = {NoiseLevel{}, NoiseLevel{1e-3, 0, 0}, NoiseLevel{0, 0, 20}};

@@ -16,7 +16,7 @@
 #include "minnorm/rabbit/planar_dynamics.hpp"
 #include "minnorm_bullet/walk.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
 // summary.json fields of simulate_rabbit; callers add their own keys to the returned object.
 // Periodicity (walk.hpp), all in the norm ||(q, qdot)_k - (q, qdot)_{k-1}|| over the 14 coordinates:
@@ -29,8 +29,8 @@ namespace minnorm::bullet {
 // A figure that cannot be formed (too few steps) is null.
 // What a walk came to: steps, the fall (time, reason, cause), speed, tracking and torque, simulated time,
 // and the gait metrics (gait_metrics_json).
-io::Json walk_outcome(const WalkResult& r, const rabbit::GaitDesign& design);
-io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design);
+io::Json walk_outcome(const bullet::WalkResult& r, const rabbit::GaitDesign& design);
+io::Json walk_summary(const bullet::WalkResult& r, double plant_total_mass, const rabbit::GaitDesign& design);
 
 // The gait metrics of a walk, set on j:
 //   design_speed, design_step_length, design_step_time   the gait's (rabbit::gait_design)
@@ -42,18 +42,18 @@ io::Json walk_summary(const WalkResult& r, double plant_total_mass, const rabbit
 //                                     unknown with fewer than 4 steps after the first 20)
 //   torque_change_mean                mean |u_k - u_{k-1}| over 1 ms periods and joints, N m
 //   torque_power_above_<cut>hz        share of the torque's power above the cut (50 Hz: _above_50hz)
-void gait_metrics_json(io::Json& j, const WalkResult& r, const rabbit::GaitDesign& design);
+void gait_metrics_json(io::Json& j, const bullet::WalkResult& r, const rabbit::GaitDesign& design);
 // One line for the console: speed against the design, steps, periodicity, torque smoothness.
-std::string gait_metrics_line(const WalkResult& r, const rabbit::GaitDesign& design);
+std::string gait_metrics_line(const bullet::WalkResult& r, const rabbit::GaitDesign& design);
 
 // log.csv: every `every`-th period (every = 1: one row per ms).
-void write_walk_log(const std::string& path, const WalkResult& r, int every);
+void write_walk_log(const std::string& path, const bullet::WalkResult& r, int every);
 
 // The paper's figure 5 panels: tracking error ||y|| and torque ||u|| over time.
-void write_walk_plots(const std::string& path, const WalkResult& r, const std::string& title, int every);
+void write_walk_plots(const std::string& path, const bullet::WalkResult& r, const std::string& title, int every);
 
 // Stick figures (torso, stance leg, swing leg) every `period` seconds, drawn at their world x.
-void write_stick_strip(const std::string& path, const rabbit::Model& m, const WalkResult& r, double period);
+void write_stick_strip(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r, double period);
 
 // An animated stick figure of the walk as one self-contained SVG (SMIL: each frame a group shown for 1/fps s,
 // looping; plays in any browser, no script). The view follows the hip; the ground carries a tick every 0.25 m
@@ -65,7 +65,7 @@ struct WalkAnimation {
   int still_frame = -1;
   std::string title;
 };
-void write_walk_animation(const std::string& path, const rabbit::Model& m, const WalkResult& r,
+void write_walk_animation(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r,
                           const WalkAnimation& a = {});
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

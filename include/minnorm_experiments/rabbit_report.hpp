@@ -15,67 +15,73 @@
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_study.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
 struct RabbitEvaluationConfig {
-  std::uint64_t first_start_seed = evaluation_start_seed;
+  std::uint64_t first_start_seed = bullet::evaluation_start_seed;
   int starts = 10;
   int max_steps = 20;
-  StartPerturbation perturbation{};
+  bullet::StartPerturbation perturbation{};
   int threads = 1;
 };
 
 struct RabbitEvaluation {
-  WalkStudyConfig study;
-  std::vector<StudyController> controllers;  // learned, nominal, true
-  std::vector<StudyWalk> walks;
-  std::vector<WalkDistribution> distributions;
+  bullet::WalkStudyConfig study;
+  std::vector<bullet::StudyController> controllers;  // learned, nominal, true
+  std::vector<bullet::StudyWalk> walks;
+  std::vector<bullet::WalkDistribution> distributions;
   double seconds = 0, reference_seconds = 0;  // the learned walks (and the rest); the reference walks
   long long plant_steps = 0;
-  const WalkResult& first_walk(int controller) const;  // from the first start, with samples
+  const bullet::WalkResult& first_walk(int controller) const;  // from the first start, with samples
 };
 
 // The walks of the nominal and true-model references from the evaluation starts: they do not depend on the
 // training, so train_rabbit runs them beside SAC (RabbitTrainConfig::side_job).
 struct RabbitReferenceWalks {
-  std::vector<StudyWalk> walks;  // controllers 1 (nominal) and 2 (true), in run_walk_study's order
+  std::vector<bullet::StudyWalk> walks;  // controllers 1 (nominal) and 2 (true), in run_walk_study's order
   double seconds = 0;
 };
-RabbitReferenceWalks rabbit_reference_walks(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg);
+RabbitReferenceWalks rabbit_reference_walks(const bullet::RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg);
 
 // The learned walks from the same starts, then the three distributions. Without `reference` the reference walks
 // are run here too.
-RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
+RabbitEvaluation evaluate_rabbit(const SquashedGaussianPolicy<float>& learned, const bullet::RabbitEnvConfig& env,
                                  const RabbitEvaluationConfig& cfg, const RabbitReferenceWalks* reference = nullptr);
 
 // A whole run as train_rabbit makes it: SAC (seeded with train.seed) on train's settings, the reference walks of
 // the final evaluation beside it, then the kept policy (read back from train.best_path, which must be set) walked
 // from the evaluation starts. eval.threads is also the walks' thread count during training.
 struct RabbitRun {
-  RabbitTrainResult train;
+  bullet::RabbitTrainResult train;
   RabbitEvaluation evaluation;
-  std::shared_ptr<const policy::SquashedGaussianPolicy<float>> kept_actor;  // the policy evaluated (as saved)
-  learn::SacConfig sac{};  // the learner's settings as run (seeded with train.seed)
+  std::shared_ptr<const SquashedGaussianPolicy<float>> kept_actor;  // the policy evaluated (as saved)
+  SacConfig sac{};  // the learner's settings as run (seeded with train.seed)
   double wall_seconds = 0;
 };
-RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,
-                                const RabbitTrainProgress& progress = {});
+// Training calls each callback's end_step(sac, info) (rabbit_training.hpp's RabbitTrainStep) after every env step.
+RabbitRun run_rabbit_experiment_with(bullet::RabbitTrainConfig train, SacConfig sac, const RabbitEvaluationConfig& eval,
+                                     const bullet::RabbitTrainHook& hook);
+template <class... Callbacks>
+RabbitRun run_rabbit_experiment(bullet::RabbitTrainConfig train, SacConfig sac, const RabbitEvaluationConfig& eval,
+                                Callbacks&&... callbacks) {
+  return run_rabbit_experiment_with(std::move(train), std::move(sac), eval, bullet::rabbit_train_hook(callbacks...));
+}
 
 // What the app knows beyond the two results (flags and its own clock).
 struct RabbitRunInfo {
   long seed = 0;
   int threads = 1;
   double wall_seconds = 0;
-  learn::SacConfig sac{};  // the learner's settings (batch, updates per step, warm-up) for the report
+  SacConfig sac{};  // the learner's settings (batch, updates per step, warm-up) for the report
   std::string model_path, gait_path;  // the files the model and the gait came from
 };
 
 // Writes every file; summary.json keeps the keys of earlier versions (the first start's walk per controller
 // under "learned", "nominal", "true") and adds the distributions, the start seeds and the selection settings.
-void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const RabbitTrainResult& tr,
+void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc, const bullet::RabbitTrainResult& tr,
                          const RabbitEvaluation& ev, const RabbitRunInfo& info);
 
 // The console summary: training, one distribution line per controller, where the time went.
-void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info);
+void print_rabbit_report(const bullet::RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info);
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -1,5 +1,5 @@
-// train_rabbit's final evaluation and report (minnorm_bullet/rabbit_report.hpp).
-#include "minnorm_bullet/rabbit_report.hpp"
+// train_rabbit's final evaluation and report (minnorm_experiments/rabbit_report.hpp).
+#include "minnorm_experiments/rabbit_report.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,23 +9,23 @@
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
-#include "minnorm_bullet/walk_report.hpp"
+#include "minnorm_experiments/walk_report.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
-const WalkResult& RabbitEvaluation::first_walk(int controller) const {
-  for (const StudyWalk& w : walks)
+const bullet::WalkResult& RabbitEvaluation::first_walk(int controller) const {
+  for (const bullet::StudyWalk& w : walks)
     if (w.controller == controller && w.start == 0) return w.result;
   MINNORM_REQUIRE(false, "RabbitEvaluation: no walk of controller ", controller);
   return walks.front().result;
 }
 
 namespace {
-WalkStudyConfig evaluation_study(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
+bullet::WalkStudyConfig evaluation_study(const bullet::RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
   MINNORM_REQUIRE(cfg.starts >= 1 && cfg.max_steps >= 1 && cfg.threads >= 1, "evaluate_rabbit: starts ", cfg.starts,
                   ", max_steps ", cfg.max_steps, ", threads ", cfg.threads);
-  WalkStudyConfig s;
-  s.start_seeds = start_seed_range(cfg.first_start_seed, cfg.starts);
+  bullet::WalkStudyConfig s;
+  s.start_seeds = bullet::start_seed_range(cfg.first_start_seed, cfg.starts);
   s.perturbation = cfg.perturbation;
   s.max_steps = cfg.max_steps;
   s.milestones.clear();
@@ -39,43 +39,43 @@ WalkStudyConfig evaluation_study(const RabbitEnvConfig& env, const RabbitEvaluat
 }
 }  // namespace
 
-RabbitReferenceWalks rabbit_reference_walks(const RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
+RabbitReferenceWalks rabbit_reference_walks(const bullet::RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   RabbitReferenceWalks r;
-  r.walks = run_walk_study(evaluation_study(env, cfg), {nominal_study_controller(env), true_model_study_controller(env)});
-  for (StudyWalk& w : r.walks) ++w.controller;  // after the learned controller
+  r.walks = bullet::run_walk_study(evaluation_study(env, cfg), {bullet::nominal_study_controller(env), bullet::true_model_study_controller(env)});
+  for (bullet::StudyWalk& w : r.walks) ++w.controller;  // after the learned controller
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
-RabbitEvaluation evaluate_rabbit(const policy::SquashedGaussianPolicy<float>& learned, const RabbitEnvConfig& env,
+RabbitEvaluation evaluate_rabbit(const SquashedGaussianPolicy<float>& learned, const bullet::RabbitEnvConfig& env,
                                  const RabbitEvaluationConfig& cfg, const RabbitReferenceWalks* reference) {
   const auto t0 = std::chrono::steady_clock::now();
   RabbitEvaluation ev;
   ev.study = evaluation_study(env, cfg);
-  ev.controllers = {learned_study_controller("learned", learned, env), nominal_study_controller(env),
-                    true_model_study_controller(env)};
-  ev.walks = run_walk_study(ev.study, {ev.controllers[0]});
+  ev.controllers = {bullet::learned_study_controller("learned", learned, env), bullet::nominal_study_controller(env),
+                    bullet::true_model_study_controller(env)};
+  ev.walks = bullet::run_walk_study(ev.study, {ev.controllers[0]});
   RabbitReferenceWalks own;
   if (!reference) own = rabbit_reference_walks(env, cfg);
   const RabbitReferenceWalks& ref = reference ? *reference : own;
   MINNORM_REQUIRE(ref.walks.size() == 2 * ev.study.start_seeds.size(), "evaluate_rabbit: ", ref.walks.size(),
                   " reference walks for ", ev.study.start_seeds.size(), " starts");
-  for (const StudyWalk& w : ref.walks) {
+  for (const bullet::StudyWalk& w : ref.walks) {
     MINNORM_REQUIRE(w.start_seed == ev.study.start_seeds[static_cast<size_t>(w.start)],
                     "evaluate_rabbit: the reference walks come from other starts");
     ev.walks.push_back(w);
   }
   ev.reference_seconds = ref.seconds;
-  ev.distributions = summarize_walk_study(ev.study, ev.controllers, ev.walks);
-  for (const StudyWalk& w : ev.walks) ev.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
+  ev.distributions = bullet::summarize_walk_study(ev.study, ev.controllers, ev.walks);
+  for (const bullet::StudyWalk& w : ev.walks) ev.plant_steps += std::lround(w.result.sim_seconds / bullet::RabbitPlant::dt);
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return ev;
 }
 
 namespace {
 
-void write_learning_curve(io::OutputSet& out, const RabbitTrainResult& tr, long seed) {
+void write_learning_curve(io::OutputSet& out, const bullet::RabbitTrainResult& tr, long seed) {
   io::CsvWriter csv(out.path("learning_curve.csv"),
                     {"env_step", "episode", "episode_return", "mean_reward", "length", "fell", "stepped", "start"});
   for (const auto& p : tr.curve)
@@ -112,7 +112,7 @@ void write_comparison(io::OutputSet& out, const RabbitEvaluation& ev) {
   fig.title = "x2 plant, first evaluation start: learned, nominal and true-model controllers";
   io::Panel py{"tracking error", "t (s)", "||y|| (rad)", {}}, pu{"control effort", "t (s)", "||u|| (N m)", {}};
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
-    const WalkResult& r = ev.first_walk(static_cast<int>(k));
+    const bullet::WalkResult& r = ev.first_walk(static_cast<int>(k));
     io::Series sy{ev.controllers[k].name, {}, {}}, su{ev.controllers[k].name, {}, {}};
     for (size_t i = 0; i < r.samples.size() && r.samples[i].t < 4.0; ++i) {
       sy.x.push_back(r.samples[i].t), sy.y.push_back(r.samples[i].y.norm());
@@ -121,9 +121,9 @@ void write_comparison(io::OutputSet& out, const RabbitEvaluation& ev) {
     py.series.push_back(sy), pu.series.push_back(su);
   }
   for (int i = 0; i < 4000; ++i) {
-    std::vector<double> row = {i * RabbitPlant::dt};
+    std::vector<double> row = {i * bullet::RabbitPlant::dt};
     for (size_t k = 0; k < ev.controllers.size(); ++k) {
-      const WalkResult& r = ev.first_walk(static_cast<int>(k));
+      const bullet::WalkResult& r = ev.first_walk(static_cast<int>(k));
       const bool have = i < static_cast<int>(r.samples.size());
       row.push_back(have ? r.samples[static_cast<size_t>(i)].y.norm() : std::nan(""));
       row.push_back(have ? r.samples[static_cast<size_t>(i)].u.norm() : std::nan(""));
@@ -136,8 +136,8 @@ void write_comparison(io::OutputSet& out, const RabbitEvaluation& ev) {
 }
 }  // namespace
 
-RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, const RabbitEvaluationConfig& eval,
-                                const RabbitTrainProgress& progress) {
+RabbitRun run_rabbit_experiment_with(bullet::RabbitTrainConfig train, SacConfig sac, const RabbitEvaluationConfig& eval,
+                                     const bullet::RabbitTrainHook& hook) {
   MINNORM_REQUIRE(!train.best_path.empty(), "run_rabbit_experiment: train.best_path is empty");
   const auto wall0 = std::chrono::steady_clock::now();
   train.threads = eval.threads;
@@ -149,27 +149,27 @@ RabbitRun run_rabbit_experiment(RabbitTrainConfig train, learn::SacConfig sac, c
     reference = rabbit_reference_walks(train.env, one);
   };
   sac.seed = train.seed;
-  learn::Sac<float> learner(sac);
+  Sac<float> learner(sac);
   RabbitRun run;
   run.sac = sac;
-  run.train = train_rabbit(learner, train, progress);
+  run.train = bullet::train_rabbit_with(learner, train, hook);
   // The kept policy (best selection score), walked with the references from the evaluation starts.
-  run.kept_actor = std::make_shared<const policy::SquashedGaussianPolicy<float>>(
-      learn::load_sac_actor<float>(train.best_path, sac));
+  run.kept_actor = std::make_shared<const SquashedGaussianPolicy<float>>(
+      load_sac_actor<float>(train.best_path, sac));
   run.evaluation = evaluate_rabbit(*run.kept_actor, train.env, eval, &reference);
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
 }
 
-void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const RabbitTrainResult& tr,
+void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc, const bullet::RabbitTrainResult& tr,
                          const RabbitEvaluation& ev, const RabbitRunInfo& info) {
-  const RabbitEnvConfig& ec = tc.env;
+  const bullet::RabbitEnvConfig& ec = tc.env;
   io::Json j;
   j.set("env_steps", tr.env_steps)
       .set("eval_env_steps", tr.eval_env_steps + ev.plant_steps)
       .set("training_eval_env_steps", tr.eval_env_steps)
       .set("final_eval_env_steps", ev.plant_steps)
-      .set("data_seconds", static_cast<double>(tr.env_steps) * RabbitPlant::dt)
+      .set("data_seconds", static_cast<double>(tr.env_steps) * bullet::RabbitPlant::dt)
       .set("wall_seconds", info.wall_seconds)
       .set("lambda", ec.lambda)
       .set("residual_limit", ec.residual_limit)
@@ -219,23 +219,23 @@ void write_rabbit_report(io::OutputSet& out, const RabbitTrainConfig& tc, const 
   io::Json dist;
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
     io::Json m = walk_outcome(ev.first_walk(static_cast<int>(k)), ev.distributions[k].design);
-    m.set("distribution", distribution_json(ev.distributions[k]));
+    m.set("distribution", bullet::distribution_json(ev.distributions[k]));
     j.set(ev.controllers[k].name, m);
   }
   j.write(out.path("summary.json"));
   write_learning_curve(out, tr, info.seed);
-  write_study_walks_csv(out.path("final_walks.csv"), ev.controllers, ev.walks);
+  bullet::write_study_walks_csv(out.path("final_walks.csv"), ev.controllers, ev.walks);
   write_comparison(out, ev);
 }
 
-void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info) {
+void print_rabbit_report(const bullet::RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info) {
   std::printf("trained %lld env steps (%.1f s of data), %lld updates; kept the policy of env step %lld (selection "
               "score %d)\n",
               tr.env_steps, static_cast<double>(tr.env_steps) * 1e-3, tr.updates, tr.best_at, tr.best_score);
   std::printf("final evaluation: %zu starts (seeds %llu..%llu) x up to %d steps on %d threads\n",
               ev.study.start_seeds.size(), static_cast<unsigned long long>(ev.study.start_seeds.front()),
               static_cast<unsigned long long>(ev.study.start_seeds.back()), ev.study.max_steps, ev.study.threads);
-  for (const WalkDistribution& d : ev.distributions) std::printf("  %s\n", distribution_line(d).c_str());
+  for (const bullet::WalkDistribution& d : ev.distributions) std::printf("  %s\n", bullet::distribution_line(d).c_str());
   std::printf("wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), reference "
               "walks %.1f (%s), final learned walks %.1f\n",
               info.wall_seconds, tr.sac_seconds, tr.plant_seconds, tr.controller_seconds, tr.eval_seconds,
@@ -243,4 +243,4 @@ void print_rabbit_report(const RabbitTrainResult& tr, const RabbitEvaluation& ev
               ev.seconds);
 }
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -8,9 +8,9 @@
 
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
-#include "minnorm_bullet/robustness.hpp"
+#include "minnorm_experiments/robustness.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
 struct RobustnessSummary {
   // Per controller entry of RobustnessConfig::controllers: its key in the CSV and JSON ("nominal", "true",
@@ -21,7 +21,7 @@ struct RobustnessSummary {
 };
 
 // "no noise", "q noise 0.001 rad", "qdot noise 0.02 rad/s", "u noise 10 N m" (one kind at a time).
-std::string noise_level_label(const NoiseLevel& n);
+std::string noise_level_label(const bullet::NoiseLevel& n);
 
 // learned_titles: a panel title per learned policy, in order.
 RobustnessSummary summarize_robustness(const RobustnessConfig& c, const std::vector<RobustnessWalk>& walks,
@@ -37,4 +37,4 @@ io::Heatmap robustness_heatmap(const RobustnessConfig& c, const RobustnessSummar
 // The grid and, under each controller's key, mean_steps, fraction_at_cap and the mean per noise level.
 void set_robustness_json(io::Json& j, const RobustnessConfig& c, const RobustnessSummary& s);
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -1,5 +1,5 @@
 // Soft Actor-Critic's workspaces, separate from the model (sac_model.hpp) as in Crocoddyl's
-// model/data split: SacUpdateData for a gradient step, SacActData for acting. Each caller makes its
+// model/data split: SacUpdateWorkspace for a gradient step, SacActWorkspace for acting. Each caller makes its
 // own, so one read-only model can act on several threads; sized once, they never allocate again.
 #pragma once
 
@@ -8,26 +8,26 @@
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
 
-namespace minnorm::learn {
+namespace minnorm {
 
 // Everything one update (sac_update.hpp) writes besides the model and state; the gradients of the
 // last update stay here (before Adam) for tests and diagnostics.
 template <class Scalar>
-struct SacUpdateData {
+struct SacUpdateWorkspace {
   using MatS = nn::Mat<Scalar>;
   using VecS = nn::Vec<Scalar>;
   using RowS = nn::RowVec<Scalar>;
 
   TransitionBatch<Scalar> batch;
-  policy::SquashedGaussianBatch<Scalar> pi, next_pi;  // actions at s and at s'
+  SquashedGaussianSampleWorkspace<Scalar> pi, next_pi;  // actions at s and at s'
   nn::MlpWorkspace<Scalar> q1_ws, q2_ws, q1t_ws, q2t_ws;
   MatS sa, next_sa, d_a;                              // (s; a), (s'; a'), dL/da
   RowS target, dq1, dq2, d_logp;
   VecS q1_grad, q2_grad, actor_grad, alpha_grad;
 
-  SacUpdateData() = default;
+  SacUpdateWorkspace() = default;
   // Sized for config.batch_size and `model`'s networks.
-  SacUpdateData(const SacConfig& c, const SacModel<Scalar>& model) {
+  SacUpdateWorkspace(const SacConfig& c, const SacModel<Scalar>& model) {
     const int n = c.obs_dim, m = c.act_dim;
     const Eigen::Index B = c.batch_size;
     batch.resize(n, m, B);
@@ -45,14 +45,14 @@ struct SacUpdateData {
 // Acting on one observation (sac_act.hpp): the stochastic sample's batch of 1, the deterministic
 // evaluation's workspace, and the returned action.
 template <class Scalar>
-struct SacActData {
-  policy::SquashedGaussianBatch<Scalar> sample;
-  policy::SquashedGaussianEval<Scalar> eval;
+struct SacActWorkspace {
+  SquashedGaussianSampleWorkspace<Scalar> sample;
+  SquashedGaussianEvalWorkspace<Scalar> eval;
   nn::Mat<Scalar> obs;  // obs_dim x 1
   nn::Vec<Scalar> action;
 
-  SacActData() = default;
-  explicit SacActData(const SacModel<Scalar>& model) {
+  SacActWorkspace() = default;
+  explicit SacActWorkspace(const SacModel<Scalar>& model) {
     model.actor.make_batch(sample, 1);
     model.actor.net().make_workspace(eval.net, 1);
     obs.resize(model.obs_dim(), 1);
@@ -60,4 +60,4 @@ struct SacActData {
   }
 };
 
-}  // namespace minnorm::learn
+}  // namespace minnorm

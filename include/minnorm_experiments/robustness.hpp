@@ -23,7 +23,7 @@
 #include "minnorm/core/require.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 
-namespace minnorm::bullet {
+namespace minnorm::experiments {
 
 enum class RobustController { nominal = 0, true_model = 1, learned = 2 };
 inline constexpr int robust_controller_count = 3;
@@ -33,14 +33,14 @@ inline const char* robust_controller_name(RobustController c) {
 
 struct RobustnessConfig {
   std::vector<double> mass_scales = {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0};
-  std::vector<NoiseLevel> noises = {{}};
+  std::vector<bullet::NoiseLevel> noises = {{}};
   int seeds = 3;              // noisy cells: this many walks, seed indices 0 .. seeds-1
   std::uint64_t seed = 0;     // base of every derived noise seed
   int max_steps = 100;        // cap of one walk
   int threads = 1;
   std::vector<RobustController> controllers = {RobustController::nominal, RobustController::true_model,
                                                 RobustController::learned};
-  RabbitEnvConfig env{};      // torque box, residual limit S, plant settings (its mass scale is set per cell)
+  bullet::RabbitEnvConfig env{};      // torque box, residual limit S, plant settings (its mass scale is set per cell)
 };
 
 struct RobustnessWalk {
@@ -48,7 +48,7 @@ struct RobustnessWalk {
   RobustController controller = RobustController::nominal;
   int learned_index = -1;  // which learned policy (the i-th learned entry of RobustnessConfig::controllers)
   double mass_scale = 1;
-  NoiseLevel noise{};
+  bullet::NoiseLevel noise{};
   int steps_walked = 0;
   bool fell = false;
   double sim_seconds = 0, torque_rms = 0;
@@ -63,7 +63,7 @@ inline std::uint64_t robustness_walk_seed(const RobustnessConfig& c, int mass_in
 }
 
 // One walk of the study (any thread; builds its own plant and controller); `learned` is the policy of a learned walk.
-inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::SquashedGaussianPolicy<float>* learned,
+inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const SquashedGaussianPolicy<float>* learned,
                                       int mass_index, int noise_index, int seed_index, RobustController which,
                                       int learned_index = 0) {
   RobustnessWalk w;
@@ -71,22 +71,22 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::S
   if (which == RobustController::learned) w.learned_index = learned_index;
   w.mass_scale = c.mass_scales[static_cast<size_t>(mass_index)];
   w.noise = c.noises[static_cast<size_t>(noise_index)];
-  RabbitEnvConfig ec = c.env;
+  bullet::RabbitEnvConfig ec = c.env;
   ec.plant_mass_scale = w.mass_scale;
   const rabbit::Gait& gait = ec.plant.gait;
-  const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
-  WalkController inner;
+  const rabbit::ControllerConfig cc = bullet::RabbitEnv::nominal_config(ec);
+  rabbit::TorqueLaw inner;
   if (which == RobustController::learned) {
     MINNORM_REQUIRE(learned != nullptr, "robustness_walk: the learned controller needs a policy");
-    inner = as_walk_controller(std::make_shared<const LearnedRabbitController<float>>(
+    inner = bullet::as_torque_law(std::make_shared<const bullet::LearnedRabbitController<float>>(
         *learned, gait, ec.residual_limit, ec.torque_limit, ec.base_model));
   } else {
     const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
-    inner = as_walk_controller(std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
+    inner = bullet::as_torque_law(std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
   }
-  const WalkController control =
-      noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));
-  const WalkResult r = rabbit_walk(ec, control, gait.q0, gait.dq0, c.max_steps, false);
+  const rabbit::TorqueLaw control =
+      bullet::noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));
+  const bullet::WalkResult r = bullet::rabbit_walk(ec, control, gait.q0, gait.dq0, c.max_steps, false);
   w.steps_walked = r.steps_walked, w.fell = r.fell, w.sim_seconds = r.sim_seconds, w.torque_rms = r.torque_rms;
   return w;
 }
@@ -94,7 +94,7 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const policy::S
 // Walks run_robustness takes (noiseless cells once).
 inline long robustness_walk_count(const RobustnessConfig& c) {
   long n = 0;
-  for (const NoiseLevel& l : c.noises) n += l.noiseless() ? 1 : c.seeds;
+  for (const bullet::NoiseLevel& l : c.noises) n += l.noiseless() ? 1 : c.seeds;
   return n * static_cast<long>(c.mass_scales.size() * c.controllers.size());
 }
 
@@ -106,7 +106,7 @@ inline size_t robustness_learned_count(const RobustnessConfig& c) {
 }
 
 // learned[i]: the policy of the i-th RobustController::learned entry of RobustnessConfig::controllers.
-using LearnedPolicies = std::vector<const policy::SquashedGaussianPolicy<float>*>;
+using LearnedPolicies = std::vector<const SquashedGaussianPolicy<float>*>;
 
 // Every walk of the grid, in the order (mass, noise, seed, controller); progress(done, total) is called
 // (serialized) after each walk. Runs on c.threads threads (core/parallel.hpp).
@@ -118,7 +118,7 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
                   c.seeds, ", max_steps ", c.max_steps, ", threads ", c.threads, ", ", c.controllers.size(),
                   " controllers");
   for (double m : c.mass_scales) MINNORM_REQUIRE(m > 0, "run_robustness: mass scale ", m, ", expected > 0");
-  for (const NoiseLevel& n : c.noises)
+  for (const bullet::NoiseLevel& n : c.noises)
     MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
                     n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");
   const size_t n_learned = robustness_learned_count(c);
@@ -174,9 +174,9 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
 
 // One policy for every learned entry (nullptr: none; refused if c has a learned controller).
 inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
-                                                  const policy::SquashedGaussianPolicy<float>* learned,
+                                                  const SquashedGaussianPolicy<float>* learned,
                                                   const std::function<void(long, long)>& progress = {}) {
   return run_robustness(c, LearnedPolicies(robustness_learned_count(c), learned), progress);
 }
 
-}  // namespace minnorm::bullet
+}  // namespace minnorm::experiments

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "minnorm/core/types.hpp"
-#include "minnorm/experiments/pendulum_experiment.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
 namespace minnorm {
 
