@@ -29,6 +29,7 @@
 
 namespace {
 using namespace minnorm;
+using namespace minnorm::experiments;
 using rabbit::Q;
 using rabbit::U;
 using Clock = std::chrono::steady_clock;
@@ -52,14 +53,15 @@ int main(int argc, char** argv) {
         .add("seed", seed, "seed of the untrained network (without --policy) and of any extra recording starts", 0L,
              std::numeric_limits<long>::max())
         .add("policy", policy_file, "policy.ckpt of train_rabbit; empty: a seeded untrained network of the same shape")
-        .add("residual-limit", residual_limit, "residual bound S of the learned controller (train_rabbit's)", 1e-3, 150.0)
+        .add("residual-limit", residual_limit, "residual bound S of the learned controller (train_rabbit's)", 1e-3,
+             150.0)
         .add("slack-weight", slack_weight, "p in min ||u||^2 + p delta^2 of the CLF-QP", 1e-6, 1e15)
         .add("torque-limit", torque_limit, "per-joint torque bound of the bounded controllers, N m", 1.0, 1e4)
         .add("out", out, "output directory (summary.json)");
     files.add_flags(cli);
     if (!cli.parse(argc, argv)) return 0;
-    if (batch > states) throw io::UsageError("--batch " + std::to_string(batch) + " exceeds --states " +
-                                             std::to_string(states));
+    if (batch > states)
+      throw io::UsageError("--batch " + std::to_string(batch) + " exceeds --states " + std::to_string(states));
     files.load();
     // The learned controller: a train_rabbit checkpoint (checked before any work), or an untrained network
     // of the same shape.
@@ -126,8 +128,10 @@ int main(int argc, char** argv) {
       const U u_qp = clf_qp.act(qs[k], vs[k]);
       qp_failures += !clf_qp.last_ok();
       max_delta = std::max(max_delta, clf_qp.last_delta());
-      if (!lie[k].feasible) ++infeasible_states;
-      else max_diff = std::max(max_diff, (u_qp - lie[k].u).cwiseAbs().maxCoeff());
+      if (!lie[k].feasible)
+        ++infeasible_states;
+      else
+        max_diff = std::max(max_diff, (u_qp - lie[k].u).cwiseAbs().maxCoeff());
     }
 
     struct Bench {
@@ -137,15 +141,33 @@ int main(int argc, char** argv) {
       std::vector<double> per_call;  // seconds, one per batch
     };
     std::vector<Bench> benches = {
-        {"learned", "learned: u_m (x1, bounded) + MLP residual", [&](size_t k) { return learned.act(qs[k], vs[k], learned_ws); }, {}},
-        {"true_closed_form", "true-model (x2) min-norm, closed form", [&](size_t k) { return true_closed.act(qs[k], vs[k]); }, {}},
-        {"true_bounded", "true-model (x2) min-norm, exact box (min_norm_bounded)", [&](size_t k) { return true_bounded.act(qs[k], vs[k]); }, {}},
-        {"clf_qp", "online CLF-QP with slack (HZD terms + dense_qp)", [&](size_t k) { return clf_qp.act(qs[k], vs[k]); }, {}},
-        {"qp_solve_only", "the QP alone (given L_f V, L_g V; part of clf_qp)", [&](size_t k) { return clf_qp.solve(lie[k].a, lie[k].lg_v); }, {}},
-        {"mlp_only", "the MLP alone (given the observation; part of learned)", [&](size_t k) {
+        {"learned",
+         "learned: u_m (x1, bounded) + MLP residual",
+         [&](size_t k) { return learned.act(qs[k], vs[k], learned_ws); },
+         {}},
+        {"true_closed_form",
+         "true-model (x2) min-norm, closed form",
+         [&](size_t k) { return true_closed.act(qs[k], vs[k]); },
+         {}},
+        {"true_bounded",
+         "true-model (x2) min-norm, exact box (min_norm_bounded)",
+         [&](size_t k) { return true_bounded.act(qs[k], vs[k]); },
+         {}},
+        {"clf_qp",
+         "online CLF-QP with slack (HZD terms + dense_qp)",
+         [&](size_t k) { return clf_qp.act(qs[k], vs[k]); },
+         {}},
+        {"qp_solve_only",
+         "the QP alone (given L_f V, L_g V; part of clf_qp)",
+         [&](size_t k) { return clf_qp.solve(lie[k].a, lie[k].lg_v); },
+         {}},
+        {"mlp_only",
+         "the MLP alone (given the observation; part of learned)",
+         [&](size_t k) {
            actor.mean_action(obs.col(static_cast<Eigen::Index>(k)), ws, act);
            return U(act.col(0).cast<double>());
-         }, {}},
+         },
+         {}},
     };
     const size_t n = qs.size(), nb = n / static_cast<size_t>(batch);
     const auto bench0 = Clock::now();
@@ -162,8 +184,8 @@ int main(int argc, char** argv) {
     io::Json j;
     j.set("states", static_cast<int>(n)).set("repeats", repeats).set("batch", batch).set("seed", seed);
     j.set("timings_per_controller", static_cast<long>(benches[0].per_call.size()));
-    j.set("policy", policy_file.empty() ? std::string("untrained (seeded); timing does not depend on the weights")
-                                        : policy_file);
+    j.set("policy",
+          policy_file.empty() ? std::string("untrained (seeded); timing does not depend on the weights") : policy_file);
     j.set("slack_weight", slack_weight).set("torque_limit", torque_limit).set("residual_limit", residual_limit);
     j.set("recorded_from", "x2 Bullet plant, true-model controller (law a, bounded)")
         .set("recording_walks", walks)
@@ -197,9 +219,10 @@ int main(int argc, char** argv) {
     outputs.publish();
     std::printf("learned / online CLF-QP (medians): %.3f; learned median %s 10 us\n", ratio,
                 learned_q.median < 10e-6 ? "under" : "NOT under");
-    std::printf("CLF-QP vs exact bounded min-norm: max |du| %.2g N m, max slack %.2g; %d QP failures; %d states "
-                "where the box cannot meet the CLF constraint\n",
-                max_diff, max_delta, qp_failures, infeasible_states);
+    std::printf(
+        "CLF-QP vs exact bounded min-norm: max |du| %.2g N m, max slack %.2g; %d QP failures; %d states "
+        "where the box cannot meet the CLF constraint\n",
+        max_diff, max_delta, qp_failures, infeasible_states);
     std::printf("%d timings of %d calls per controller in %.1f s; wrote %s\n",
                 static_cast<int>(benches[0].per_call.size()), batch, bench_seconds, (dir / "summary.json").c_str());
     return 0;

@@ -7,7 +7,6 @@
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
-#include "minnorm_experiments/pendulum_experiment.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
@@ -16,9 +15,11 @@
 #include "minnorm/systems/double_pendulum.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
 #include "minnorm/systems/simulated_plant.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
+  using namespace minnorm::experiments;
   return io::run_app("bench_core", [&] {
     int repeats = 3;
     bool skip_runs = false;
@@ -40,14 +41,18 @@ int main(int argc, char** argv) {
     size_t i = 0;
     const int calls = 100000;
     const double t_mn = io::median_seconds_per_call([&] { io::do_not_optimize(u_m.act(xs[i++ & 1023])); }, calls, 7);
-    const double t_pol = io::median_seconds_per_call([&] { io::do_not_optimize(policy.act(xs[i++ & 1023], theta)); }, calls, 7);
+    const double t_pol =
+        io::median_seconds_per_call([&] { io::do_not_optimize(policy.act(xs[i++ & 1023], theta)); }, calls, 7);
     const Vector<2> u(0.5, -0.3);
-    const double t_plant = io::median_seconds_per_call([&] { io::do_not_optimize(plant.transition(xs[i++ & 1023], u)); }, 20000, 7);
+    const double t_plant =
+        io::median_seconds_per_call([&] { io::do_not_optimize(plant.transition(xs[i++ & 1023], u)); }, 20000, 7);
     const DoublePendulum truth = DoublePendulum::truth();
     const auto learned = [&](const Vector<4>& x) { return policy.act(x, theta); };
     const std::vector<Vector<4>> one(xs.begin(), xs.begin() + 1);
-    const double t_cl = io::median_seconds_per_call(
-        [&] { io::do_not_optimize(closed_loop_ratios(truth, learned, clf, one, {1.0}, 1e-4)[0][0]); }, 3, 7) / 1e4;
+    const double t_cl =
+        io::median_seconds_per_call(
+            [&] { io::do_not_optimize(closed_loop_ratios(truth, learned, clf, one, {1.0}, 1e-4)[0][0]); }, 3, 7) /
+        1e4;
     std::printf("min-norm controller u_m (closed form):           %8.3f us per call\n", 1e6 * t_mn);
     std::printf("structured residual policy (64 centres, 512 p.): %8.3f us per call\n", 1e6 * t_pol);
     std::printf("plant transition (dt 1 ms, 10 RK4 substeps):     %8.3f us\n", 1e6 * t_plant);
@@ -65,9 +70,11 @@ int main(int argc, char** argv) {
         losses.push_back(res.eval_seconds - res.oracle_seconds - res.closed_loop_seconds);
         total.push_back(res.wall_seconds + res.eval_seconds);
       }
-      std::printf("default run, %d thread%s (median of %d): training %.1f s, oracle %.1f s, closed loop %.1f s, "
-                  "the rest of the evaluation %.1f s; total %.1f s\n", threads, threads > 1 ? "s" : "", repeats,
-                  median(train), median(oracle), median(closed), median(losses), median(total));
+      std::printf(
+          "default run, %d thread%s (median of %d): training %.1f s, oracle %.1f s, closed loop %.1f s, "
+          "the rest of the evaluation %.1f s; total %.1f s\n",
+          threads, threads > 1 ? "s" : "", repeats, median(train), median(oracle), median(closed), median(losses),
+          median(total));
     }
     return 0;
   });

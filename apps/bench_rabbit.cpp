@@ -104,13 +104,16 @@ int main(int argc, char** argv) {
     outputs.publish();
     std::printf("plant + controller (%s): %.0f steps/s (1 ms each; real-time factor %.1f), %.1f us per step\n",
                 torque_limit > 0 ? "bounded" : "closed form", loop, loop * bullet::RabbitPlant::dt, loop_us);
-    std::printf("per CPU second of this thread (what the machine's other jobs do not inflate): %.0f with the "
-                "controller, %.0f plant alone\n", median(loop_cpu_rate), median(plant_cpu_rate));
-    std::printf("plant alone (%d substeps, %d iterations): %.0f steps/s, %.1f us per step\n", substeps, iterations, alone,
-                plant_us);
+    std::printf(
+        "per CPU second of this thread (what the machine's other jobs do not inflate): %.0f with the "
+        "controller, %.0f plant alone\n",
+        median(loop_cpu_rate), median(plant_cpu_rate));
+    std::printf("plant alone (%d substeps, %d iterations): %.0f steps/s, %.1f us per step\n", substeps, iterations,
+                alone, plant_us);
     std::printf("one nominal controller evaluation: %.2f us closed form, %.2f us torque-bounded (150 N m)\n", t_closed,
                 t_bounded);
-    std::printf("medians of %d repeats of %d steps; %d falls restarted; wrote %s\n", repeats, periods, falls, out.c_str());
+    std::printf("medians of %d repeats of %d steps; %d falls restarted; wrote %s\n", repeats, periods, falls,
+                out.c_str());
     return 0;
   });
 }

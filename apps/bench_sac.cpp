@@ -65,16 +65,23 @@ void bench_updates(const char* name, int updates, int repeats, io::Json& out) {
   const double facts_gemm = std::is_same_v<S, float> ? 80.0 : 40.0;
   const double floor_ms = flops / (gemm * 1e9) * 1e3, floor_cpu_ms = flops / (gemm_cpu * 1e9) * 1e3;
   const double facts_floor_ms = flops / (facts_gemm * 1e9) * 1e3;
-  std::printf("%-6s updates_per_s %6.0f (median wall clock; best %.0f)  ms_per_update %.3f  flops_per_update %.1f M  "
-              "achieved %.1f GFLOP/s\n", name, ups, best, 1e3 / ups, flops / 1e6, gflops);
+  std::printf(
+      "%-6s updates_per_s %6.0f (median wall clock; best %.0f)  ms_per_update %.3f  flops_per_update %.1f M  "
+      "achieved %.1f GFLOP/s\n",
+      name, ups, best, 1e3 / ups, flops / 1e6, gflops);
   std::printf("%-6s updates_per_cpu_s %6.0f (median, per second of this thread's CPU time)  achieved %.1f GFLOP/s\n",
               name, cpu_ups, cpu_ups * flops / 1e9);
-  std::printf("%-6s gemm_64x256x64 %.1f GFLOP/s wall, %.1f per CPU s (reference %.0f)  floor_ms %.3f (reference %.3f)  "
-              "ratio_to_floor %.2f wall, %.2f CPU, %.2f vs reference floor (CPU)\n",
-              name, gemm, gemm_cpu, facts_gemm, floor_cpu_ms, facts_floor_ms, (1e3 / ups) / floor_ms,
-              (1e3 / cpu_ups) / floor_cpu_ms, (1e3 / cpu_ups) / facts_floor_ms);
+  std::printf(
+      "%-6s gemm_64x256x64 %.1f GFLOP/s wall, %.1f per CPU s (reference %.0f)  floor_ms %.3f (reference %.3f)  "
+      "ratio_to_floor %.2f wall, %.2f CPU, %.2f vs reference floor (CPU)\n",
+      name, gemm, gemm_cpu, facts_gemm, floor_cpu_ms, facts_floor_ms, (1e3 / ups) / floor_ms,
+      (1e3 / cpu_ups) / floor_cpu_ms, (1e3 / cpu_ups) / facts_floor_ms);
   io::Json j;
-  j.set("updates_per_s", ups).set("updates_per_s_best", best).set("updates_per_cpu_s", cpu_ups).set("ms_per_update", 1e3 / ups).set("flops_per_update", flops);
+  j.set("updates_per_s", ups)
+      .set("updates_per_s_best", best)
+      .set("updates_per_cpu_s", cpu_ups)
+      .set("ms_per_update", 1e3 / ups)
+      .set("flops_per_update", flops);
   j.set("gflops", gflops).set("gemm_gflops", gemm).set("gemm_gflops_cpu", gemm_cpu);
   j.set("gemm_floor_ms", floor_ms).set("ratio_to_gemm_floor", (1e3 / ups) / floor_ms);
   j.set("ratio_to_gemm_floor_cpu", (1e3 / cpu_ups) / floor_cpu_ms);

@@ -7,12 +7,13 @@
 #include <sstream>
 #include <thread>
 
-#include "minnorm_experiments/learner_comparison_report.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/memory_budget.hpp"
+#include "minnorm_experiments/learner_comparison_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
+  using namespace minnorm::experiments;
   return io::run_app("compare_learners", [&] {
     LearnerComparisonConfig cfg;
     cfg.run.test_states = 20000;
@@ -39,18 +40,20 @@ int main(int argc, char** argv) {
         .add_list("bases", bases, "comma-separated, each at most once", {"rbf", "structured"})
         .add("seeds", cfg.seeds, "training seeds 1..N per learner and basis", 1, 1000)
         .add("data-seconds", data_seconds, "data budget per run (s): epochs = this / (rollouts x dt)", 0.0, 1e6)
-        .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", R::rollouts.lo,
-             R::rollouts.hi)
+        .add("rollouts", cfg.run.rollouts, "one-step rollouts per epoch (even, for pg)", R::rollouts.lo, R::rollouts.hi)
         .add("centres", cfg.run.centres, "RBF centres (parameters: 2 per centre for rbf, 8 for structured)",
              R::centres.lo, R::centres.hi)
         .add("dt", cfg.run.dt, "control period of the data (s)", R::dt.lo, R::dt.hi)
         .add("lambda", cfg.run.lambda, "penalty weight lambda", R::lambda.lo, R::lambda.hi)
-        .add("curve", curve, "learning-curve points: doubling (1/8, 1/4, 1/2, all) or even (--curve-points; fit and "
-             "terms: doubling)", {"doubling", "even"})
+        .add("curve", curve,
+             "learning-curve points: doubling (1/8, 1/4, 1/2, all) or even (--curve-points; fit and "
+             "terms: doubling)",
+             {"doubling", "even"})
         .add("curve-points", cfg.run.curve_points, "learning-curve evaluations per run with --curve even", 1, 10000)
         .add("closed-loop-starts", cfg.run.curve_closed_loop_starts, "closed-loop starts at each curve point (0: none)",
              0, 100000)
-        .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10, 10000000)
+        .add("test-states", cfg.run.test_states, "states on which curve losses and the oracle's loss are measured", 10,
+             10000000)
         .add("oracle-states", cfg.run.oracle_states, "states in the oracle's fixed batch", 10, 1000000)
         .add("eval-states", cfg.run.eval_states, "states on which R and R_total are measured", R::eval_states.lo,
              R::eval_states.hi)
@@ -84,8 +87,8 @@ int main(int argc, char** argv) {
     write_comparison_report(outputs, cfg, c);
     outputs.publish();
     std::printf("%zu runs of %.0f s of data (%d epochs x %d rollouts), %d seeds: %.0f s wall, %.0f s CPU, %d threads\n",
-                c.runs.size(), cfg.run.epochs * cfg.run.rollouts * cfg.run.dt, cfg.run.epochs, cfg.run.rollouts, cfg.seeds,
-                c.wall_seconds, c.cpu_seconds, cfg.threads);
+                c.runs.size(), cfg.run.epochs * cfg.run.rollouts * cfg.run.dt, cfg.run.epochs, cfg.run.rollouts,
+                cfg.seeds, c.wall_seconds, c.cpu_seconds, cfg.threads);
     for (const auto& o : c.oracles)
       std::printf("oracle, %s basis: loss %.4f, R_total %.3f (u_m: loss %.4f, R_total %.3f)\n", o.basis.c_str(),
                   o.report.oracle_loss, o.report.oracle.R_total, o.report.model_only_loss, o.report.model_only.R_total);

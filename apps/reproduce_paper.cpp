@@ -8,18 +8,19 @@
 #include <filesystem>
 #include <thread>
 
-#include "minnorm_experiments/pendulum_report.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/bench.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/format.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
+#include "minnorm_experiments/pendulum_report.hpp"
 #include "minnorm_experiments/rabbit_report.hpp"
 #include "minnorm_experiments/walk_report.hpp"
 
 namespace {
 using namespace minnorm;
+using namespace minnorm::experiments;
 namespace fs = std::filesystem;
 
 const char* compiler() {
@@ -70,8 +71,9 @@ std::string pendulum_md(const std::string& title, const PendulumExperimentConfig
                 p.r.data_seconds, p.r.loss_gap, p.r.figure_max_q_deviation[0], p.r.figure_max_q_deviation[1],
                 p.r.figure_max_q_deviation[2], p.r.figure_max_q_deviation[3], p.seconds);
   return head +
-         std::string("| controller | R | R_total | mean u^2 | mean excess | violated | stabilized | converged |\n"
-                     "| --- | --- | --- | --- | --- | --- | --- | --- |\n") +
+         std::string(
+             "| controller | R | R_total | mean u^2 | mean excess | violated | stabilized | converged |\n"
+             "| --- | --- | --- | --- | --- | --- | --- | --- |\n") +
          md_row("learned", p.r.learned) + md_row("oracle", p.r.oracle) + md_row("model only u_m", p.r.model_only) +
          md_row("true min-norm u*", p.r.true_min_norm) + "\n";
 }
@@ -85,8 +87,9 @@ int main(int argc, char** argv) {
     long rabbit_seed = 0;
     bool quiet = false;
     rabbit::RabbitModelFiles files;
-    io::Cli cli("reproduce_paper", "The paper's Fig. 1, 2b, 3, 4 (SVG in <out>/figures) and our headline numbers\n"
-                                   "(<out>/results.json and results.md) from one run; every run's full outputs in --runs.");
+    io::Cli cli("reproduce_paper",
+                "The paper's Fig. 1, 2b, 3, 4 (SVG in <out>/figures) and our headline numbers\n"
+                "(<out>/results.json and results.md) from one run; every run's full outputs in --runs.");
     cli.add("out", out, "folder of figures/ and the results files")
         .add("runs", runs, "folder of the runs' own outputs (pendulum, pendulum_paper, rabbit)")
         .add("commit", commit, "commit the results come from (recorded in the results files)")
@@ -124,7 +127,8 @@ int main(int argc, char** argv) {
     std::printf("train_rabbit --seed %ld ...\n", rabbit_seed);
     std::fflush(stdout);
     const experiments::RabbitRun rr = experiments::run_rabbit_experiment(tc, sc, evc);
-    const experiments::RabbitRunInfo info{rabbit_seed, threads, rr.wall_seconds, rr.sac, files.model_path, files.gait_path};
+    const experiments::RabbitRunInfo info{rabbit_seed, threads,          rr.wall_seconds,
+                                          rr.sac,      files.model_path, files.gait_path};
     experiments::write_rabbit_report(outputs, tc, rr.train, rr.evaluation, info);
     outputs.publish();
 
@@ -134,9 +138,9 @@ int main(int argc, char** argv) {
     ws.milestones = bullet::walk_milestones(walk_steps);
     ws.threads = threads;
     ws.env = tc.env;
-    const std::vector<bullet::StudyController> cs = {bullet::learned_study_controller("learned", *rr.kept_actor, tc.env),
-                                                     bullet::nominal_study_controller(tc.env),
-                                                     bullet::true_model_study_controller(tc.env)};
+    const std::vector<bullet::StudyController> cs = {
+        bullet::learned_study_controller("learned", *rr.kept_actor, tc.env), bullet::nominal_study_controller(tc.env),
+        bullet::true_model_study_controller(tc.env)};
     const auto w0 = std::chrono::steady_clock::now();
     const auto walks = bullet::run_walk_study(ws, cs);
     const double walk_seconds = io::seconds_since(w0);
@@ -154,7 +158,8 @@ int main(int argc, char** argv) {
     experiments::WalkAnimation anim;
     anim.title = "learned controller, RABBIT with every mass x2 (Bullet, 1 ms)";
     experiments::write_walk_animation(results.path("figures/rabbit_walk_animation.svg"),
-                                 tc.env.base_model.scaled(tc.env.plant_mass_scale), rr.evaluation.first_walk(0), anim);
+                                      tc.env.base_model.scaled(tc.env.plant_mass_scale), rr.evaluation.first_walk(0),
+                                      anim);
 
     io::Json j, rabbit, long_walks;
     j.set("commit", commit).set("compiler", compiler()).set("threads", threads);
@@ -168,16 +173,19 @@ int main(int argc, char** argv) {
     j.write(results.path("results.json"));
 
     std::string md = "# Results (written by reproduce_paper)\n\ncommit " + commit + ", " + compiler() + ", " +
-                     std::to_string(threads) + " threads, " + io::short_number(io::seconds_since(wall0)) + " s wall.\n\n";
+                     std::to_string(threads) + " threads, " + io::short_number(io::seconds_since(wall0)) +
+                     " s wall.\n\n";
     md += "## Double pendulum\n\n" + pendulum_md("Our defaults (train_pendulum)", ours, p_ours) +
           pendulum_md("The paper's setup (train_pendulum --preset paper)", paper, p_paper);
     char b[300];
     std::snprintf(b, sizeof b, "## RABBIT, every mass x2\n\ntrain_rabbit --seed %ld: %lld env steps, %.1f s wall\n\n",
                   rabbit_seed, rr.train.env_steps, rr.wall_seconds);
     md += b;
-    for (const auto& d : rr.evaluation.distributions) md += "- final evaluation, " + bullet::distribution_line(d) + "\n";
+    for (const auto& d : rr.evaluation.distributions)
+      md += "- final evaluation, " + bullet::distribution_line(d) + "\n";
     std::snprintf(b, sizeof b, "\nLong walks from %d perturbed starts (seeds %llu+), cap %d steps, %.0f s wall:\n\n",
-                  walk_starts, static_cast<unsigned long long>(bullet::evaluation_start_seed), walk_steps, walk_seconds);
+                  walk_starts, static_cast<unsigned long long>(bullet::evaluation_start_seed), walk_steps,
+                  walk_seconds);
     md += b;
     for (const auto& d : dist) md += "- " + bullet::distribution_line(d) + "\n";
     io::write_file_atomic(results.path("results.md"), md);

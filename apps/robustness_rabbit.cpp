@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     std::string out = "out/robustness";
     // Noise levels (standard deviations per 1 ms period), each varied alone with the others at zero: zero, a
     // middle level and one at which the true-model controller fails at x2. Measured at x2 (3 seeds, 30-step
-    // cap), true-model / learned (train_rabbit --seed 0) steps: q 1e-4: 30 / 30, 3e-4: 22 / 30, 1e-3: 8 / 6; qdot 1e-3: 30 / 30,
+    // cap), true-model / learned (train_rabbit --seed 0) steps: q 1e-4: 30 / 30, 3e-4: 22 / 30, 1e-3: 8 / 6; qdot 1e-3:
+    // 30 / 30,
     // 5e-3: 16 / 30, 2e-2: 6 / 4; u 5: 30 / 30, 10: 28 / 30, 20: 13 / 30, 40: 8 / 7. The fragile one is law (a)
     // itself: laws (b) and (c) on the same true model walked 30 of 30 at q 1e-3 and at qdot 2e-2. Noise on the
     // hip's x, z alone changes nothing (the dynamics and outputs do not depend on them).
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
                 "Steps walked (cap --max-steps) by the nominal, true-model and learned RABBIT controllers on the\n"
                 "Bullet plant over mass scales and sensor (q, qdot) / actuator (u) noise, each noise varied alone.\n"
                 "The learned controller is trained once at x2 (train_rabbit's defaults, --train-seed) or loaded.");
-    cli.add_list("policy", policy_files, "policy.ckpt files of train_rabbit, comma-separated, one learned panel each; "
+    cli.add_list("policy", policy_files,
+                 "policy.ckpt files of train_rabbit, comma-separated, one learned panel each; "
                  "empty: train one with train_rabbit's defaults (about 1 minute)")
         .add("train-seed", train_seed, "seed of that training (without --policy)", 0L, std::numeric_limits<long>::max())
         .add("mass-min", mass_min, "smallest plant mass scale", 0.1, 10.0)
@@ -45,11 +47,12 @@ int main(int argc, char** argv) {
         .add("mass-step", mass_step, "mass scale step", 0.01, 10.0)
         // Ranges: a std dev beyond a radian (or 10 rad/s, 1000 N m) is no longer sensor or actuator noise.
         .add_list("q-levels", q_levels,
-                  "nonzero std devs of the sensor noise on q, rad (m for x, z), comma-separated; empty: none", 1e-9, 1.0)
+                  "nonzero std devs of the sensor noise on q, rad (m for x, z), comma-separated; empty: none", 1e-9,
+                  1.0)
         .add_list("qdot-levels", qdot_levels,
                   "nonzero std devs of the sensor noise on qdot, rad/s, comma-separated; empty: none", 1e-9, 10.0)
-        .add_list("u-levels", u_levels, "nonzero std devs of the actuator noise on u, N m, comma-separated; empty: none",
-                  1e-9, 1000.0)
+        .add_list("u-levels", u_levels,
+                  "nonzero std devs of the actuator noise on u, N m, comma-separated; empty: none", 1e-9, 1000.0)
         .add("seeds", seeds, "walks per noisy cell (noiseless cells are deterministic: walked once)", 1, 1000)
         .add("seed", seed, "base seed of every walk's noise (each derived from its cell)", 0L,
              std::numeric_limits<long>::max())
@@ -63,7 +66,8 @@ int main(int argc, char** argv) {
     if (mass_max < mass_min) throw io::UsageError("--mass-max is below --mass-min");
     experiments::RobustnessConfig rc;
     rc.mass_scales.clear();
-    for (int i = 0; mass_min + i * mass_step <= mass_max + 1e-9; ++i) rc.mass_scales.push_back(mass_min + i * mass_step);
+    for (int i = 0; mass_min + i * mass_step <= mass_max + 1e-9; ++i)
+      rc.mass_scales.push_back(mass_min + i * mass_step);
     rc.noises = {bullet::NoiseLevel{}};
     for (double s : q_levels) rc.noises.push_back({s, 0, 0});
     for (double s : qdot_levels) rc.noises.push_back({0, s, 0});
@@ -88,9 +92,10 @@ int main(int argc, char** argv) {
       tc.best_path = outputs.path("policy.ckpt");
       Sac<float> trainer(bullet::rabbit_sac_config(tc.seed));
       io::ProgressBar bar(tc.env_steps, "train", !quiet);
-      const bullet::RabbitTrainResult tr = bullet::train_rabbit(trainer, tc,
-          end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
-            if (i.progress_due) bar.update(static_cast<long>(i.sac.env_step), "eval walk " + std::to_string(i.last_eval_walk));
+      const bullet::RabbitTrainResult tr = bullet::train_rabbit(
+          trainer, tc, end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
+            if (i.progress_due)
+              bar.update(static_cast<long>(i.sac.env_step), "eval walk " + std::to_string(i.last_eval_walk));
           }));
       bar.finish();
       train_seconds = tr.wall_seconds;
@@ -115,13 +120,13 @@ int main(int argc, char** argv) {
 
     const experiments::RobustnessSummary sum = experiments::summarize_robustness(rc, walks, learned_titles);
     experiments::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
-    io::write_heatmap_svg(
-        outputs.path("robustness.svg"),
-        experiments::robustness_heatmap(rc, sum,
-                                   {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the "
-                                    "controller sees,",
-                                    "actuator noise added to u before the 150 N m box. Every walk starts from the "
-                                    "published gait state."}));
+    io::write_heatmap_svg(outputs.path("robustness.svg"),
+                          experiments::robustness_heatmap(
+                              rc, sum,
+                              {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the "
+                               "controller sees,",
+                               "actuator noise added to u before the 150 N m box. Every walk starts from the "
+                               "published gait state."}));
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;
@@ -145,9 +150,10 @@ int main(int argc, char** argv) {
     j.set("model", files.model_path).set("gait", files.gait_path);
     j.write(outputs.path("summary.json"));
     outputs.publish();
-    std::printf("%ld walks (%zu results: noiseless cells are copied to every seed) on %d threads in %.1f s "
-                "(training %.1f s); wall %.1f s; wrote %s\n",
-                experiments::robustness_walk_count(rc), walks.size(), threads, walk_seconds, train_seconds, wall, out.c_str());
+    std::printf(
+        "%ld walks (%zu results: noiseless cells are copied to every seed) on %d threads in %.1f s "
+        "(training %.1f s); wall %.1f s; wrote %s\n",
+        experiments::robustness_walk_count(rc), walks.size(), threads, walk_seconds, train_seconds, wall, out.c_str());
     return 0;
   });
 }

@@ -9,8 +9,8 @@
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
-#include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
+#include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_experiments/walk_report.hpp"
 
 int main(int argc, char** argv) {
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
       SquashedGaussianPolicy<float> actor;
       io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
-      learned = std::make_shared<bullet::LearnedRabbitController<float>>(
-          actor, gait, residual_limit, box, files.model());
+      learned =
+          std::make_shared<bullet::LearnedRabbitController<float>>(actor, gait, residual_limit, box, files.model());
     } else if (!policy_file.empty()) {
       throw io::UsageError("--policy needs --controller learned");
     }
@@ -106,18 +106,18 @@ int main(int argc, char** argv) {
     const rabbit::TorqueLaw control = bullet::noisy_controller(
         [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, noise,
         static_cast<std::uint64_t>(noise_seed));
-    const auto r = bullet::walk(
-        plant, control, gait, ctrl.clf(), wc,
-        [&](const bullet::WalkSample& s) {
-          if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
-        });
+    const auto r = bullet::walk(plant, control, gait, ctrl.clf(), wc, [&](const bullet::WalkSample& s) {
+      if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
+    });
     bar.update(r.steps_walked);
     bar.finish();
 
     const rabbit::GaitDesign design = rabbit::gait_design(files.model(1.0), gait);
     io::Json j = experiments::walk_summary(r, plant_model.total_mass(), design);
-    j.set("controller", controller).set("law", law).set("mass_scale", mass_scale).set("controller_mass_scale",
-                                                                                      ctrl_model.mass_scale);
+    j.set("controller", controller)
+        .set("law", law)
+        .set("mass_scale", mass_scale)
+        .set("controller_mass_scale", ctrl_model.mass_scale);
     if (learned) j.set("policy", policy_file).set("residual_limit", residual_limit);
     j.set("torque_limit", box).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
@@ -137,18 +137,19 @@ int main(int argc, char** argv) {
     experiments::write_walk_animation(outputs.path("walk_animation.svg"), plant_model, r, anim);
     outputs.publish();
 
-    std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(),
-                law.c_str(), mass_scale, r.steps_walked,
+    std::printf("%s, %s law, plant x%g: %d steps%s, %.2f s simulated in %.2f s wall\n", controller.c_str(), law.c_str(),
+                mass_scale, r.steps_walked,
                 r.fell ? (" then fell at " + io::short_number(r.fall_time) + " s (" + r.fall_reason + ")").c_str() : "",
                 r.sim_seconds, r.wall_seconds);
     std::printf("speed %.3f m/s, torque rms %.2f / peak %.1f N m, ||y|| rms %.4f rad\n", r.mean_speed, r.torque_rms,
                 r.torque_peak, r.tracking_error_rms);
     // Periodicity (walk.hpp): the raw post-impact sample is mostly the 1 ms clock's jitter against the
     // impact; the Poincare section (swing toe descending through 2 cm, interpolated) is the gait's own.
-    std::printf("step-to-step change, last 5 steps: post-impact sample (raw) %.2g, Poincare section %.2g "
-                "(after step 20: median %.2g, p90 %.2g, max %.2g)\n",
-                r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
-                r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
+    std::printf(
+        "step-to-step change, last 5 steps: post-impact sample (raw) %.2g, Poincare section %.2g "
+        "(after step 20: median %.2g, p90 %.2g, max %.2g)\n",
+        r.final_post_impact_change(), r.final_pre_impact_change(), r.pre_impact_change_quantile(0.5),
+        r.pre_impact_change_quantile(0.9), r.pre_impact_change_quantile(1.0));
     std::printf("%s\n", experiments::gait_metrics_line(r, design).c_str());
     std::printf("wrote %s\n", out.c_str());
     return 0;

@@ -9,14 +9,15 @@
 #include <type_traits>
 #include <vector>
 
-#include "minnorm/minnorm.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/memory_budget.hpp"
+#include "minnorm/minnorm.hpp"
 
 using namespace minnorm;
 
 // Point masses m_i at the ends of massless links l_i; q_i relative to the previous link (q_1 from the upward
-// vertical), so link i's absolute angle is phi_i = q_1 + ... + q_i and its end sits at sum_j l_j (sin phi_j, cos phi_j).
+// vertical), so link i's absolute angle is phi_i = q_1 + ... + q_i and its end sits at sum_j l_j (sin phi_j, cos
+// phi_j).
 // M = sum_i m_i J_i'J_i and M qdd + sum_i m_i J_i' Jdot_i qd + G = u, from the point masses' accelerations.
 class ThreeLinkArm {
  public:
@@ -49,7 +50,7 @@ class ThreeLinkArm {
     phid << x(3), x(3) + x(4), x(3) + x(4) + x(5);
     Terms t{Matrix<3, 3>::Zero(), Vector<3>::Zero()};
     for (int i = 0; i < 3; ++i) {
-      Matrix<2, 3> J = Matrix<2, 3>::Zero();  // d(end of link i) / dq: q_k turns links k..i
+      Matrix<2, 3> J = Matrix<2, 3>::Zero();      // d(end of link i) / dq: q_k turns links k..i
       Vector<2> centripetal = Vector<2>::Zero();  // Jdot_i qd
       for (int j = 0; j <= i; ++j) {
         const Vector<2> along(std::sin(phi(j)), std::cos(phi(j))), across(std::cos(phi(j)), -std::sin(phi(j)));
@@ -74,10 +75,12 @@ int main(int argc, char** argv) {
     ClfTermsFitConfig terms_cfg;
     terms_cfg.centres = 48;  // over q in 3-D: 45 parameters each
     std::uint64_t seed = 1;
-    io::Cli cli("three_link_arm", "Learn a controller that balances a three-link arm upright with an unknown payload\n"
-                                  "at its tip, from one-step transitions (docs/tutorial.md).");
+    io::Cli cli("three_link_arm",
+                "Learn a controller that balances a three-link arm upright with an unknown payload\n"
+                "at its tip, from one-step transitions (docs/tutorial.md).");
     cli.add("payload", payload, "payload at the tip of the true arm, unknown to the model (kg)", 0.0, 100.0)
-        .add("learner", learner, "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: "
+        .add("learner", learner,
+             "fit (penalty loss, structured basis) or terms (CLF terms + exact min-norm law: "
              "as u*, it does not stabilize this arm)",
              {"terms", "fit"})
         .add("terms-centres", terms_cfg.centres, "terms: RBF centres over q", 1, 512)
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
     const EllipsoidSampler<6> region(clf.P(), clf.level());
     const MinNormController u_m(model, clf), u_star(truth, clf);  // u_star: for comparison only
     using Structure = MinNormStructure<decltype(u_m)>;
-    const ResidualPolicy policy(u_m, RbfPolicy<6, 3, Structure>(RbfBasis<6>(region, centres, 1.5, seed), Structure{u_m}));
+    const ResidualPolicy policy(u_m,
+                                RbfPolicy<6, 3, Structure>(RbfBasis<6>(region, centres, 1.5, seed), Structure{u_m}));
     const SimulatedPlant<ThreeLinkArm> plant(truth, 0.001, 2);  // the learner sees only its transitions
     const auto problem = make_penalty_problem(policy, plant, clf, region, lambda);
     using Fit = LocalModelFit<std::decay_t<decltype(problem)>>;

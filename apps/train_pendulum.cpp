@@ -3,13 +3,14 @@
 #include <cstdio>
 #include <cstring>
 
-#include "minnorm_experiments/pendulum_controller_file.hpp"
-#include "minnorm_experiments/pendulum_report.hpp"
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/memory_budget.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
+#include "minnorm_experiments/pendulum_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
+  using namespace minnorm::experiments;
   return io::run_app("train_pendulum", [&] {
     // A preset sets the defaults; flags after it override them.
     std::string preset = "default", evaluate_file;
@@ -30,9 +31,12 @@ int main(int argc, char** argv) {
     io::Cli cli("train_pendulum",
                 "Learn u = u_m + delta_u(x, theta) for the true double pendulum from transitions (u_m: the half-size\n"
                 "model's min-norm controller); compare with the true min-norm controller u* in open and closed loop.");
-    cli.add("preset", preset, "defaults: ours (structured basis, dt 1 ms, lambda 1e4, fit, 60 s of data) or the "
-                              "paper's (500 plain RBFs, dt 0.05, lambda 10, pg, 500 s)", {"default", "paper"})
-        .add("learner", cfg.learner, "learner: terms (learned CLF terms a, b + exact min-norm law), fit (local "
+    cli.add("preset", preset,
+            "defaults: ours (structured basis, dt 1 ms, lambda 1e4, fit, 60 s of data) or the "
+            "paper's (500 plain RBFs, dt 0.05, lambda 10, pg, 500 s)",
+            {"default", "paper"})
+        .add("learner", cfg.learner,
+             "learner: terms (learned CLF terms a, b + exact min-norm law), fit (local "
              "models + exact solve of the penalty loss), pg (the paper's policy gradient), ars, sac",
              pendulum_learner_names())
         .add("basis", cfg.basis, "basis of delta_u", {"rbf", "structured"})
@@ -47,14 +51,18 @@ int main(int argc, char** argv) {
         .add("step", pg.step, "policy-gradient step eta_0 (pg)", 1e-9, 1.0)
         .add("ars-step", ars.step, "ARS step alpha", 1e-9, 1e3)
         .add("probe", fit.probe, "probing step length for the local models (fit, N m)", 1e-6, 100.0)
-        .add("theta-ridge", cfg.theta_ridge, "ridge on theta in the fit learner's and the oracle's objective, relative "
-             "to mean diag E[Phi'Phi]", R::theta_ridge.lo, R::theta_ridge.hi)
+        .add("theta-ridge", cfg.theta_ridge,
+             "ridge on theta in the fit learner's and the oracle's objective, relative "
+             "to mean diag E[Phi'Phi]",
+             R::theta_ridge.lo, R::theta_ridge.hi)
         .add("terms-centres", terms.centres, "terms: RBF centres over q", R::terms_centres.lo, R::terms_centres.hi)
         .add("terms-width", terms.width, "terms: RBF width over q (rad)", R::terms_width.lo, R::terms_width.hi)
         .add("margin", terms.margin, "terms: the law asks dV/dt <= -(1 + margin) sigma", R::margin.lo, R::margin.hi)
         .add("sac-scale", sac.scale, "SAC residual range (N m)", 1e-6, 1e4)
-        .add("measurement-noise", cfg.measurement_noise, "std of normal noise on every coordinate of the next state "
-             "the learner measures (rad, rad/s)", 0.0, 1.0)
+        .add("measurement-noise", cfg.measurement_noise,
+             "std of normal noise on every coordinate of the next state "
+             "the learner measures (rad, rad/s)",
+             0.0, 1.0)
         .add("torque-limit", cfg.torque_limit, "actuator limit |u_j| (N m; default: none)", R::torque_limit.lo,
              R::torque_limit.hi)
         .add("threads", cfg.threads, "worker threads (the numbers do not depend on it)", 1, 256)
@@ -63,7 +71,8 @@ int main(int argc, char** argv) {
         .add("test-states", cfg.test_states, "states on which losses and loss_gap are measured", 10, 10000000)
         .add("stabilize-states", cfg.stabilize_states, "closed-loop starts (stabilized and converged shares)",
              R::stabilize_states.lo, R::stabilize_states.hi)
-        .add("evaluate", evaluate_file, "re-evaluate a saved controller (policy.ckpt of a run) with its own settings "
+        .add("evaluate", evaluate_file,
+             "re-evaluate a saved controller (policy.ckpt of a run) with its own settings "
              "instead of training (takes only --out, --quiet, --threads, --oracle-states, --test-states)")
         .add("max-memory-gb", max_memory_gb, "refuse a run whose estimated memory exceeds this many GB", 0.01, 1e6)
         .add("out", out, "output directory")
@@ -75,7 +84,8 @@ int main(int argc, char** argv) {
       throw io::UsageError("--rollouts must be even for pg (antithetic pairs), got " + std::to_string(cfg.rollouts));
     cfg.progress = !quiet;
     PendulumControllerFile file;
-    if (!evaluate_file.empty()) io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
+    if (!evaluate_file.empty())
+      io::load_flag_file("--evaluate", [&] { file = load_pendulum_controller(evaluate_file); });
     const PendulumExperimentConfig sized = evaluate_file.empty() ? cfg : pendulum_config_of(file, cfg);
     const auto num = [](long v) { return std::to_string(v); };
     io::require_memory(pendulum_memory_bytes(sized), max_memory_gb,
@@ -83,7 +93,8 @@ int main(int argc, char** argv) {
                            " --epochs " + num(sized.epochs) + " --rollouts " + num(sized.rollouts) +
                            " --oracle-states " + num(sized.oracle_states));
     io::OutputSet outputs(io::prepare_out_dir(out));  // every file appears at publish(), together
-    const PendulumResult r = evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
+    const PendulumResult r =
+        evaluate_file.empty() ? run_pendulum_experiment(cfg) : evaluate_pendulum_controller(file, cfg);
     if (!evaluate_file.empty()) cfg = pendulum_config_of(file, cfg);  // report the file's settings, not the defaults
     std::string policy_file;
     if (evaluate_file.empty() && r.controller) {
@@ -92,10 +103,11 @@ int main(int argc, char** argv) {
     }
     write_pendulum_report(outputs, cfg, r, evaluate_file.empty() ? policy_file : evaluate_file);
     outputs.publish();
-    std::printf("learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, "
-                "eval %.1f s\n",
-                cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,
-                r.eval_seconds);
+    std::printf(
+        "learner %s, basis %s (%d learned parameters): %ld env steps = %.1f s of data, train %.1f s, "
+        "eval %.1f s\n",
+        cfg.learner.c_str(), cfg.basis.c_str(), r.num_params, r.env_steps, r.data_seconds, r.wall_seconds,
+        r.eval_seconds);
     std::printf("%-16s %8s %8s %10s %8s %11s %10s %8s\n", "controller", "R", "R_total", "violation", "excess",
                 "stabilized", "converged", "mean_u2");
     const auto row = [](const char* n, const ControllerReport& c) {
@@ -106,10 +118,11 @@ int main(int argc, char** argv) {
     row("model only", r.model_only);
     row("oracle", r.oracle);
     row("true min-norm", r.true_min_norm);
-    std::printf("loss %.4f, oracle loss %.4f, loss_gap %.4f (%d test states); figure starts: max |q - q*| %.3f %.3f "
-                "%.3f %.3f rad; paper's R: 0.044\n", r.loss, r.oracle_loss, r.loss_gap, cfg.test_states,
-                r.figure_max_q_deviation[0], r.figure_max_q_deviation[1], r.figure_max_q_deviation[2],
-                r.figure_max_q_deviation[3]);
+    std::printf(
+        "loss %.4f, oracle loss %.4f, loss_gap %.4f (%d test states); figure starts: max |q - q*| %.3f %.3f "
+        "%.3f %.3f rad; paper's R: 0.044\n",
+        r.loss, r.oracle_loss, r.loss_gap, cfg.test_states, r.figure_max_q_deviation[0], r.figure_max_q_deviation[1],
+        r.figure_max_q_deviation[2], r.figure_max_q_deviation[3]);
     if (!evaluate_file.empty()) {
       const ControllerReport& m = file.metrics;
       const bool same = m.R == r.learned.R && m.R_total == r.learned.R_total &&

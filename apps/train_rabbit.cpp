@@ -44,15 +44,20 @@ int main(int argc, char** argv) {
         .add("published-prob", ec.published_start_prob, "training starts: share from the published state", 0.0, 1.0)
         .add("buffer-prob", ec.buffer_start_prob, "training starts: share from stored post-impact states", 0.0, 1.0)
         .add("chain-prob", ec.chain_prob, "after a step: probability the next episode goes on from there", 0.0, 1.0)
-        .add("end-on-lift", ec.end_on_stance_lift, "end an episode as a fall after the stance toe is off the "
-             "ground this many 1 ms periods (0: never)", 0, 1000)
-        .add("mass-min", ec.link_mass_min, "training robots: with --mass-max, each start that is not chained draws "
+        .add("end-on-lift", ec.end_on_stance_lift,
+             "end an episode as a fall after the stance toe is off the "
+             "ground this many 1 ms periods (0: never)",
+             0, 1000)
+        .add("mass-min", ec.link_mass_min,
+             "training robots: with --mass-max, each start that is not chained draws "
              "each link's mass independently in [min, max] x the model's (0: every link x2, the paper's plant)",
              0.0, 10.0)
         .add("mass-max", ec.link_mass_max, "training robots: upper end of the link-mass draw (see --mass-min)", 0.0,
              10.0)
-        .add("q-noise", ec.noise.sigma_q, "training: sensor noise std on every coordinate of q the policy and the "
-             "nominal law see, rad (x, z: m)", 0.0, 1.0)
+        .add("q-noise", ec.noise.sigma_q,
+             "training: sensor noise std on every coordinate of q the policy and the "
+             "nominal law see, rad (x, z: m)",
+             0.0, 1.0)
         .add("qdot-noise", ec.noise.sigma_qdot, "training: sensor noise std on every coordinate of qdot, rad/s (m/s)",
              0.0, 100.0)
         .add("u-noise", ec.noise.sigma_u, "training: actuator noise std added to the torque before the box, N m", 0.0,
@@ -62,14 +67,18 @@ int main(int argc, char** argv) {
         .add("batch", sc.batch_size, "SAC minibatch size", 1, 65536)
         .add("eval-interval", eval_interval, "env steps between selection walks during training", 1L, 10'000'000L)
         .add("eval-walk", tc.eval_walk_steps, "step cap of one selection walk", 1, 10000)
-        .add("selection-starts", selection_starts, "perturbed starts of the selection walks (seeds 100, 101, ...)", 1, 1000)
+        .add("selection-starts", selection_starts, "perturbed starts of the selection walks (seeds 100, 101, ...)", 1,
+             1000)
         .add("eval-starts", evc.starts, "perturbed starts of the final evaluation", 1, 100000)
         .add("eval-steps", evc.max_steps, "step cap of the final evaluation walks", 1, 100000)
-        .add("eval-start-seed", eval_start_seed, "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)",
-             0L, std::numeric_limits<long>::max())
-        .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt (default: "
+        .add("eval-start-seed", eval_start_seed,
+             "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)", 0L,
+             std::numeric_limits<long>::max())
+        .add("snapshots", snapshot_dir,
+             "directory for every selection snapshot as policy_<env step>.ckpt (default: "
              "none)")
-        .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1, 256)
+        .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1,
+             256)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
     files.add_flags(cli);
@@ -98,12 +107,12 @@ int main(int argc, char** argv) {
     io::ProgressBar bar(env_steps, "train", !quiet);
     const experiments::RabbitRun run =
         experiments::run_rabbit_experiment(tc, sc, evc, end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
-          if (!i.progress_due) return;
-          char info[160];
-          std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d", i.sac.episodes, i.mean_reward_recent,
-                        i.last_eval_walk);
-          bar.update(static_cast<long>(i.sac.env_step), info);
-        }));
+                                             if (!i.progress_due) return;
+                                             char info[160];
+                                             std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d",
+                                                           i.sac.episodes, i.mean_reward_recent, i.last_eval_walk);
+                                             bar.update(static_cast<long>(i.sac.env_step), info);
+                                           }));
     bar.finish();
     const experiments::RabbitRunInfo info{seed, threads, run.wall_seconds, run.sac, files.model_path, files.gait_path};
     experiments::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);

@@ -84,15 +84,16 @@ int main(int argc, char** argv) {
     bool have_stats = false;
     const auto t0 = bar.seconds();
     train_sac(sac, env, env_steps, rng, end_step_callback([&](auto&, const SacStepInfo& info) {
-      if (info.update) last = *info.update, have_stats = true;
-      if (info.episode_end) ep_step.push_back(static_cast<double>(info.env_step)), ep_return.push_back(info.episode_return);
-      if (info.env_step % eval_every == 0) run_eval(info.env_step, have_stats ? &last : nullptr);
-      if (info.env_step % 200 == 0) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "eval %.0f  alpha %.3f", last_eval, sac.alpha());
-        bar.update(static_cast<long>(info.env_step), buf);
-      }
-    }));
+                if (info.update) last = *info.update, have_stats = true;
+                if (info.episode_end)
+                  ep_step.push_back(static_cast<double>(info.env_step)), ep_return.push_back(info.episode_return);
+                if (info.env_step % eval_every == 0) run_eval(info.env_step, have_stats ? &last : nullptr);
+                if (info.env_step % 200 == 0) {
+                  char buf[96];
+                  std::snprintf(buf, sizeof buf, "eval %.0f  alpha %.3f", last_eval, sac.alpha());
+                  bar.update(static_cast<long>(info.env_step), buf);
+                }
+              }));
     bar.finish();
     csv.close();
 

@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
     bullet::WalkStudyConfig sc;
     bullet::NoiseLevel noise;
     bool raw_starts = false, quiet = false, curve = false;
-    io::Cli cli("walk_study", "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
-                              "the distribution of steps walked per controller (with why the falls happen).");
+    io::Cli cli("walk_study",
+                "Walk the RABBIT controllers from many perturbed starts on the Bullet plant and report\n"
+                "the distribution of steps walked per controller (with why the falls happen).");
     cli.add_list("policy", policies, "train_rabbit policy.ckpt files, comma-separated (one learned controller each)")
         .add_list("controllers", controllers, "comma-separated, each at most once", {"learned", "nominal", "true"})
         .add("starts", starts, "perturbed starts", 1, 100000)
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
         .add("threads", threads, "worker threads (the numbers do not depend on it)", 1, 256)
         .add("sq", sq, "start perturbation of the joint angles, rad (std)", 0.0, 1.0)
         .add("sv", sv, "start perturbation of the joint velocities, rad/s (std)", 0.0, 10.0)
-        .add_switch("curve", curve, "the policies are train_rabbit --snapshots files (<run>/snapshots/policy_<env "
+        .add_switch("curve", curve,
+                    "the policies are train_rabbit --snapshots files (<run>/snapshots/policy_<env "
                     "step>.ckpt): also write curve.csv/.svg, walks to the cap against env steps per run")
         .add_switch("raw-starts", raw_starts, "keep draws that put the swing toe below the ground (not lifted)")
         .add("q-noise", noise.sigma_q, "sensor noise std on every coordinate of q the controllers see, rad (x, z: m)",
@@ -52,9 +54,11 @@ int main(int argc, char** argv) {
         .add("noise-seed", noise_seed, "seed of the noise (each start draws its own stream from it)", 0L,
              std::numeric_limits<long>::max())
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
-        .add("mass-min", sc.link_mass_min, "robots that are not the model: with --mass-max, each start's plant has "
+        .add("mass-min", sc.link_mass_min,
+             "robots that are not the model: with --mass-max, each start's plant has "
              "each link's mass drawn independently in [min, max] x the model's, from --mass-seed (the true-model "
-             "controller stays on the --mass-scale model); 0: --mass-scale for every link", 0.0, 10.0)
+             "controller stays on the --mass-scale model); 0: --mass-scale for every link",
+             0.0, 10.0)
         .add("mass-max", sc.link_mass_max, "upper end of the link-mass draw (see --mass-min)", 0.0, 10.0)
         .add("mass-seed", mass_seed, "seed of the link-mass draws (each start its own robot)", 0L,
              std::numeric_limits<long>::max())
@@ -164,9 +168,10 @@ int main(int argc, char** argv) {
     }
     outputs.publish();
     for (const auto& d : dist) std::printf("%s\n", bullet::distribution_line(d).c_str());
-    std::printf("%d of %d raw draws put the swing toe below the ground (%s); %.0f s simulated in %.1f s wall on %d "
-                "threads\nwrote %s\n",
-                lifted, starts, raw_starts ? "kept as drawn" : "lifted onto it", sim, wall, threads, out.c_str());
+    std::printf(
+        "%d of %d raw draws put the swing toe below the ground (%s); %.0f s simulated in %.1f s wall on %d "
+        "threads\nwrote %s\n",
+        lifted, starts, raw_starts ? "kept as drawn" : "lifted onto it", sim, wall, threads, out.c_str());
     return 0;
   });
 }

@@ -499,7 +499,7 @@ if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
 endif()
 if(MINNORM_BUILD_APPS AND TARGET compare_learners AND NOT compare_learners_SKIPPED)
   add_test(NAME apps/compare_learners_smoke
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:compare_learners>;--data-seconds;10;--dt;0.05;--lambda;10;--seeds;2;--centres;20;--test-states;500;--oracle-states;300;--eval-states;200;--curve-points;4;--quiet"
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:compare_learners>;--data-seconds;10;--dt;0.05;--lambda;10;--seeds;2;--centres;20;--test-states;500;--oracle-states;300;--eval-states;200;--curve-points;4;--closed-loop-starts;2;--quiet"
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_compare_learners
             "-DFILES=summary.json;compare_learners.csv;compare_learners.svg"
             "-DKEYS=seeds;data_seconds;wall_seconds;cpu_seconds;oracle_loss;R_total_oracle;pg_rbf;ars_structured;sac_rbf;fit_rbf;R_total_median;loss_gap_median;paper_R"

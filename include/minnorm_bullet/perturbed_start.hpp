@@ -25,17 +25,17 @@ namespace minnorm::bullet {
 using rabbit::Q;
 
 struct StartPerturbation {
-  double sq = 0.025;  // rad, std of each of the 5 joint angles (torso, q1R, q2R, q1L, q2L)
-  double sv = 0.1;    // rad/s, std of each of their velocities
+  double sq = 0.025;           // rad, std of each of the 5 joint angles (torso, q1R, q2R, q1L, q2L)
+  double sv = 0.1;             // rad/s, std of each of their velocities
   bool lift_swing_toe = true;  // false: the raw draw (for showing what an interpenetrating start does)
 };
 
 struct PerturbedStart {
   Q q = Q::Zero(), qdot = Q::Zero();
-  double raw_swing_toe_z = 0;  // swing toe height of the raw draw (m; < 0 below the ground)
-  double swing_toe_z = 0;      // of the returned state
-  double swing_lift_angle = 0; // norm of the change of (q1L, q2L) that lifted the toe (rad; 0 if none)
-  double swing_toe_vz = 0;     // vertical velocity of the swing toe (m/s; > 0 lifting off)
+  double raw_swing_toe_z = 0;   // swing toe height of the raw draw (m; < 0 below the ground)
+  double swing_toe_z = 0;       // of the returned state
+  double swing_lift_angle = 0;  // norm of the change of (q1L, q2L) that lifted the toe (rad; 0 if none)
+  double swing_toe_vz = 0;      // vertical velocity of the swing toe (m/s; > 0 lifting off)
 };
 
 PerturbedStart make_perturbed_start(const rabbit::Model& m, const rabbit::Gait& g, std::uint64_t seed,

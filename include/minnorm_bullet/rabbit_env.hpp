@@ -37,9 +37,9 @@ struct RabbitEnvConfig {
   // thousands and would dominate the critic's squared error (feasibility experiment: critic loss 300 to 1,500
   // in runs with falls, 0.02 to 1 without).
   double reward_floor = -5;
-  double fall_penalty = 10;  // subtracted at a fall (terminated)
-  double torque_limit = 150;          // the actuator box on the applied u (public code: 150 N m)
-  double max_episode_time = 0.8;      // s without a touchdown (the gait's step takes 0.48 s): truncation
+  double fall_penalty = 10;       // subtracted at a fall (terminated)
+  double torque_limit = 150;      // the actuator box on the applied u (public code: 150 N m)
+  double max_episode_time = 0.8;  // s without a touchdown (the gait's step takes 0.48 s): truncation
   // Starts (reset). With probability chain_prob, after an episode that ended with a step, the next one goes
   // on from the plant's state as it is (the policy's own post-impact state: "chaining"). Otherwise:
   // the published post-impact state with probability published_start_prob; a post-impact state stored from
@@ -76,9 +76,7 @@ struct RabbitEnvConfig {
 };
 
 // A link-mass range as RabbitEnvConfig and WalkStudyConfig take it: both ends 0 (off), or 0 < lo <= hi.
-inline bool valid_link_mass_range(double lo, double hi) {
-  return (lo == 0 && hi == 0) || (lo > 0 && lo <= hi);
-}
+inline bool valid_link_mass_range(double lo, double hi) { return (lo == 0 && hi == 0) || (lo > 0 && lo <= hi); }
 
 // A robot whose five links are each scaled alike in mass and inertia, drawn independently and uniformly in
 // [lo, hi] x the model's, as RabbitPlantConfig::link_mass_factors on a plant built at plant_mass_scale.
@@ -180,9 +178,8 @@ template <class Scalar>
 class LearnedRabbitController {
  public:
   using Workspace = typename ResidualMlpPolicy<Scalar>::Workspace;
-  LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
-                          double residual_limit, double torque_limit = 150,
-                          const rabbit::Model& nominal_model = rabbit::default_model());
+  LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait, double residual_limit,
+                          double torque_limit = 150, const rabbit::Model& nominal_model = rabbit::default_model());
   // In the caller's workspace (reused across calls, no allocation once sized).
   U act(const Q& q, const Q& qdot, Workspace& ws) const;
   // With a workspace of this call (a few small allocations): for one-off calls.

@@ -84,9 +84,9 @@ class RabbitPlant {
   const Q& q() const;
   const Q& qdot() const;
   double time() const;
-  int steps_taken() const;   // touchdowns since set_state
-  double tau() const;        // phase of the current stance
-  bool fallen() const;       // fall condition at the current state
+  int steps_taken() const;          // touchdowns since set_state
+  double tau() const;               // phase of the current stance
+  bool fallen() const;              // fall condition at the current state
   std::string fall_reason() const;  // empty when not fallen
   double stance_origin_x() const;   // world x from which q(0) is measured (the stance toe at touchdown)
   double hip_x_world() const { return stance_origin_x() + q()(0); }

@@ -39,8 +39,8 @@ struct RabbitTrainConfig {
   // Work that does not depend on the training (train_rabbit's reference walks): run first on the background
   // thread while SAC trains (threads >= 2), or before training (threads = 1).
   std::function<void()> side_job;
-  std::string snapshot_dir;         // non-empty: every selection snapshot is saved there as policy_<env step>.ckpt
-  std::string best_path;            // the best policy so far is saved here (no replay); empty: not saved
+  std::string snapshot_dir;  // non-empty: every selection snapshot is saved there as policy_<env step>.ckpt
+  std::string best_path;     // the best policy so far is saved here (no replay); empty: not saved
 };
 
 // train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (20,000 env steps, robots
@@ -82,8 +82,8 @@ struct RabbitTrainResult {
 };
 
 // Walk from (q0, qdot0) on a plant at the environment's mass scale with any controller.
-WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0, int max_steps,
-                       bool record);
+WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0,
+                       int max_steps, bool record);
 
 // The actor of a train_rabbit policy.ckpt (or snapshot), read without building a trainer (load_sac_actor).
 SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path);
@@ -93,16 +93,16 @@ rabbit::TorqueLaw learned_walk_controller(const Sac<float>& sac, const RabbitEnv
 
 // What a train_rabbit callback's end_step(sac, info) sees after every env step (core/callbacks.hpp).
 struct RabbitTrainStep {
-  SacStepInfo sac;                 // the SAC loop's own (env step, reward, episode end, update)
-  bool progress_due = false;       // every 250 env steps: a progress line is due, mean_reward_recent is new
-  double mean_reward_recent = 0;   // mean reward over the latest 250 env steps (0 before the first 250)
-  int last_eval_walk = -1;         // fewest steps walked by the latest finished selection walk (-1: none yet)
+  SacStepInfo sac;                // the SAC loop's own (env step, reward, episode end, update)
+  bool progress_due = false;      // every 250 env steps: a progress line is due, mean_reward_recent is new
+  double mean_reward_recent = 0;  // mean reward over the latest 250 env steps (0 before the first 250)
+  int last_eval_walk = -1;        // fewest steps walked by the latest finished selection walk (-1: none yet)
 };
 // The callbacks of train_rabbit as one (the compiled loop's form): true stops training.
 using RabbitTrainHook = std::function<bool(Sac<float>&, const RabbitTrainStep&)>;
 template <class... Callbacks>
-  requires(EndStepCallback<Callbacks, Sac<float>, RabbitTrainStep> && ...)
-RabbitTrainHook rabbit_train_hook(Callbacks&... callbacks) {
+requires(EndStepCallback<Callbacks, Sac<float>, RabbitTrainStep>&&...) RabbitTrainHook
+    rabbit_train_hook(Callbacks&... callbacks) {
   if constexpr (sizeof...(Callbacks) == 0) {
     return {};
   } else {

@@ -23,7 +23,8 @@
 
 namespace minnorm::bullet {
 
-// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller (a rabbit::TorqueLaw); copies of the function share c. A
+// Any WalkingController (rabbit/walking_controller.hpp) as walk's controller (a rabbit::TorqueLaw); copies of the
+// function share c. A
 // controller with a Workspace (act(q, qdot, ws), e.g. the learned one) is called in a workspace of each copy, so
 // copies on several threads never share one and no call allocates once it is sized.
 template <rabbit::WalkingController C>
@@ -74,10 +75,10 @@ inline rabbit::TorqueLaw noisy_controller(rabbit::TorqueLaw inner, const NoiseLe
 }
 
 struct WalkConfig {
-  int max_steps = 100;       // stop after this many touchdowns
-  double max_time = 0;       // s; 0: 1 s per requested step
-  double stall_time = 1.5;   // no touchdown for this long counts as a fall ("stalled"); the gait's step is 0.43 s
-  double torque_limit = 0;   // > 0: clip u to +-limit before the plant (laws that already bound u are unchanged)
+  int max_steps = 100;      // stop after this many touchdowns
+  double max_time = 0;      // s; 0: 1 s per requested step
+  double stall_time = 1.5;  // no touchdown for this long counts as a fall ("stalled"); the gait's step is 0.43 s
+  double torque_limit = 0;  // > 0: clip u to +-limit before the plant (laws that already bound u are unchanged)
   // Periodicity is measured on the state this many control periods after each touchdown: Bullet spreads
   // an impact over the first one or two periods (a speculative contact, then the rest of the impulse),
   // so the state at the touchdown itself is mid-impact.
@@ -89,13 +90,13 @@ struct WalkConfig {
   // speed (0.76 m/s). Linear interpolation moves the section state by under 1e-4 (checked against a
   // cubic through four samples).
   double section_toe_height = 0.02;  // m
-  bool record = true;        // keep one WalkSample per period (for logs and plots)
+  bool record = true;                // keep one WalkSample per period (for logs and plots)
   // Precursors of a fall (WalkResult::fall_cause). Contacts are ignored for this many periods after a
   // touchdown and after the start (the old stance toe is still leaving the ground, the new one settling).
   int contact_grace_periods = 20;
-  int lift_periods = 2;        // the stance toe off the ground this many periods in a row counts as lifted
-  double cause_window = 0.5;   // s before the fall in which a precursor counts (about one step)
-  double torque_cut_hz = 50;   // WalkResult::torque_power_above: the share of the torque's power above this
+  int lift_periods = 2;       // the stance toe off the ground this many periods in a row counts as lifted
+  double cause_window = 0.5;  // s before the fall in which a precursor counts (about one step)
+  double torque_cut_hz = 50;  // WalkResult::torque_power_above: the share of the torque's power above this
 };
 
 // Why a walk fell, most specific first: the first precursor in the cause window (the stance toe lifted off
@@ -130,8 +131,8 @@ struct WalkResult {
   double torque_rms = 0;                // sqrt(mean ||u||^2 / 4) over periods (rms over joints too), N m
   double torque_peak = 0;               // max |u_i|
   double min_stance_fz = std::numeric_limits<double>::infinity();  // between impacts, N
-  double max_friction_ratio = 0;        // max |Fx / Fz| on the stance toe between impacts
-  std::vector<double> step_times;       // touchdown times
+  double max_friction_ratio = 0;                                   // max |Fx / Fz| on the stance toe between impacts
+  std::vector<double> step_times;                                  // touchdown times
   // Raw figure: ||(q, qdot)_k - (q, qdot)_{k-1}|| of the 1 ms sample post_impact_periods after touchdown.
   // The sample falls 3.0 to 4.0 ms after the impact depending on where the impact lands in the 1 ms
   // clock, and right after an impact the legs accelerate at about 170 rad/s^2 (norm), so this figure

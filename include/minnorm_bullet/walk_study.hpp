@@ -90,8 +90,8 @@ struct WalkDistribution {
   double pre_impact_change_median = 0, pre_impact_change2_median = 0;
   double torque_change_mean_median = 0, torque_power_above_median = 0, torque_cut_hz = 50;
   std::array<int, 4> periods{};  // by Period: unknown, one, two, neither
-  double sim_seconds = 0;  // total simulated time
-  std::vector<int> steps;  // per start, in start order
+  double sim_seconds = 0;        // total simulated time
+  std::vector<int> steps;        // per start, in start order
 };
 
 // Every (controller, start) walk, in the order controller-major; progress(done, total) is called (serialized)

@@ -6,7 +6,8 @@
 // with oracle_loss the oracle's loss on the same test batch. The RBF centres are drawn once (basis_seed)
 // and shared by every training seed, so the oracle depends on the basis only and is computed once per
 // basis. SAC's residual is an MLP that does not use the basis, so its runs are trained once and shared by
-// both bases (only the oracle in its gap differs). Runs are independent jobs on `threads` threads (each run single-threaded inside), so the
+// both bases (only the oracle in its gap differs). Runs are independent jobs on `threads` threads (each run
+// single-threaded inside), so the
 // numbers do not depend on the thread count. Compiled in minnorm::experiments.
 #pragma once
 
@@ -16,16 +17,16 @@
 
 #include "minnorm_experiments/pendulum_experiment.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 struct LearnerComparisonConfig {
   // Everything but learner, basis, seed and basis_seed (set per run); its threads and progress are not used.
   PendulumExperimentConfig run{};
   std::vector<std::string> learners = pendulum_learner_names();
   std::vector<std::string> bases{"rbf", "structured"};
-  int seeds = 3;                // training seeds 1 .. seeds
-  std::uint64_t basis_seed = 1; // the centres of train_pendulum --seed 1 (so its oracle)
-  int threads = 1;              // runs in parallel
+  int seeds = 3;                 // training seeds 1 .. seeds
+  std::uint64_t basis_seed = 1;  // the centres of train_pendulum --seed 1 (so its oracle)
+  int threads = 1;               // runs in parallel
   bool progress = true;
 };
 
@@ -75,4 +76,4 @@ double learner_comparison_run_memory_bytes(const LearnerComparisonConfig& cfg);
 // The bands of runs grouped by learner and basis (curves of one group must have the same epochs).
 std::vector<ComparisonBand> comparison_bands(const std::vector<ComparisonRun>& runs);
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

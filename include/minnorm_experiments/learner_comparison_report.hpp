@@ -9,12 +9,12 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "minnorm_experiments/learner_comparison.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm_experiments/learner_comparison.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 // The paper's result for the double pendulum (policy gradient): R = 0.044 after 8.3 min = 500 s of data.
 inline constexpr double kPaperR = 0.044, kPaperDataSeconds = 500;
@@ -23,8 +23,15 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
   const PendulumExperimentConfig& r = cfg.run;
   io::Json j;
   j.set("seeds", cfg.seeds).set("basis_seed", static_cast<unsigned long long>(cfg.basis_seed));
-  j.set("epochs", r.epochs).set("rollouts", r.rollouts).set("dt", r.dt).set("data_seconds", r.epochs * r.rollouts * r.dt);
-  j.set("rbf", r.centres).set("centres", r.centres).set("dt", r.dt).set("lambda", r.lambda).set("curve_points", r.curve_points);
+  j.set("epochs", r.epochs)
+      .set("rollouts", r.rollouts)
+      .set("dt", r.dt)
+      .set("data_seconds", r.epochs * r.rollouts * r.dt);
+  j.set("rbf", r.centres)
+      .set("centres", r.centres)
+      .set("dt", r.dt)
+      .set("lambda", r.lambda)
+      .set("curve_points", r.curve_points);
   j.set("test_states", r.test_states).set("oracle_states", r.oracle_states).set("eval_states", r.eval_states);
   j.set("threads", cfg.threads).set("wall_seconds", c.wall_seconds).set("cpu_seconds", c.cpu_seconds);
   j.set("paper_R", kPaperR).set("paper_data_seconds", kPaperDataSeconds);
@@ -43,7 +50,9 @@ inline io::Json comparison_summary(const LearnerComparisonConfig& cfg, const Lea
   for (const auto& b : c.bands) {
     io::Json k;
     k.set("seeds", b.seeds).set("data_seconds", b.data_seconds.back());
-    k.set("R_total_median", b.R_total.median.back()).set("R_total_min", b.R_total.min.back()).set("R_total_max", b.R_total.max.back());
+    k.set("R_total_median", b.R_total.median.back())
+        .set("R_total_min", b.R_total.min.back())
+        .set("R_total_max", b.R_total.max.back());
     k.set("loss_gap_median", b.loss_gap.median.back()).set("loss_gap_min", b.loss_gap.min.back());
     k.set("loss_gap_max", b.loss_gap.max.back()).set("R_median", b.R.median.back());
     k.set("train_seconds_median", b.median_train_seconds);
@@ -82,10 +91,12 @@ inline void write_comparison_csv(const std::string& path, const LearnerCompariso
 inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const LearnerComparison& c) {
   io::Figure fig;
   char title[160];
-  std::snprintf(title, sizeof title, "double pendulum: learners side by side (%d seeds: median and min-max band)", cfg.seeds);
+  std::snprintf(title, sizeof title, "double pendulum: learners side by side (%d seeds: median and min-max band)",
+                cfg.seeds);
   fig.title = title;
   fig.width = 900;
-  const auto band_outline = [](const std::string& label, const std::vector<double>& x, const SeedSpread& s, const char* col) {
+  const auto band_outline = [](const std::string& label, const std::vector<double>& x, const SeedSpread& s,
+                               const char* col) {
     io::Series o{label, {}, {}, col};
     o.dashed = true;
     for (size_t i = 0; i < x.size(); ++i) o.x.push_back(x[i]), o.y.push_back(s.min[i]);
@@ -104,8 +115,10 @@ inline io::Figure comparison_figure(const LearnerComparisonConfig& cfg, const Le
       for (size_t l = 0; l < cfg.learners.size(); ++l)
         for (const auto& b : c.bands) {
           if (b.learner != cfg.learners[l] || b.basis != o.basis) continue;
-          const SeedSpread& s = what == What::R_total ? b.R_total : what == What::mean_u2 ? b.mean_u2
-                                : what == What::stabilized ? b.stabilized : b.loss_gap;
+          const SeedSpread& s = what == What::R_total      ? b.R_total
+                                : what == What::mean_u2    ? b.mean_u2
+                                : what == What::stabilized ? b.stabilized
+                                                           : b.loss_gap;
           if (what == What::stabilized && s.median.front() < 0) continue;  // not measured
           const char* col = io::palette(l);
           io::Series m{b.learner + " median", b.data_seconds, s.median, col};
@@ -160,4 +173,4 @@ inline void write_comparison_report(io::OutputSet& out, const LearnerComparisonC
   io::write_svg(out.path("compare_learners.svg"), comparison_figure(cfg, c));
 }
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

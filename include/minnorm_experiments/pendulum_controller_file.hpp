@@ -8,7 +8,7 @@
 #include "minnorm/core/types.hpp"
 #include "minnorm_experiments/pendulum_experiment.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 // Writes atomically (temporary file, then rename); throws io::CheckpointError on failure.
 void save_pendulum_controller(const std::string& path, const PendulumControllerFile& f);
@@ -16,4 +16,4 @@ void save_pendulum_controller(const std::string& path, const PendulumControllerF
 // absurd numbers) is refused with an io::CheckpointError naming the file and what is wrong.
 PendulumControllerFile load_pendulum_controller(const std::string& path);
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

@@ -28,7 +28,7 @@
 #include "minnorm/systems/double_pendulum.hpp"
 #include "minnorm/systems/simulated_plant.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 // The learners the pendulum experiment (and compare_learners) can run, by name: adding one is its header and an
 // entry here (its configuration, the CLI's choices and the comparison follow). Each is a template over the problem.
@@ -37,8 +37,9 @@ struct LearnerList {};
 using PendulumLearners = LearnerList<ClfTermsFit, LocalModelFit, PolicyGradient, Ars, SacLearner>;
 
 // The pendulum's learning problem with plain RBFs (the structured basis changes the policy, not any Config).
-using PendulumRbfProblem = PenaltyProblem<ResidualPolicy<MinNormController<DoublePendulum, QuadraticClf<4>>, RbfPolicy<4, 2>>,
-                                          SimulatedPlant<DoublePendulum>, QuadraticClf<4>>;
+using PendulumRbfProblem =
+    PenaltyProblem<ResidualPolicy<MinNormController<DoublePendulum, QuadraticClf<4>>, RbfPolicy<4, 2>>,
+                   SimulatedPlant<DoublePendulum>, QuadraticClf<4>>;
 template <class Problem, class List>
 struct LearnerConfigs;
 template <class Problem, template <class> class... Ls>
@@ -94,24 +95,25 @@ struct PendulumExperimentConfig {
   // The RBF centres are drawn as for this training seed (default: seed itself), so runs with several training
   // seeds can share one basis, and with it one oracle (apps/compare_learners).
   std::optional<std::uint64_t> basis_seed;
-  int substeps = 10;                 // RK4 substeps per control period in the simulated plant
-  int eval_states = 1000;            // for R, R_total, violation_fraction (fixed evaluation seed)
-  int stabilize_states = 200;        // closed-loop starts
-  int oracle_states = 20000;         // the oracle's fixed batch (as many states as the fit learner probes)
-  int test_states = 50000;           // independent batch on which losses and loss_gap are measured
-  int curve_points = 20;             // learning-curve evaluations (the fit learner: a few, by doubling)
-  bool curve_by_doubling = false;    // every learner's curve at 1/8, 1/4, 1/2 and all of the data (comparisons)
+  int substeps = 10;               // RK4 substeps per control period in the simulated plant
+  int eval_states = 1000;          // for R, R_total, violation_fraction (fixed evaluation seed)
+  int stabilize_states = 200;      // closed-loop starts
+  int oracle_states = 20000;       // the oracle's fixed batch (as many states as the fit learner probes)
+  int test_states = 50000;         // independent batch on which losses and loss_gap are measured
+  int curve_points = 20;           // learning-curve evaluations (the fit learner: a few, by doubling)
+  bool curve_by_doubling = false;  // every learner's curve at 1/8, 1/4, 1/2 and all of the data (comparisons)
   // Closed loop at each curve point from the first this-many closed-loop starts (0: none; it costs a simulation of
   // converge_T per start); mean ||u||^2 is measured at each point whatever this is.
   int curve_closed_loop_starts = 0;
-  double eval_control_dt = 1e-4;     // closed loop: controller updated every 0.1 ms
+  double eval_control_dt = 1e-4;  // closed loop: controller updated every 0.1 ms
   double stabilize_T = 4.0, stabilize_ratio = 0.1;
   double converge_T = 10.0, converge_ratio = 1e-3;
-  double torque_limit = std::numeric_limits<double>::infinity();  // |u_j| <= limit: plant saturates, controllers clipped
+  double torque_limit =
+      std::numeric_limits<double>::infinity();  // |u_j| <= limit: plant saturates, controllers clipped
   // Normal noise of this std on every coordinate of the next state the learners measure (rad, rad/s); the
   // evaluation's own transitions (test losses, oracle) stay exact.
   double measurement_noise = 0;
-  int threads = 2;                   // rollouts, solves and evaluations (results do not depend on it)
+  int threads = 2;  // rollouts, solves and evaluations (results do not depend on it)
   bool progress = true;
   PendulumEvaluation evaluation = PendulumEvaluation::full;
   PendulumLearnerConfigs learners{};  // per-learner settings (rollouts and threads are set from above)
@@ -179,8 +181,8 @@ struct PendulumResult {
 struct PendulumOracleReport {
   double oracle_loss = 0, model_only_loss = 0;  // on the test batch
   double oracle_loss_oracle_batch = 0;
-  ControllerReport oracle, model_only;          // R, R_total and violation_fraction (no closed loop)
-  ControllerReport true_min_norm;               // u* itself: its mean ||u||^2 and excess (R = 0)
+  ControllerReport oracle, model_only;  // R, R_total and violation_fraction (no closed loop)
+  ControllerReport true_min_norm;       // u* itself: its mean ||u||^2 and excess (R = 0)
   double oracle_kkt_violation = 0;
   int oracle_iterations = 0, num_params = 0;
   double wall_seconds = 0;
@@ -209,22 +211,22 @@ struct PendulumControllerFile {
   // (learn/clf_terms_fit.hpp), with its parameters in `terms`; theta is then all zeros (the basis fields still
   // describe the run's policy basis, on which the oracle is computed).
   std::string controller = "policy";
-  struct Terms {  // clf/mechanical_clf_terms.hpp
+  struct Terms {                                       // clf/mechanical_clf_terms.hpp
     Eigen::Matrix<double, Eigen::Dynamic, 2> centres;  // RBF centres over q (rad), one per row
     double width = 0;                                  // rad
     VectorX theta;
     double margin = 0;
   } terms;
 
-  std::string basis;                 // rbf | structured
+  std::string basis;                                 // rbf | structured
   Eigen::Matrix<double, Eigen::Dynamic, 4> centres;  // whitened coordinates, one per row
-  double width = 0;                  // in whitened units
-  double width_spacings = 0;         // as configured
+  double width = 0;                                  // in whitened units
+  double width_spacings = 0;                         // as configured
   Matrix<4, 4> whitening = Matrix<4, 4>::Zero();
-  double structure_floor = 0;        // structured basis: b' / (||b||^2 + floor)
+  double structure_floor = 0;  // structured basis: b' / (||b||^2 + floor)
   VectorX theta;
   Matrix<4, 4> P = Matrix<4, 4>::Zero(), S = Matrix<4, 4>::Zero();
-  double level = 0;                  // c of W^c
+  double level = 0;  // c of W^c
   DoublePendulumParams model, plant;
   double dt = 0, lambda = 0, torque_limit = 0;  // torque_limit: +inf for none
   double theta_ridge = 0;
@@ -246,4 +248,4 @@ PendulumExperimentConfig pendulum_config_of(const PendulumControllerFile& file,
 // match the file's problem: basis, centres, width, dt, lambda, torque limit; the learner is not run).
 PendulumResult evaluate_pendulum_controller(const PendulumControllerFile& file, const PendulumExperimentConfig& cfg);
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

@@ -6,20 +6,24 @@
 #include <cmath>
 #include <filesystem>
 
-#include "minnorm_experiments/pendulum_experiment.hpp"
 #include "minnorm/io/atomic_file.hpp"
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm_experiments/pendulum_experiment.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 // policy_file: where the learned controller was written ("" if none: SAC's is not saved).
 inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const PendulumResult& r,
                                  const std::string& policy_file = "") {
   io::Json j;
   j.set("learner", cfg.learner).set("basis", cfg.basis).set("seed", static_cast<unsigned long long>(cfg.seed));
-  j.set("rbf", cfg.centres).set("centres", cfg.centres).set("width", cfg.width).set("num_params", r.num_params).set("lambda", cfg.lambda);
+  j.set("rbf", cfg.centres)
+      .set("centres", cfg.centres)
+      .set("width", cfg.width)
+      .set("num_params", r.num_params)
+      .set("lambda", cfg.lambda);
   // A re-evaluated file does not say how it was trained: those settings are null, not the flags' defaults.
   const auto training = [&](const char* key, auto v) -> io::Json& {
     return r.trained ? j.set(key, v) : j.set_null(key);
@@ -31,7 +35,8 @@ inline io::Json pendulum_summary(const PendulumExperimentConfig& cfg, const Pend
   j.set("violation_fraction", r.learned.violation_fraction).set("stabilized_fraction", r.learned.stabilized_fraction);
   j.set("converged_fraction", r.learned.converged_fraction);
   j.set("stabilize_states", cfg.stabilize_states);
-  j.set("figure_max_q_deviation", std::vector<double>(r.figure_max_q_deviation.begin(), r.figure_max_q_deviation.end()));
+  j.set("figure_max_q_deviation",
+        std::vector<double>(r.figure_max_q_deviation.begin(), r.figure_max_q_deviation.end()));
   if (policy_file.empty())
     j.set_null("policy_file");
   else
@@ -81,8 +86,7 @@ inline void write_pendulum_report(io::OutputSet& out, const PendulumExperimentCo
     csv.close();
   }
   {
-    io::CsvWriter csv(out.path("learning_curve.csv"),
-                      {"epoch", "data_seconds", "loss", "R", "R_total", "mean_u2"});
+    io::CsvWriter csv(out.path("learning_curve.csv"), {"epoch", "data_seconds", "loss", "R", "R_total", "mean_u2"});
     io::Series loss{"learned", {}, {}}, oracle{"oracle", {}, {}}, rt{"learned", {}, {}}, rto{"oracle", {}, {}},
         rtm{"model only", {}, {}};
     oracle.dashed = rto.dashed = rtm.dashed = true;
@@ -114,7 +118,8 @@ inline void write_pendulum_report(io::OutputSet& out, const PendulumExperimentCo
     fig.title = "true plant from four starts: u* solid, learned dashed (control updated every 0.1 ms)";
     fig.panel_height = 260;
     const char* names[] = {"learned", "true_min_norm", "model_only"};
-    io::Panel p1{"q1 (link 1 from upright)", "t (s)", "q1 (rad)", {}}, p2{"q2 (link 2 relative to link 1)", "t (s)", "q2 (rad)", {}};
+    io::Panel p1{"q1 (link 1 from upright)", "t (s)", "q1 (rad)", {}},
+        p2{"q2 (link 2 relative to link 1)", "t (s)", "q2 (rad)", {}};
     for (const auto& tr : r.trajectories) {
       const int c = tr.controller == names[0] ? 0 : tr.controller == names[1] ? 1 : 2;
       for (const auto& [t, x] : tr.xs)
@@ -133,4 +138,4 @@ inline void write_pendulum_report(io::OutputSet& out, const PendulumExperimentCo
   }
 }
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

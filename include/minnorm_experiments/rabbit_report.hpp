@@ -72,7 +72,7 @@ struct RabbitRunInfo {
   long seed = 0;
   int threads = 1;
   double wall_seconds = 0;
-  SacConfig sac{};  // the learner's settings (batch, updates per step, warm-up) for the report
+  SacConfig sac{};                    // the learner's settings (batch, updates per step, warm-up) for the report
   std::string model_path, gait_path;  // the files the model and the gait came from
 };
 

@@ -34,13 +34,13 @@ inline const char* robust_controller_name(RobustController c) {
 struct RobustnessConfig {
   std::vector<double> mass_scales = {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0};
   std::vector<bullet::NoiseLevel> noises = {{}};
-  int seeds = 3;              // noisy cells: this many walks, seed indices 0 .. seeds-1
-  std::uint64_t seed = 0;     // base of every derived noise seed
-  int max_steps = 100;        // cap of one walk
+  int seeds = 3;           // noisy cells: this many walks, seed indices 0 .. seeds-1
+  std::uint64_t seed = 0;  // base of every derived noise seed
+  int max_steps = 100;     // cap of one walk
   int threads = 1;
   std::vector<RobustController> controllers = {RobustController::nominal, RobustController::true_model,
-                                                RobustController::learned};
-  bullet::RabbitEnvConfig env{};      // torque box, residual limit S, plant settings (its mass scale is set per cell)
+                                               RobustController::learned};
+  bullet::RabbitEnvConfig env{};  // torque box, residual limit S, plant settings (its mass scale is set per cell)
 };
 
 struct RobustnessWalk {
@@ -82,7 +82,8 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const SquashedG
         *learned, gait, ec.residual_limit, ec.torque_limit, ec.base_model));
   } else {
     const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
-    inner = bullet::as_torque_law(std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
+    inner = bullet::as_torque_law(
+        std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
   }
   const rabbit::TorqueLaw control =
       bullet::noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));
@@ -112,8 +113,8 @@ using LearnedPolicies = std::vector<const SquashedGaussianPolicy<float>*>;
 // (serialized) after each walk. Runs on c.threads threads (core/parallel.hpp).
 inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, const LearnedPolicies& learned,
                                                   const std::function<void(long, long)>& progress = {}) {
-  MINNORM_REQUIRE(!c.mass_scales.empty() && !c.noises.empty() && c.seeds >= 1 && c.max_steps >= 1 &&
-                      c.threads >= 1 && !c.controllers.empty(),
+  MINNORM_REQUIRE(!c.mass_scales.empty() && !c.noises.empty() && c.seeds >= 1 && c.max_steps >= 1 && c.threads >= 1 &&
+                      !c.controllers.empty(),
                   "run_robustness: ", c.mass_scales.size(), " mass scales, ", c.noises.size(), " noise levels, seeds ",
                   c.seeds, ", max_steps ", c.max_steps, ", threads ", c.threads, ", ", c.controllers.size(),
                   " controllers");
@@ -122,8 +123,8 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
     MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
                     n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");
   const size_t n_learned = robustness_learned_count(c);
-  MINNORM_REQUIRE(learned.size() == n_learned, "run_robustness: ", n_learned, " learned controllers, ",
-                  learned.size(), " policies");
+  MINNORM_REQUIRE(learned.size() == n_learned, "run_robustness: ", n_learned, " learned controllers, ", learned.size(),
+                  " policies");
   for (const auto* p : learned) MINNORM_REQUIRE(p != nullptr, "run_robustness: the learned controller needs a policy");
   // The jobs: noiseless cells once (seed index 0).
   struct Job {

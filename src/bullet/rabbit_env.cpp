@@ -29,24 +29,26 @@ std::array<double, 5> draw_link_mass_factors(double lo, double hi, double plant_
 }
 
 RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
-    : config_(config), gait_(config.plant.gait), plant_model_(config.base_model.scaled(config.plant_mass_scale)),
-      nominal_(config.base_model, gait_, nominal_config(config)), plant_(plant_model_, config.plant),
-      bound_(4, config.residual_limit, config.torque_limit), noise_rng_(config.noise_seed) {
+    : config_(config),
+      gait_(config.plant.gait),
+      plant_model_(config.base_model.scaled(config.plant_mass_scale)),
+      nominal_(config.base_model, gait_, nominal_config(config)),
+      plant_(plant_model_, config.plant),
+      bound_(4, config.residual_limit, config.torque_limit),
+      noise_rng_(config.noise_seed) {
   const auto prob = [](double p) { return p >= 0 && p <= 1; };
-  MINNORM_REQUIRE(config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 &&
-                      config.max_episode_time > 0 && prob(config.published_start_prob) &&
-                      prob(config.buffer_start_prob) && prob(config.chain_prob) &&
-                      config.published_start_prob + config.buffer_start_prob <= 1 &&
-                      config.start_buffer_capacity >= 1 && config.end_on_stance_lift >= 0 &&
-                      valid_link_mass_range(config.link_mass_min, config.link_mass_max) &&
-                      config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0,
-                  "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda,
-                  ", reward_scale ", config.reward_scale, ", max_episode_time ", config.max_episode_time,
-                  ", published_start_prob ", config.published_start_prob, ", buffer_start_prob ",
-                  config.buffer_start_prob, ", chain_prob ", config.chain_prob, ", start_buffer_capacity ",
-                  config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift, ", link masses [",
-                  config.link_mass_min, ", ", config.link_mass_max, "] x, noise ", config.noise.sigma_q, " rad, ",
-                  config.noise.sigma_qdot, " rad/s, ", config.noise.sigma_u, " N m");
+  MINNORM_REQUIRE(
+      config.residual_limit > 0 && config.lambda >= 0 && config.reward_scale > 0 && config.max_episode_time > 0 &&
+          prob(config.published_start_prob) && prob(config.buffer_start_prob) && prob(config.chain_prob) &&
+          config.published_start_prob + config.buffer_start_prob <= 1 && config.start_buffer_capacity >= 1 &&
+          config.end_on_stance_lift >= 0 && valid_link_mass_range(config.link_mass_min, config.link_mass_max) &&
+          config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0,
+      "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda, ", reward_scale ",
+      config.reward_scale, ", max_episode_time ", config.max_episode_time, ", published_start_prob ",
+      config.published_start_prob, ", buffer_start_prob ", config.buffer_start_prob, ", chain_prob ", config.chain_prob,
+      ", start_buffer_capacity ", config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift,
+      ", link masses [", config.link_mass_min, ", ", config.link_mass_max, "] x, noise ", config.noise.sigma_q,
+      " rad, ", config.noise.sigma_qdot, " rad/s, ", config.noise.sigma_u, " N m");
 }
 
 rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
@@ -129,14 +131,19 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   // The early fall: the stance toe off the ground for end_on_stance_lift periods in a row (outside a grace
   // of 20 periods after the start or a touchdown, as walk.hpp's fall precursors).
   ++since_reset_periods_;
-  if (ev.stepped) since_reset_periods_ = 0, off_run_ = 0;
-  else if (since_reset_periods_ > 20) off_run_ = plant_.stance_force().touching ? 0 : off_run_ + 1;
-  if (!s.fell && config_.end_on_stance_lift > 0 && off_run_ >= config_.end_on_stance_lift) s.fell = s.stance_lifted = true;
+  if (ev.stepped)
+    since_reset_periods_ = 0, off_run_ = 0;
+  else if (since_reset_periods_ > 20)
+    off_run_ = plant_.stance_force().touching ? 0 : off_run_ + 1;
+  if (!s.fell && config_.end_on_stance_lift > 0 && off_run_ >= config_.end_on_stance_lift)
+    s.fell = s.stance_lifted = true;
   if (ev.stepped && !s.fell) {
     // The start buffer: the post-impact state this policy reached.
     const std::pair<Q, Q> st(plant_.q(), plant_.qdot());
-    if (static_cast<int>(start_buffer_.size()) < config_.start_buffer_capacity) start_buffer_.push_back(st);
-    else start_buffer_[buffer_next_] = st;
+    if (static_cast<int>(start_buffer_.size()) < config_.start_buffer_capacity)
+      start_buffer_.push_back(st);
+    else
+      start_buffer_[buffer_next_] = st;
     buffer_next_ = (buffer_next_ + 1) % static_cast<size_t>(config_.start_buffer_capacity);
   }
   // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
@@ -184,9 +191,9 @@ rabbit::ControllerConfig learned_nominal_config(double torque_limit) {
 }  // namespace
 
 template <class Scalar>
-LearnedRabbitController<Scalar>::LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor,
-                                                         const rabbit::Gait& gait, double residual_limit,
-                                                         double torque_limit, const rabbit::Model& nominal_model)
+LearnedRabbitController<Scalar>::LearnedRabbitController(SquashedGaussianPolicy<Scalar> actor, const rabbit::Gait& gait,
+                                                         double residual_limit, double torque_limit,
+                                                         const rabbit::Model& nominal_model)
     : residual_(std::move(actor), ResidualBound(4, residual_limit, torque_limit)),
       nominal_(nominal_model, gait, learned_nominal_config(torque_limit)) {
   MINNORM_REQUIRE(residual_.actor().obs_dim() == rabbit_obs_dim && residual_.actor().act_dim() == 4,

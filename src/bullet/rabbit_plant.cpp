@@ -3,13 +3,13 @@
 // 100 rad/s velocity clamp, damping and sleeping on by default, torques cleared after every step).
 #include "minnorm_bullet/rabbit_plant.hpp"
 
-#include <btBulletCollisionCommon.h>
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <array>
@@ -85,8 +85,8 @@ struct RabbitPlant::Impl {
                     ", expected >= 1");
     MINNORM_REQUIRE(cfg.substeps >= 1 && cfg.substeps <= 100, "RabbitPlant: substeps is ", cfg.substeps,
                     ", expected 1 to 100");
-    MINNORM_REQUIRE(cfg.toe_radius > 0 && cfg.friction >= 0, "RabbitPlant: toe_radius ", cfg.toe_radius,
-                    ", friction ", cfg.friction, ": expected r > 0, mu >= 0");
+    MINNORM_REQUIRE(cfg.toe_radius > 0 && cfg.friction >= 0, "RabbitPlant: toe_radius ", cfg.toe_radius, ", friction ",
+                    cfg.friction, ": expected r > 0, mu >= 0");
     MINNORM_REQUIRE(cfg.gait.theta_plus != cfg.gait.theta_minus, "RabbitPlant: the gait's theta range is empty");
     for (double f : cfg.link_mass_factors)
       MINNORM_REQUIRE(std::isfinite(f) && f > 0, "RabbitPlant: link mass factor ", f, ", expected finite and > 0");
@@ -170,9 +170,9 @@ struct RabbitPlant::Impl {
       body->getLink(kLrotor0 + r).m_collider = col.get();
       colliders.push_back(std::move(col));
       // Row: qdot_rotor + ratio qdot_joint = 0 with ratio -N, so qdot_rotor = N qdot_joint.
-      auto gear = std::make_unique<btMultiBodyGearConstraint>(body.get(), kLrotor0 + r, body.get(), kLfemR + r,
-                                                              zero, zero, btMatrix3x3::getIdentity(),
-                                                              btMatrix3x3::getIdentity());
+      auto gear =
+          std::make_unique<btMultiBodyGearConstraint>(body.get(), kLrotor0 + r, body.get(), kLfemR + r, zero, zero,
+                                                      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(-model.gear_ratio);
       gear->setErp(0);                  // position feedback had no effect on this row in the prototype
       gear->setMaxAppliedImpulse(1e9);  // the default 100 would cap the coupling
@@ -250,7 +250,7 @@ struct RabbitPlant::Impl {
     for (auto* col : toe_collider)
       if (col->getBroadphaseHandle())
         world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(col->getBroadphaseHandle(),
-                                                                              dispatcher.get());
+                                                                               dispatcher.get());
     force[0] = force[1] = ContactForce{};
   }
 };
@@ -302,7 +302,8 @@ StepEvent RabbitPlant::step(const U& u) {
       sum[side].force += m.force[side].force / m.cfg.substeps;
     }
     for (int r = 0; r < m.num_rotors(); ++r)
-      gear = std::max(gear, std::abs(m.body->getJointVel(kLrotor0 + r) - m.model.gear_ratio * m.body->getJointVel(kLfemR + r)));
+      gear = std::max(
+          gear, std::abs(m.body->getJointVel(kLrotor0 + r) - m.model.gear_ratio * m.body->getJointVel(kLfemR + r)));
     const int swing_side = m.stance_right ? 1 : 0;
     const Eigen::Vector2d swing_toe = rabbit::toe_position(m.model, m.q, rabbit::Leg::left);
     const bool swing_touch = m.force[swing_side].touching || swing_toe(1) < 0.0;
@@ -322,8 +323,10 @@ StepEvent RabbitPlant::step(const U& u) {
   m.force[1] = sum[1];
   m.gear_violation = gear;
   // Across a relabelling a difference of coordinates means nothing.
-  if (ev.stepped) m.qddot.setZero();
-  else m.qddot = (m.qdot - qdot_before) / dt;
+  if (ev.stepped)
+    m.qddot.setZero();
+  else
+    m.qddot = (m.qdot - qdot_before) / dt;
   ev.fell = fallen();
   return ev;
 }

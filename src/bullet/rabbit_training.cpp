@@ -7,8 +7,8 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
-#include <filesystem>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -61,8 +61,8 @@ RabbitTrainConfig default_rabbit_train_config() {
   return c;
 }
 
-WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0, int max_steps,
-                       bool record) {
+WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0,
+                       int max_steps, bool record) {
   RabbitPlant plant(ec.base_model.scaled(ec.plant_mass_scale), ec.plant);
   plant.set_state(q0, qdot0);
   WalkConfig wc;
@@ -197,10 +197,10 @@ class BackgroundQueue {
 
 RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cfg, const RabbitTrainHook& hook) {
   using clock = std::chrono::steady_clock;
-  MINNORM_REQUIRE(cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 &&
-                      !cfg.eval_start_seeds.empty(),
-                  "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
-                  cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
+  MINNORM_REQUIRE(
+      cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 && !cfg.eval_start_seeds.empty(),
+      "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
+      cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
   const auto wall0 = clock::now();
   RabbitTrainResult res;
   // The training noise is a stream of the training seed, so two seeds see different noise.
@@ -263,13 +263,13 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
       }
       snap.seconds = std::chrono::duration<double>(clock::now() - t1).count();
       if (!cfg.snapshot_dir.empty())
-        snap.record.save((std::filesystem::path(cfg.snapshot_dir) / ("policy_" + std::to_string(e.env_step) + ".ckpt"))
-                             .string());
+        snap.record.save(
+            (std::filesystem::path(cfg.snapshot_dir) / ("policy_" + std::to_string(e.env_step) + ".ckpt")).string());
       const std::lock_guard<std::mutex> lock(mu);
       last_walk = *std::min_element(e.steps_walked.begin(), e.steps_walked.end());
       // Walks may finish out of order (drain() runs them on two threads): compare by score, then env step.
-      const bool better = !best || e.score > best->point.score ||
-                          (e.score == best->point.score && e.env_step > best->point.env_step);
+      const bool better =
+          !best || e.score > best->point.score || (e.score == best->point.score && e.env_step > best->point.env_step);
       Snapshot& loser = better ? (best ? *best : snap) : snap;
       if (better) best = &snap;
       if (&loser != best) loser.record = io::CheckpointWriter();
@@ -280,30 +280,30 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
   const auto train0 = clock::now();
   RabbitTrainStep step;
   train_sac(sac, env, cfg.env_steps, rng, end_step_callback([&](Sac<float>& learner, const SacStepInfo& info) {
-    recent += info.reward;
-    ++recent_n;
-    if (info.episode_end) {
-      RabbitCurvePoint p;
-      p.env_step = info.env_step, p.episode = info.episodes, p.episode_return = info.episode_return;
-      p.length = info.episode_length, p.mean_reward = info.episode_return / std::max(1L, info.episode_length);
-      p.fell = env.last_step().fell, p.stepped = env.last_step().stepped, p.start = env.last_start();
-      res.curve.push_back(p);
-    }
-    const long long k = info.env_step;
-    if (k >= warmup && (k - warmup) % cfg.eval_interval == 0 && k != cfg.env_steps) run_eval(k);
-    step.sac = info;
-    step.progress_due = k % 250 == 0;
-    if (step.progress_due) {
-      step.mean_reward_recent = recent / std::max(1L, recent_n);
-      recent = 0, recent_n = 0;
-    }
-    if (!hook) return false;
-    {
-      const std::lock_guard<std::mutex> lock(mu);
-      step.last_eval_walk = last_walk;
-    }
-    return hook(learner, step);
-  }));
+              recent += info.reward;
+              ++recent_n;
+              if (info.episode_end) {
+                RabbitCurvePoint p;
+                p.env_step = info.env_step, p.episode = info.episodes, p.episode_return = info.episode_return;
+                p.length = info.episode_length, p.mean_reward = info.episode_return / std::max(1L, info.episode_length);
+                p.fell = env.last_step().fell, p.stepped = env.last_step().stepped, p.start = env.last_start();
+                res.curve.push_back(p);
+              }
+              const long long k = info.env_step;
+              if (k >= warmup && (k - warmup) % cfg.eval_interval == 0 && k != cfg.env_steps) run_eval(k);
+              step.sac = info;
+              step.progress_due = k % 250 == 0;
+              if (step.progress_due) {
+                step.mean_reward_recent = recent / std::max(1L, recent_n);
+                recent = 0, recent_n = 0;
+              }
+              if (!hook) return false;
+              {
+                const std::lock_guard<std::mutex> lock(mu);
+                step.last_eval_walk = last_walk;
+              }
+              return hook(learner, step);
+            }));
   const double train_loop = std::chrono::duration<double>(clock::now() - train0).count();
   const double wait_in_loop = wait_seconds;
   run_eval(sac.env_steps());

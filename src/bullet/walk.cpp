@@ -39,14 +39,22 @@ FallCause classify_fall(const WalkResult& r, double t_fall, double window) {
 
 const char* fall_cause_name(FallCause c) {
   switch (c) {
-    case FallCause::none: return "none";
-    case FallCause::stance_toe_lifted: return "stance toe lifted";
-    case FallCause::swing_toe_scuffed: return "swing toe scuffed";
-    case FallCause::torso_angle: return "torso angle";
-    case FallCause::hip_low: return "hip low";
-    case FallCause::knee_angle: return "knee angle";
-    case FallCause::stalled: return "stalled";
-    case FallCause::other: return "other";
+    case FallCause::none:
+      return "none";
+    case FallCause::stance_toe_lifted:
+      return "stance toe lifted";
+    case FallCause::swing_toe_scuffed:
+      return "swing toe scuffed";
+    case FallCause::torso_angle:
+      return "torso angle";
+    case FallCause::hip_low:
+      return "hip low";
+    case FallCause::knee_angle:
+      return "knee angle";
+    case FallCause::stalled:
+      return "stalled";
+    case FallCause::other:
+      return "other";
   }
   return "other";
 }
@@ -94,7 +102,7 @@ WalkResult walk(RabbitPlant& plant, const rabbit::TorqueLaw& control, const rabb
   double sum_u2 = 0, sum_y2 = 0, last_step_t = t0, stance_x = plant.stance_origin_x();
   std::vector<std::vector<double>> torque(4);  // applied torque per physical joint: right hip, knee, left hip, knee
   long n = 0;
-  int since_step = -1;  // periods since the last touchdown (-1: none yet)
+  int since_step = -1;          // periods since the last touchdown (-1: none yet)
   int since_contact_reset = 0;  // periods since the start or the last touchdown (for the fall precursors)
   int off_run = 0;              // consecutive periods with the stance toe off the ground
   bool swing_touching = false;  // the swing toe touched in the previous period (a scuff starts on a rising edge)
@@ -144,7 +152,8 @@ WalkResult walk(RabbitPlant& plant, const rabbit::TorqueLaw& control, const rabb
     ++since_contact_reset;
     if (!ev.stepped && since_contact_reset > cfg.contact_grace_periods) {
       off_run = f.touching ? 0 : off_run + 1;
-      if (off_run == cfg.lift_periods) r.stance_lift_times.push_back(plant.time() - t0 - cfg.lift_periods * RabbitPlant::dt);
+      if (off_run == cfg.lift_periods)
+        r.stance_lift_times.push_back(plant.time() - t0 - cfg.lift_periods * RabbitPlant::dt);
       const bool touch = plant.swing_force().touching;
       if (touch && !swing_touching) r.scuff_times.push_back(plant.time() - t0 - RabbitPlant::dt);
       swing_touching = touch;

@@ -53,8 +53,8 @@ StudyController reference_study_controller(const std::string& name, const Rabbit
 }
 StudyController learned_study_controller(std::string name, const SquashedGaussianPolicy<float>& actor,
                                          const RabbitEnvConfig& ec) {
-  return {std::move(name), [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit,
-                            model = ec.base_model] {
+  return {std::move(name),
+          [actor, gait = ec.plant.gait, S = ec.residual_limit, box = ec.torque_limit, model = ec.base_model] {
             return as_torque_law(std::make_shared<const LearnedRabbitController<float>>(actor, gait, S, box, model));
           }};
 }
@@ -62,8 +62,8 @@ StudyController learned_study_controller(std::string name, const SquashedGaussia
 std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vector<StudyController>& controllers,
                                       const std::function<void(long, long)>& progress) {
   MINNORM_REQUIRE(!cfg.start_seeds.empty() && !controllers.empty() && cfg.max_steps >= 1 && cfg.threads >= 1,
-                  "run_walk_study: ", cfg.start_seeds.size(), " starts, ", controllers.size(), " controllers, max_steps ",
-                  cfg.max_steps, ", threads ", cfg.threads);
+                  "run_walk_study: ", cfg.start_seeds.size(), " starts, ", controllers.size(),
+                  " controllers, max_steps ", cfg.max_steps, ", threads ", cfg.threads);
   const int ns = static_cast<int>(cfg.start_seeds.size()), nc = static_cast<int>(controllers.size());
   const rabbit::Model plant_model = cfg.env.base_model.scaled(cfg.env.plant_mass_scale);
   std::vector<PerturbedStart> starts;
@@ -79,7 +79,7 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
     w.start_seed = cfg.start_seeds[static_cast<size_t>(w.start)];
     w.start_state = starts[static_cast<size_t>(w.start)];
     const rabbit::TorqueLaw c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
-                                              derive_seed(cfg.noise_seed, w.start_seed));
+                                                 derive_seed(cfg.noise_seed, w.start_seed));
     RabbitEnvConfig ec = cfg.env;
     if (cfg.link_mass_max > 0) {
       Rng rng(derive_seed(cfg.mass_seed, w.start_seed));
@@ -164,7 +164,8 @@ io::Json distribution_json(const WalkDistribution& d) {
   for (size_t m = 0; m < d.milestones.size(); ++m) j.set("reached_" + std::to_string(d.milestones[m]), d.reached[m]);
   j.set("median_steps", d.median_steps).set("min_steps", d.min_steps).set("max_steps", d.max_steps).set("fell", d.fell);
   io::Json causes;
-  for (int c = 1; c < fall_cause_count; ++c) causes.set(fall_cause_name(static_cast<FallCause>(c)), d.causes[static_cast<size_t>(c)]);
+  for (int c = 1; c < fall_cause_count; ++c)
+    causes.set(fall_cause_name(static_cast<FallCause>(c)), d.causes[static_cast<size_t>(c)]);
   j.set("fall_causes", causes);
   j.set("torque_rms_median", d.torque_rms_median).set("speed_median", d.speed_median);
   j.set("tracking_error_rms_median", d.tracking_error_rms_median).set("sim_seconds", d.sim_seconds);
@@ -263,8 +264,8 @@ void write_study_svg(const std::string& path, const std::string& title, const st
   const double yb = top + row * static_cast<double>(d.size());
   for (int i = 0; i < n_starts; i += std::max(1, n_starts / 10))
     c.text(x0 + dx * (i + 0.5), yb + 14, std::to_string(i), 10, "middle");
-  c.text(x0 + (width - left - right) / 2, yb + 30, "start index (bar height: steps walked, log scale 1 to " +
-                                                      std::to_string(max_steps) + ")", 12, "middle");
+  c.text(x0 + (width - left - right) / 2, yb + 30,
+         "start index (bar height: steps walked, log scale 1 to " + std::to_string(max_steps) + ")", 12, "middle");
   c.text(x0 + (width - left - right) / 2, yb + 48, "green: reached the cap; red: fell", 12, "middle");
   c.write(path);
 }

@@ -12,7 +12,7 @@
 #include "minnorm/core/statistics.hpp"
 #include "minnorm/io/progress.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 namespace {
 
@@ -30,8 +30,8 @@ SeedSpread spread(const std::vector<std::vector<double>>& per_seed) {
 
 // Rough relative cost of one run, to start the longest jobs first (the order changes no number).
 double expected_cost(const std::string& learner, const std::string& basis) {
-  const double per_learner = learner == "fit"                       ? 30
-                             : learner == "sac"                     ? 10
+  const double per_learner = learner == "fit"                        ? 30
+                             : learner == "sac"                      ? 10
                              : learner == "pg" || learner == "terms" ? 3
                                                                      : 1;
   return per_learner * (basis == "structured" ? (learner == "fit" ? 4 : 2) : 1);
@@ -52,7 +52,8 @@ std::vector<ComparisonBand> comparison_bands(const std::vector<ComparisonRun>& r
       const ComparisonRun& r = runs[j];
       if (used[j] || r.learner != b.learner || r.basis != b.basis) continue;
       used[j] = true;
-      MINNORM_REQUIRE(!r.curve.empty(), "comparison_bands: ", r.learner, "/", r.basis, " seed ", r.seed, " has no curve");
+      MINNORM_REQUIRE(!r.curve.empty(), "comparison_bands: ", r.learner, "/", r.basis, " seed ", r.seed,
+                      " has no curve");
       if (b.data_seconds.empty())
         for (const auto& p : r.curve) b.data_seconds.push_back(p.data_seconds);
       MINNORM_REQUIRE(r.curve.size() == b.data_seconds.size(), "comparison_bands: ", r.learner, "/", r.basis, " seed ",
@@ -160,4 +161,4 @@ double learner_comparison_run_memory_bytes(const LearnerComparisonConfig& cfg) {
   return largest;
 }
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

@@ -11,7 +11,7 @@
 #include "minnorm/io/checkpoint.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
 
-namespace minnorm {
+namespace minnorm::experiments {
 
 namespace {
 
@@ -23,7 +23,9 @@ struct Writer {
   void field(const char* name, long& v) { w.integer(name, v); }
   void field(const char* name, std::uint64_t& v) { w.integer(name, static_cast<std::int64_t>(v)); }
   template <class D>
-  void field(const char* name, Eigen::PlainObjectBase<D>& m) { w.matrix(name, m); }
+  void field(const char* name, Eigen::PlainObjectBase<D>& m) {
+    w.matrix(name, m);
+  }
 };
 
 struct Reader {
@@ -107,7 +109,8 @@ void check(const io::CheckpointReader& r, const PendulumControllerFile& f) {
   if (!R::centres.contains(K))
     r.fail("record 'centres' has ", K, " centres, expected ", R::centres.lo, " to ", R::centres.hi);
   const int P = (f.basis == "rbf" ? 2 : 8) * K;
-  if (f.theta.size() != P) r.fail("theta has ", f.theta.size(), " entries, expected ", P, " for ", K, " ", f.basis, " centres");
+  if (f.theta.size() != P)
+    r.fail("theta has ", f.theta.size(), " entries, expected ", P, " for ", K, " ", f.basis, " centres");
   const auto finite = [&](const char* what, const auto& m) {
     if (!m.allFinite()) r.fail("record '", what, "' holds a non-finite value");
   };
@@ -202,4 +205,4 @@ PendulumControllerFile load_pendulum_controller(const std::string& path) {
   return f;
 }
 
-}  // namespace minnorm
+}  // namespace minnorm::experiments

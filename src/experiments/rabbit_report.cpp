@@ -42,7 +42,8 @@ bullet::WalkStudyConfig evaluation_study(const bullet::RabbitEnvConfig& env, con
 RabbitReferenceWalks rabbit_reference_walks(const bullet::RabbitEnvConfig& env, const RabbitEvaluationConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   RabbitReferenceWalks r;
-  r.walks = bullet::run_walk_study(evaluation_study(env, cfg), {bullet::nominal_study_controller(env), bullet::true_model_study_controller(env)});
+  r.walks = bullet::run_walk_study(evaluation_study(env, cfg),
+                                   {bullet::nominal_study_controller(env), bullet::true_model_study_controller(env)});
   for (bullet::StudyWalk& w : r.walks) ++w.controller;  // after the learned controller
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -68,7 +69,8 @@ RabbitEvaluation evaluate_rabbit(const SquashedGaussianPolicy<float>& learned, c
   }
   ev.reference_seconds = ref.seconds;
   ev.distributions = bullet::summarize_walk_study(ev.study, ev.controllers, ev.walks);
-  for (const bullet::StudyWalk& w : ev.walks) ev.plant_steps += std::lround(w.result.sim_seconds / bullet::RabbitPlant::dt);
+  for (const bullet::StudyWalk& w : ev.walks)
+    ev.plant_steps += std::lround(w.result.sim_seconds / bullet::RabbitPlant::dt);
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return ev;
 }
@@ -86,8 +88,7 @@ void write_learning_curve(io::OutputSet& out, const bullet::RabbitTrainResult& t
     ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
             static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0});
   csv.close(), ev.close();  // a CsvWriter's file appears only at close() (io/atomic_file.hpp)
-  io::Series r{"episode mean", {}, {}}, w{"selection score", {}, {}},
-      wmin{"min over starts", {}, {}};
+  io::Series r{"episode mean", {}, {}}, w{"selection score", {}, {}}, wmin{"min over starts", {}, {}};
   wmin.dashed = true;
   for (const auto& p : tr.curve) r.x.push_back(static_cast<double>(p.env_step)), r.y.push_back(p.mean_reward);
   for (const auto& e : tr.evals) {
@@ -154,8 +155,7 @@ RabbitRun run_rabbit_experiment_with(bullet::RabbitTrainConfig train, SacConfig 
   run.sac = sac;
   run.train = bullet::train_rabbit_with(learner, train, hook);
   // The kept policy (best selection score), walked with the references from the evaluation starts.
-  run.kept_actor = std::make_shared<const SquashedGaussianPolicy<float>>(
-      load_sac_actor<float>(train.best_path, sac));
+  run.kept_actor = std::make_shared<const SquashedGaussianPolicy<float>>(load_sac_actor<float>(train.best_path, sac));
   run.evaluation = evaluate_rabbit(*run.kept_actor, train.env, eval, &reference);
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
@@ -229,18 +229,20 @@ void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc
 }
 
 void print_rabbit_report(const bullet::RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info) {
-  std::printf("trained %lld env steps (%.1f s of data), %lld updates; kept the policy of env step %lld (selection "
-              "score %d)\n",
-              tr.env_steps, static_cast<double>(tr.env_steps) * 1e-3, tr.updates, tr.best_at, tr.best_score);
+  std::printf(
+      "trained %lld env steps (%.1f s of data), %lld updates; kept the policy of env step %lld (selection "
+      "score %d)\n",
+      tr.env_steps, static_cast<double>(tr.env_steps) * 1e-3, tr.updates, tr.best_at, tr.best_score);
   std::printf("final evaluation: %zu starts (seeds %llu..%llu) x up to %d steps on %d threads\n",
               ev.study.start_seeds.size(), static_cast<unsigned long long>(ev.study.start_seeds.front()),
               static_cast<unsigned long long>(ev.study.start_seeds.back()), ev.study.max_steps, ev.study.threads);
-  for (const bullet::WalkDistribution& d : ev.distributions) std::printf("  %s\n", bullet::distribution_line(d).c_str());
-  std::printf("wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), reference "
-              "walks %.1f (%s), final learned walks %.1f\n",
-              info.wall_seconds, tr.sac_seconds, tr.plant_seconds, tr.controller_seconds, tr.eval_seconds,
-              tr.eval_wait_seconds, ev.reference_seconds, info.threads >= 2 ? "beside training" : "before training",
-              ev.seconds);
+  for (const bullet::WalkDistribution& d : ev.distributions)
+    std::printf("  %s\n", bullet::distribution_line(d).c_str());
+  std::printf(
+      "wall %.1f s: SAC %.1f, plant %.1f, controller %.1f, selection walks %.1f (waited %.1f), reference "
+      "walks %.1f (%s), final learned walks %.1f\n",
+      info.wall_seconds, tr.sac_seconds, tr.plant_seconds, tr.controller_seconds, tr.eval_seconds, tr.eval_wait_seconds,
+      ev.reference_seconds, info.threads >= 2 ? "beside training" : "before training", ev.seconds);
 }
 
 }  // namespace minnorm::experiments

@@ -11,21 +11,25 @@ namespace minnorm::experiments {
 
 std::string noise_level_label(const bullet::NoiseLevel& n) {
   char b[64];
-  if (n.sigma_q > 0) std::snprintf(b, sizeof b, "q noise %g rad", n.sigma_q);
-  else if (n.sigma_qdot > 0) std::snprintf(b, sizeof b, "qdot noise %g rad/s", n.sigma_qdot);
-  else if (n.sigma_u > 0) std::snprintf(b, sizeof b, "u noise %g N m", n.sigma_u);
-  else std::snprintf(b, sizeof b, "no noise");
+  if (n.sigma_q > 0)
+    std::snprintf(b, sizeof b, "q noise %g rad", n.sigma_q);
+  else if (n.sigma_qdot > 0)
+    std::snprintf(b, sizeof b, "qdot noise %g rad/s", n.sigma_qdot);
+  else if (n.sigma_u > 0)
+    std::snprintf(b, sizeof b, "u noise %g N m", n.sigma_u);
+  else
+    std::snprintf(b, sizeof b, "no noise");
   return b;
 }
 
 RobustnessSummary summarize_robustness(const RobustnessConfig& c, const std::vector<RobustnessWalk>& walks,
                                        const std::vector<std::string>& learned_titles) {
   const size_t nk = c.controllers.size(), nm = c.mass_scales.size(), nn = c.noises.size();
-  MINNORM_REQUIRE(walks.size() == nk * nm * nn * static_cast<size_t>(c.seeds), "summarize_robustness: ",
-                  walks.size(), " walks for a grid of ", nk * nm * nn * static_cast<size_t>(c.seeds));
+  MINNORM_REQUIRE(walks.size() == nk * nm * nn * static_cast<size_t>(c.seeds), "summarize_robustness: ", walks.size(),
+                  " walks for a grid of ", nk * nm * nn * static_cast<size_t>(c.seeds));
   const size_t n_learned = robustness_learned_count(c);
-  MINNORM_REQUIRE(learned_titles.size() == n_learned, "summarize_robustness: ", learned_titles.size(),
-                  " titles for ", n_learned, " learned controllers");
+  MINNORM_REQUIRE(learned_titles.size() == n_learned, "summarize_robustness: ", learned_titles.size(), " titles for ",
+                  n_learned, " learned controllers");
   RobustnessSummary s;
   for (size_t k = 0, l = 0; k < nk; ++k) {
     const RobustController kind = c.controllers[k];

@@ -60,8 +60,8 @@ std::string gait_metrics_line(const bullet::WalkResult& r, const rabbit::GaitDes
                 "(%.3f to %.3f)\nperiod %s (Poincare change after step 20, median: to step k-1 %.2g, to k-2 %.2g); "
                 "torque change %.3g N m per 1 ms, %.3g%% of its power above %g Hz",
                 r.mean_speed, r.mean_speed / design.speed, design.speed, st.mean, st.min, st.max, sl.mean, sl.min,
-                sl.max, period_name(p.period), p.change1, p.change2, r.torque_change_mean,
-                100 * r.torque_power_above, r.torque_cut_hz);
+                sl.max, period_name(p.period), p.change1, p.change2, r.torque_change_mean, 100 * r.torque_power_above,
+                r.torque_cut_hz);
   return b;
 }
 
@@ -140,7 +140,8 @@ void write_stick_strip(const std::string& path, const rabbit::Model& m, const bu
   c.write(path);
 }
 
-void write_walk_animation(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r, const WalkAnimation& a) {
+void write_walk_animation(const std::string& path, const rabbit::Model& m, const bullet::WalkResult& r,
+                          const WalkAnimation& a) {
   MINNORM_REQUIRE(a.fps > 0 && a.seconds > 0 && a.t0 >= 0, "write_walk_animation: fps ", a.fps, ", seconds ", a.seconds,
                   ", t0 ", a.t0);
   MINNORM_REQUIRE(!r.samples.empty(), "write_walk_animation: the walk has no samples (record it)");
@@ -171,7 +172,11 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
   svg += b;
   const std::string title = a.title.empty() ? "RABBIT on the Bullet plant" : a.title;
   std::string esc;
-  for (char c : title) esc += c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  for (char c : title)
+    esc += c == '<'   ? std::string("&lt;")
+           : c == '>' ? std::string("&gt;")
+           : c == '&' ? std::string("&amp;")
+                      : std::string(1, c);
   svg += "<text x='10' y='20' font-size='14' font-family='sans-serif'>" + esc + "</text>\n";
   svg += "<line x1='0' y1='" + fmt2(ground_y) + "' x2='" + fmt2(width) + "' y2='" + fmt2(ground_y) +
          "' stroke='#888' stroke-width='1.5'/>\n";
@@ -184,14 +189,16 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
     const double cx = s.x_world;  // the view follows the hip
     const auto X = [&](double x) { return fmt2(width / 2 + (x - cx) * scale); };
     const auto Y = [&](double z) { return fmt2(ground_y - z * scale); };
-    if (a.still_frame >= 0) svg += "<g>\n";
+    if (a.still_frame >= 0)
+      svg += "<g>\n";
     else {
       // Shown from f/N to (f+1)/N of the loop, hidden otherwise. Frame 0 is visible without animation, so a
       // renderer without SMIL shows the first frame.
       const double k0 = static_cast<double>(f) / static_cast<double>(frames.size());
       const double k1 = static_cast<double>(f + 1) / static_cast<double>(frames.size());
       const std::string values = f == 0 ? "1;0" : "0;1;0";
-      const std::string times = f == 0 ? "0;" + io::short_number(k1) : "0;" + io::short_number(k0) + ";" + io::short_number(k1);
+      const std::string times =
+          f == 0 ? "0;" + io::short_number(k1) : "0;" + io::short_number(k0) + ";" + io::short_number(k1);
       svg += std::string("<g opacity='") + (f == 0 ? "1" : "0") +
              "'><animate attributeName='opacity' calcMode='discrete' repeatCount='indefinite' dur='" +
              io::short_number(dur) + "s' values='" + values + "' keyTimes='" + times + "'/>\n";
@@ -204,12 +211,12 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
     // Physical legs keep their colours: the walk starts with the physical right leg in stance, and the
     // labels swap at every touchdown.
     const bool right_is_stance = s.step % 2 == 0;
-    for (auto [leg, physical_right] : {std::pair{rabbit::Leg::right, right_is_stance},
-                                       std::pair{rabbit::Leg::left, !right_is_stance}}) {
+    for (auto [leg, physical_right] :
+         {std::pair{rabbit::Leg::right, right_is_stance}, std::pair{rabbit::Leg::left, !right_is_stance}}) {
       const rabbit::Vec2 knee = rabbit::knee_position(m, q, leg), toe = rabbit::toe_position(m, q, leg);
       svg += "<polyline fill='none' stroke='" + std::string(physical_right ? "#1f77b4" : "#d62728") +
-             "' stroke-width='5' stroke-linecap='round' stroke-linejoin='round' points='" + X(hip(0)) + "," + Y(hip(1)) +
-             " " + X(knee(0)) + "," + Y(knee(1)) + " " + X(toe(0)) + "," + Y(toe(1)) + "'/>\n";
+             "' stroke-width='5' stroke-linecap='round' stroke-linejoin='round' points='" + X(hip(0)) + "," +
+             Y(hip(1)) + " " + X(knee(0)) + "," + Y(knee(1)) + " " + X(toe(0)) + "," + Y(toe(1)) + "'/>\n";
     }
     svg += "<line x1='" + X(hip(0)) + "' y1='" + Y(hip(1)) + "' x2='" + X(top(0)) + "' y2='" + Y(top(1)) +
            "' stroke='#333' stroke-width='7' stroke-linecap='round'/>\n";
@@ -217,7 +224,8 @@ void write_walk_animation(const std::string& path, const rabbit::Model& m, const
     svg += "<text x='10' y='40' font-size='12' font-family='sans-serif'>" + std::string(b) + "</text>\n</g>\n";
   }
   svg += "<text x='10' y='" + fmt2(height - 12) +
-         "' font-size='12' font-family='sans-serif'>legs: blue and red (each keeps its colour); ticks every 0.25 m</text>\n";
+         "' font-size='12' font-family='sans-serif'>legs: blue and red (each keeps its colour); ticks every 0.25 "
+         "m</text>\n";
   svg += "</svg>\n";
   std::ofstream out(path);
   MINNORM_REQUIRE(static_cast<bool>(out), "write_walk_animation: cannot write '", path, "'");

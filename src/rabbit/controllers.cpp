@@ -28,9 +28,7 @@ RabbitController::RabbitController(const Model& model, const Gait& gait, const C
 double RabbitController::clf_value(const Q& q, const Q& qdot) const {
   return clf_.value(outputs(gait_, q, qdot).eta());
 }
-double RabbitController::clf_rate(const Q& q, const Q& qdot) const {
-  return clf_.rate(outputs(gait_, q, qdot).eta());
-}
+double RabbitController::clf_rate(const Q& q, const Q& qdot) const { return clf_.rate(outputs(gait_, q, qdot).eta()); }
 
 ControlOutput RabbitController::evaluate(const Q& q, const Q& qdot) const {
   const HzdTerms t = hzd_terms(model_, gait_, q, qdot);

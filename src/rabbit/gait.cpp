@@ -12,8 +12,7 @@ Gait published_gait() {
       0.576633115386526,  //
       2.94201463482336, 2.99945422582175, 2.85290119992043, 2.52843337205465, 2.42762552077273,
       2.44116379159792,  //
-      0.575072495911993, 0.635317622337650, 1.13813693839107, 1.22909640103678, 1.00446628056820,
-      0.717766128548961;
+      0.575072495911993, 0.635317622337650, 1.13813693839107, 1.22909640103678, 1.00446628056820, 0.717766128548961;
   g.theta_minus = 2.903323878938605;
   g.theta_plus = 3.384545423940834;
   g.q0 << -0.161463255651884, 0.739782734886561, 0.152681626367748, 2.44507104015569, 0.658106151373543,
@@ -36,9 +35,7 @@ double phase_theta(const Q& q) { return phase_row().dot(q); }
 double phase_tau(const Gait& g, const Q& q) {
   return (phase_theta(q) - g.theta_minus) / (g.theta_plus - g.theta_minus);
 }
-double phase_tau_dot(const Gait& g, const Q& qdot) {
-  return phase_row().dot(qdot) / (g.theta_plus - g.theta_minus);
-}
+double phase_tau_dot(const Gait& g, const Q& qdot) { return phase_row().dot(qdot) / (g.theta_plus - g.theta_minus); }
 
 BezierEval bezier(const Alpha& alpha, double tau) {
   constexpr double binom5[6] = {1, 5, 10, 10, 5, 1};
@@ -54,8 +51,7 @@ BezierEval bezier(const Alpha& alpha, double tau) {
   BezierEval b{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   for (int k = 0; k <= 5; ++k) b.y += alpha.col(k) * (binom5[k] * tp[k] * sp[5 - k]);
   // Derivative of a Bezier: degree 4 on the differences 5 (alpha_{k+1} - alpha_k).
-  for (int k = 0; k <= 4; ++k)
-    b.dy += 5.0 * (alpha.col(k + 1) - alpha.col(k)) * (binom4[k] * tp[k] * sp[4 - k]);
+  for (int k = 0; k <= 4; ++k) b.dy += 5.0 * (alpha.col(k + 1) - alpha.col(k)) * (binom4[k] * tp[k] * sp[4 - k]);
   for (int k = 0; k <= 3; ++k)
     b.ddy += 20.0 * (alpha.col(k + 2) - 2.0 * alpha.col(k + 1) + alpha.col(k)) * (binom3[k] * tp[k] * sp[3 - k]);
   return b;

@@ -72,14 +72,17 @@ HybridSimResult simulate_hybrid(const Model& plant, const Gait& gait, const Torq
     double h = cfg.dt;
     const double z_swing0 = toe_position(plant, q, Leg::left)(1);
     const Vec2 swing1 = toe_position(plant, qn, Leg::left);
-    const bool crossing = swing1(1) < 0.0 && swing1(1) < z_swing0 &&
-                          cfg.touchdown.accepts(phase_tau(gait, qn), swing1(0) - toe_pin(0));
+    const bool crossing =
+        swing1(1) < 0.0 && swing1(1) < z_swing0 && cfg.touchdown.accepts(phase_tau(gait, qn), swing1(0) - toe_pin(0));
     if (crossing && cfg.locate_impact && z_swing0 > 0.0) {
       double lo = 0.0, hi = cfg.dt;  // z(lo) > 0 >= z(hi)
       for (int it = 0; it < 50; ++it) {
         const double mid = 0.5 * (lo + hi);
         const auto [qm, vm] = advance(mid);
-        if (toe_position(plant, qm, Leg::left)(1) > 0.0) lo = mid; else hi = mid;
+        if (toe_position(plant, qm, Leg::left)(1) > 0.0)
+          lo = mid;
+        else
+          hi = mid;
       }
       h = hi;
       std::tie(qn, vn) = advance(h);
@@ -126,8 +129,8 @@ GaitDesign gait_design(const Model& model, const Gait& gait) {
   HybridSimConfig cfg;
   cfg.max_steps = 1;
   cfg.max_time = 5.0;
-  const HybridSimResult r =
-      simulate_hybrid(model, gait, [&](const Q& q, const Q& v) { return law_a.act(q, v); }, gait.q0, gait.dq0, cfg);
+  const HybridSimResult r = simulate_hybrid(
+      model, gait, [&](const Q& q, const Q& v) { return law_a.act(q, v); }, gait.q0, gait.dq0, cfg);
   GaitDesign d;
   d.step_length = gait.q_minus(0) - gait.q0(0);
   d.step_time = r.records.empty() ? std::nan("") : r.records.front().t;

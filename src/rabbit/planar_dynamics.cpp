@@ -107,15 +107,12 @@ Q nonlinear_effects(const Model& m, const Q& q, const Q& qdot) {
   return h;
 }
 
-double kinetic_energy(const Model& m, const Q& q, const Q& qdot) {
-  return 0.5 * qdot.dot(mass_matrix(m, q) * qdot);
-}
+double kinetic_energy(const Model& m, const Q& q, const Q& qdot) { return 0.5 * qdot.dot(mass_matrix(m, q) * qdot); }
 double potential_energy(const Model& m, const Q& q) {
   double V = 0.0;
   const Q zero = Q::Zero();
-  for_each_link(m, [&](const Link& l, Body b, Leg leg) {
-    V += l.mass * m.gravity * point(m, q, zero, b, leg, l.com).p(1);
-  });
+  for_each_link(
+      m, [&](const Link& l, Body b, Leg leg) { V += l.mass * m.gravity * point(m, q, zero, b, leg, l.com).p(1); });
   return V;
 }
 double total_energy(const Model& m, const Q& q, const Q& qdot) {
@@ -134,14 +131,10 @@ Vec2 toe_jdot_qdot(const Model& m, const Q& q, const Q& qdot, Leg leg) {
 Vec2 knee_position(const Model& m, const Q& q, Leg leg) {
   return point(m, q, Q::Zero(), Body::femur, leg, m.femur.length).p;
 }
-Vec2 torso_top(const Model& m, const Q& q) {
-  return point(m, q, Q::Zero(), Body::torso, Leg::right, m.torso.length).p;
-}
+Vec2 torso_top(const Model& m, const Q& q) { return point(m, q, Q::Zero(), Body::torso, Leg::right, m.torso.length).p; }
 Vec2 center_of_mass(const Model& m, const Q& q) {
   Vec2 c = Vec2::Zero();
-  for_each_link(m, [&](const Link& l, Body b, Leg leg) {
-    c += l.mass * point(m, q, Q::Zero(), b, leg, l.com).p;
-  });
+  for_each_link(m, [&](const Link& l, Body b, Leg leg) { c += l.mass * point(m, q, Q::Zero(), b, leg, l.com).p; });
   return c / m.total_mass();
 }
 

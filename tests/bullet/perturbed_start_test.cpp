@@ -68,8 +68,8 @@ int main() {
   for (double u : {-150.0, 0.0, 150.0}) {
     const double kick = first_period_jump(m, raw.q, raw.qdot, U::Constant(u));
     const double calm = first_period_jump(m, s.q, s.qdot, U::Constant(u));
-    std::printf("u = %+.0f: first-period velocity jump %.2f rad/s from the raw draw (toe at %.4f m), %.2f lifted\n",
-                u, kick, raw.raw_swing_toe_z, calm);
+    std::printf("u = %+.0f: first-period velocity jump %.2f rad/s from the raw draw (toe at %.4f m), %.2f lifted\n", u,
+                kick, raw.raw_swing_toe_z, calm);
     CHECK(kick > 5.0);
     CHECK(calm < 1.0);
   }

@@ -41,7 +41,8 @@ void reward_by_hand(const bullet::RabbitEnv::Action& a, int pre_steps, bool expe
   const U u = (u_m + ec.residual_limit * a).cwiseMax(-150.0).cwiseMin(150.0);
   const double V0 = nominal.clf_value(q0, v0), V1 = nominal.clf_value(q1, v1), rate0 = nominal.clf_rate(q0, v0);
   const double delta = (V1 - V0) / 0.001 + rate0;
-  const double reward = std::max(ec.reward_floor, -ec.reward_scale * (u.squaredNorm() + ec.lambda * std::max(0.0, delta)));
+  const double reward =
+      std::max(ec.reward_floor, -ec.reward_scale * (u.squaredNorm() + ec.lambda * std::max(0.0, delta)));
   const auto& s = env.last_step();
   CHECK(expect_floor == (reward <= ec.reward_floor));
   CHECK_MATRIX_NEAR(s.u_m, u_m, 1e-9);
@@ -89,8 +90,10 @@ void shared_controller(const bullet::LearnedRabbitController<float>& c, const ra
         bullet::LearnedRabbitController<float>::Workspace ws;
         const rabbit::TorqueLaw mine = walk;  // a copy: its own workspace
         for (int i = t; i < n; i += threads) {
-          out[static_cast<size_t>(i)] = c.act(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second, ws);
-          walk_out[static_cast<size_t>(i)] = mine(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second);
+          out[static_cast<size_t>(i)] =
+              c.act(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second, ws);
+          walk_out[static_cast<size_t>(i)] =
+              mine(states[static_cast<size_t>(i)].first, states[static_cast<size_t>(i)].second);
         }
       });
     for (auto& th : pool) th.join();

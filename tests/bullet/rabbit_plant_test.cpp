@@ -5,10 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 #include "minnorm/rabbit/model.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
-#include "check.hpp"
 
 using minnorm::bullet::RabbitPlant;
 using minnorm::bullet::RabbitPlantConfig;
@@ -19,14 +19,14 @@ namespace {
 // The published post-impact state (rabbit::published_gait()), lifted far above the ground for flight tests.
 Q gait_q0() {
   Q q;
-  q << -0.161463255651884, 0.739782734886561, 0.152681626367748, 2.44507104015569, 0.658106151373543,
-      2.95111227794945, 0.599243461678844;
+  q << -0.161463255651884, 0.739782734886561, 0.152681626367748, 2.44507104015569, 0.658106151373543, 2.95111227794945,
+      0.599243461678844;
   return q;
 }
 Q gait_dq0() {
   Q v;
-  v << 0.781190436522269, 0.243063912942872, 0.247793330530586, 1.10287289727466, -0.548512132037030,
-      0.203061891957879, 1.50818729243256;
+  v << 0.781190436522269, 0.243063912942872, 0.247793330530586, 1.10287289727466, -0.548512132037030, 0.203061891957879,
+      1.50818729243256;
   return v;
 }
 
@@ -64,7 +64,8 @@ void flight_dynamics_match(double scale, int iterations) {
     CHECK(!plant.stance_force().touching && !plant.swing_force().touching);
     CHECK_MSG(plant.max_gear_violation() < 1e-6, "gear violation " << plant.max_gear_violation());
   }
-  CHECK_MSG(worst < 1e-6, "scale " << scale << ", " << iterations << " iterations: worst relative error of Bullet's flight acceleration " << worst);
+  CHECK_MSG(worst < 1e-6, "scale " << scale << ", " << iterations
+                                   << " iterations: worst relative error of Bullet's flight acceleration " << worst);
   std::printf("flight dynamics, mass scale %g, %d iterations: worst relative error %.3g over 50 random states\n", scale,
               iterations, worst);
 }
@@ -83,7 +84,8 @@ void rotors_matter() {
   random_state(rng, q, v, u);
   plant.set_state(q, v);
   plant.step(u);
-  const double err = max_relative_error(plant.last_acceleration(), minnorm::rabbit::flight_acceleration(model, q, v, u));
+  const double err =
+      max_relative_error(plant.last_acceleration(), minnorm::rabbit::flight_acceleration(model, q, v, u));
   CHECK_MSG(err > 0.1, "without rotors the error is only " << err);
   std::printf("without rotor links: relative error %.3g\n", err);
 }
@@ -95,8 +97,10 @@ void state_round_trip() {
   plant.set_state(gait_q0(), gait_dq0());
   CHECK_MATRIX_NEAR(plant.q(), gait_q0(), 1e-14);
   CHECK_MATRIX_NEAR(plant.qdot(), gait_dq0(), 1e-14);
-  CHECK_NEAR(plant.tau(), (0.152681626367748 + 2.44507104015569 + 0.5 * 0.658106151373543 - 2.903323878938605) /
-                              (3.384545423940834 - 2.903323878938605), 1e-12);
+  CHECK_NEAR(plant.tau(),
+             (0.152681626367748 + 2.44507104015569 + 0.5 * 0.658106151373543 - 2.903323878938605) /
+                 (3.384545423940834 - 2.903323878938605),
+             1e-12);
   CHECK(!plant.fallen());
   CHECK(plant.steps_taken() == 0);
   CHECK(plant.stance_is_physical_right());
@@ -140,7 +144,8 @@ void energy_in_flight() {
   CHECK_MSG(e0 > 1.0, "internal energy " << e0 << " J is too small to test");
   CHECK_MSG(worst < 1e-3 * e0, "internal energy drift " << worst << " J of " << e0 << " J");
   // 1e-4 of g dt: the solver's residual on the gear rows and the 2e-6 kg of slider links.
-  CHECK_MSG(worst_com < 1e-4 * model.gravity * RabbitPlant::dt, "COM velocity is not ballistic: max step error " << worst_com << " m/s");
+  CHECK_MSG(worst_com < 1e-4 * model.gravity * RabbitPlant::dt,
+            "COM velocity is not ballistic: max step error " << worst_com << " m/s");
   std::printf("flight, 0.5 s, zero torque: energy about the COM %.4g J, max drift %.3g J; COM ballistic to %.2g m/s\n",
               e0, worst, worst_com);
 }

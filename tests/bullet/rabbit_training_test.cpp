@@ -38,9 +38,9 @@ int main() {
     save_sac_checkpoint(path, broken, nullptr, false);
     const std::string e = usage_error(path);
     std::cout << "  error: " << e << "\n";
-    CHECK_MSG(has(e, "--policy: checkpoint '" + path + "': record 'actor' entry (7, 0) is") &&
-                  has(e, "finite and within"),
-              e);
+    CHECK_MSG(
+        has(e, "--policy: checkpoint '" + path + "': record 'actor' entry (7, 0) is") && has(e, "finite and within"),
+        e);
   }
   CHECK(has(usage_error(dir.string()), "is a directory"));
   if (fs::exists("/dev/zero")) CHECK(has(usage_error("/dev/zero"), "bad magic"));

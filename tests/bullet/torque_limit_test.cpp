@@ -55,8 +55,8 @@ int main() {
   ec.torque_limit = limit;
   Sac<float> sac(bullet::rabbit_sac_config(7));
   const rabbit::Gait& gait = ec.plant.gait;
-  const bullet::WalkResult w = bullet::rabbit_walk(ec, bullet::learned_walk_controller(sac, ec), gait.q0, gait.dq0, 2,
-                                                   false);
+  const bullet::WalkResult w =
+      bullet::rabbit_walk(ec, bullet::learned_walk_controller(sac, ec), gait.q0, gait.dq0, 2, false);
   std::printf("walk under the limit: %d steps, torque peak %.2f\n", w.steps_walked, w.torque_peak);
   CHECK(w.torque_peak <= limit);
   CHECK(w.torque_peak > 0);

@@ -35,7 +35,7 @@ int main() {
     CHECK(a[i].start_seed == bullet::evaluation_start_seed + i % 3);
     CHECK(a[i].result.steps_walked == b[i].result.steps_walked);
     CHECK(a[i].result.fell == b[i].result.fell);
-    CHECK(a[i].result.torque_rms == b[i].result.torque_rms);   // bit for bit
+    CHECK(a[i].result.torque_rms == b[i].result.torque_rms);  // bit for bit
     CHECK(a[i].result.sim_seconds == b[i].result.sim_seconds);
     CHECK(a[i].result.samples.empty());  // record_starts = 0
   }

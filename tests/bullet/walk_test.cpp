@@ -105,8 +105,8 @@ void short_walk() {
     Eigen::Matrix<double, 14, 1> x;
     x.head<7>() = (1 - w) * a.q + w * b.q;
     x.tail<7>() = (1 - w) * a.qdot + w * b.qdot;
-    worst_z = std::max(worst_z, std::abs(rabbit::toe_position(model, x.head<7>(), rabbit::Leg::left)(1) -
-                                         wc.section_toe_height));
+    worst_z = std::max(
+        worst_z, std::abs(rabbit::toe_position(model, x.head<7>(), rabbit::Leg::left)(1) - wc.section_toe_height));
     sec.push_back(x);
   }
   CHECK_MSG(sec.size() == r.pre_impact_change.size() + 1, sec.size() << " crossings in the samples");
@@ -211,7 +211,8 @@ void falls_without_control() {
   plant.set_state(gait.q0, gait.dq0);
   bullet::WalkConfig wc;
   wc.max_steps = 5;
-  const auto r = bullet::walk(plant, [](const Q&, const Q&) { return U::Zero(); }, gait, ResClf<4>{}, wc);
+  const auto r = bullet::walk(
+      plant, [](const Q&, const Q&) { return U::Zero(); }, gait, ResClf<4>{}, wc);
   CHECK(r.fell);
   CHECK(r.steps_walked < 2);
   CHECK(!r.fall_reason.empty());

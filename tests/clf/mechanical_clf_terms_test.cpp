@@ -1,8 +1,8 @@
 // The CLF-terms features: the regression row and the evaluation agree (row . theta = delta_a + delta_b u for any
 // theta), the terms vanish at the equilibrium, and with exact targets on the double pendulum (truth: masses and
 // lengths 1, model: 0.5) least squares over these features recovers a and b of the true plant.
-#include "check.hpp"
 #include "minnorm/clf/mechanical_clf_terms.hpp"
+#include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"

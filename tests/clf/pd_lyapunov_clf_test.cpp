@@ -46,10 +46,13 @@ void three_joints(PdSigma sigma) {
       prev = V.value(x);
     }
     CHECK_MSG(falls, "V rose along the PD closed loop");
-    CHECK_MSG(prev <= std::exp(-rate * 2.0) * V0 * (1 + 1e-6), "V(2 s) " << prev << ", bound " << std::exp(-rate * 2.0) * V0);
+    CHECK_MSG(prev <= std::exp(-rate * 2.0) * V0 * (1 + 1e-6),
+              "V(2 s) " << prev << ", bound " << std::exp(-rate * 2.0) * V0);
   }
-  if (sigma == PdSigma::exponential) CHECK_MATRIX_NEAR(V.S(), rate * P, 1e-12);
-  else CHECK_MATRIX_NEAR(V.S(), c.Q, 0.0);
+  if (sigma == PdSigma::exponential)
+    CHECK_MATRIX_NEAR(V.S(), rate * P, 1e-12);
+  else
+    CHECK_MATRIX_NEAR(V.S(), c.Q, 0.0);
 }
 
 // The paper's P = [[1.5 I, 0.5 I], [0.5 I, 0.5 I]] and sigma = x'x are the PD pair Kp = 1, Kd = 2, Q = I.

@@ -1,6 +1,6 @@
 // Quadratic CLF: gradient against finite differences; bad P rejected.
-#include "check.hpp"
 #include "minnorm/clf/quadratic_clf.hpp"
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 
 using namespace minnorm;
@@ -26,7 +26,8 @@ int main() {
     CHECK_NEAR(V.sigma(x), x.squaredNorm(), 1e-12);
   }
   CHECK_THROWS(QuadraticClf<4>(-P, Matrix<4, 4>::Identity(), 2.0));
-  CHECK_THROWS(QuadraticClf<4>(Matrix<4, 4>(Vector<4>(1, 1, 1, 0).asDiagonal()), Matrix<4, 4>::Identity(), 2.0));  // singular
+  CHECK_THROWS(
+      QuadraticClf<4>(Matrix<4, 4>(Vector<4>(1, 1, 1, 0).asDiagonal()), Matrix<4, 4>::Identity(), 2.0));  // singular
   CHECK_THROWS(QuadraticClf<4>(P, Matrix<4, 4>::Identity(), 0.0));
   return minnorm_test::report();
 }

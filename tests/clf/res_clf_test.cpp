@@ -2,8 +2,8 @@
 // P solves its equation; V = eta' P_eps eta and its gradient; Vdot through yddot = mu equals the
 // derivative along eta' = F eta + G mu; under the PD law mu = -(Kp/eps^2) y - (Kd/eps) ydot,
 // Vdot <= -(c3/eps) V (the RES property); bad configs throw.
-#include "check.hpp"
 #include "minnorm/clf/res_clf.hpp"
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 
 using namespace minnorm;

@@ -1,8 +1,8 @@
 // The min-norm law of learned CLF terms: with no learned residual it is the model's min-norm controller (closed
 // form and under a box); with a residual it solves the learned constraint a + b u <= 0 with the least ||u||; the
 // margin asks (1 + margin) sigma; bad arguments are refused.
-#include "check.hpp"
 #include "minnorm/control/clf_terms_controller.hpp"
+#include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
@@ -34,7 +34,7 @@ int main() {
     if (a > 0) {
       ++active;
       CHECK_NEAR(a + b.dot(u.transpose()), 0.0, 1e-9 * (1 + std::abs(a)));  // on the boundary
-      CHECK_NEAR(u.norm(), a / b.norm(), 1e-9 * (1 + u.norm()));              // the least-norm point of it
+      CHECK_NEAR(u.norm(), a / b.norm(), 1e-9 * (1 + u.norm()));            // the least-norm point of it
     } else {
       CHECK(u.isZero());
     }

@@ -3,8 +3,8 @@
 // problems (fixed and dynamic sizes agree), infeasible and degenerate inputs, and no allocation in solve().
 #undef NDEBUG  // Eigen reports a forbidden allocation through assert: keep it in Release builds
 #define EIGEN_RUNTIME_NO_MALLOC
-#include "check.hpp"
 #include "minnorm/control/dense_qp.hpp"
+#include "check.hpp"
 #include "minnorm/control/min_norm.hpp"
 #include "minnorm/core/random.hpp"
 
@@ -24,7 +24,8 @@ static bool kkt_ok(const MH& H, const VG& g, const MA& A, const VB& b, const VZ&
     const double si = std::isfinite(b(i)) ? slack(i) : 1.0;
     if (si < -tol * (1 + std::abs(b(i)))) return fail("primal " + std::to_string(i));
     if (lambda(i) < -tol * scale) return fail("dual " + std::to_string(i));
-    if (std::abs(lambda(i) * si) > tol * scale * (1 + std::abs(b(i)))) return fail("complementarity " + std::to_string(i));
+    if (std::abs(lambda(i) * si) > tol * scale * (1 + std::abs(b(i))))
+      return fail("complementarity " + std::to_string(i));
   }
   const double stat = (H * z + g + A.transpose() * lambda).norm();
   if (stat > tol * scale) return fail("stationarity " + std::to_string(stat));
@@ -32,8 +33,8 @@ static bool kkt_ok(const MH& H, const VG& g, const MA& A, const VB& b, const VZ&
 }
 
 // The bounded min-norm problem min ||u||^2 s.t. a + b u <= 0, lo <= u <= hi as a hard QP (z = u).
-static void min_norm_as_qp(double a, const Matrix<1, 4>& bv, const Vector<4>& lo, const Vector<4>& hi,
-                           Matrix<9, 4>& A, Vector<9>& b) {
+static void min_norm_as_qp(double a, const Matrix<1, 4>& bv, const Vector<4>& lo, const Vector<4>& hi, Matrix<9, 4>& A,
+                           Vector<9>& b) {
   A.row(0) = bv;
   A.middleRows<4>(1).setIdentity();
   A.middleRows<4>(5) = -Matrix<4, 4>::Identity();
@@ -59,7 +60,8 @@ int main() {
       const double a = uniform(rng, -2, 8);
       Matrix<1, 4> bv;
       Vector<4> lo, hi;
-      for (int i = 0; i < 4; ++i) bv(i) = uniform(rng, -2, 2), lo(i) = -uniform(rng, 0.1, 2), hi(i) = uniform(rng, 0.1, 2);
+      for (int i = 0; i < 4; ++i)
+        bv(i) = uniform(rng, -2, 2), lo(i) = -uniform(rng, 0.1, 2), hi(i) = uniform(rng, 0.1, 2);
       if (t % 10 == 0) bv(t / 10 % 4) = 0;  // an input without influence
       const MinNormResult<4> ref = min_norm_bounded<4>(a, bv, lo, hi);
       Matrix<9, 4> A;
@@ -117,8 +119,10 @@ int main() {
       ++n_ok;
       max_active = std::max(max_active, r.active);
       std::string why;
-      if (kkt_ok(H, g, A, b, r.z, r.lambda, 1e-9, &why)) ++kkt;
-      else if (kkt == n_ok - 1) std::printf("KKT fails on trial %d: %s\n", t, why.c_str());
+      if (kkt_ok(H, g, A, b, r.z, r.lambda, 1e-9, &why))
+        ++kkt;
+      else if (kkt == n_ok - 1)
+        std::printf("KKT fails on trial %d: %s\n", t, why.c_str());
       if (r.objective <= 0.5 * z0.dot(H * z0) + g.dot(z0) + 1e-9) ++below_start;
       const MatrixX Hd = H, Ad = A;
       const VectorX gd = g, bd = b;

@@ -1,14 +1,14 @@
 // Min-norm solvers: closed form vs bounded with loose bounds, vs brute force on a grid, and the
 // KKT conditions of the bounded solution on random problems.
-#include "check.hpp"
 #include "minnorm/control/min_norm.hpp"
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 
 using namespace minnorm;
 
 // KKT of min ||u||^2 s.t. a + b u <= 0, lo <= u <= hi, with multiplier nu.
-static bool kkt_ok(double a, const Matrix<1, 3>& b, const Vector<3>& lo, const Vector<3>& hi,
-                   const MinNormResult<3>& r, double tol) {
+static bool kkt_ok(double a, const Matrix<1, 3>& b, const Vector<3>& lo, const Vector<3>& hi, const MinNormResult<3>& r,
+                   double tol) {
   const Vector<3>& u = r.u;
   if (((u - lo).array() < -tol).any() || ((u - hi).array() > tol).any()) return false;
   const double g = a + b.dot(u.transpose());

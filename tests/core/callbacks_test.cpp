@@ -47,7 +47,9 @@ struct NoHook {
   void end_step(CountingLearner&, int) {}
 };
 template <class Cb>
-concept TrainsWith = requires(CountingLearner& l, Rng& rng, Cb& cb) { train_learner(l, 3, rng, cb); };
+concept TrainsWith = requires(CountingLearner& l, Rng& rng, Cb& cb) {
+  train_learner(l, 3, rng, cb);
+};
 static_assert(TrainsWith<StopAt> && TrainsWith<Listen>);
 static_assert(!TrainsWith<NoHook> && !EndEpochCallback<NoHook, CountingLearner>);
 
@@ -62,7 +64,9 @@ struct Flat {
 };
 static_assert(Environment<Flat>);
 template <class Cb>
-concept SacTrainsWith = requires(Sac<double>& s, Flat& env, Rng& rng, Cb& cb) { train_sac(s, env, 5, rng, cb); };
+concept SacTrainsWith = requires(Sac<double>& s, Flat& env, Rng& rng, Cb& cb) {
+  train_sac(s, env, 5, rng, cb);
+};
 static_assert(!SacTrainsWith<Listen>);  // an epoch hook is not a step hook
 
 void check_train_learner() {

@@ -1,7 +1,7 @@
 // Samples lie in W^c and fill it uniformly: the share inside the half-size ellipsoid is 1/2^N, each
 // coordinate's mean is 0, and whitening maps the boundary to the unit sphere.
-#include "check.hpp"
 #include "minnorm/core/ellipsoid_sampling.hpp"
+#include "check.hpp"
 
 using namespace minnorm;
 

@@ -1,6 +1,6 @@
 // Seeded randomness: same seed, same numbers; normal draws have the right moments.
-#include "check.hpp"
 #include "minnorm/core/random.hpp"
+#include "check.hpp"
 
 int main() {
   minnorm::Rng a(7), b(7), c(8);

@@ -1,6 +1,6 @@
 // RK4: fourth order (error falls ~16x when dt halves) and exact for linear drift.
-#include "check.hpp"
 #include "minnorm/core/rk4.hpp"
+#include "check.hpp"
 #include "minnorm/core/types.hpp"
 
 using minnorm::Vector;

@@ -1,7 +1,7 @@
 // Summary statistics: the median of odd and even counts, unsorted input, an empty sample rejected; the
 // spread (mean, extremes, quartiles).
-#include "check.hpp"
 #include "minnorm/core/statistics.hpp"
+#include "check.hpp"
 
 using namespace minnorm;
 

@@ -8,6 +8,7 @@
 #include "minnorm_experiments/learner_comparison.hpp"
 
 using namespace minnorm;
+using namespace minnorm::experiments;
 
 static LearnerComparisonConfig tiny() {
   LearnerComparisonConfig c;
@@ -31,7 +32,8 @@ int main() {
   for (size_t i = 0; i < one.runs.size(); ++i) {
     const ComparisonRun &a = one.runs[i], &b = two.runs[i];
     CHECK(a.learner == b.learner && a.basis == b.basis && a.seed == b.seed);
-    CHECK_MSG(a.curve.size() == 2u && b.curve.size() == a.curve.size(), a.learner << "/" << a.basis << ": " << a.curve.size() << " points");
+    CHECK_MSG(a.curve.size() == 2u && b.curve.size() == a.curve.size(),
+              a.learner << "/" << a.basis << ": " << a.curve.size() << " points");
     CHECK(a.env_steps == 4 * 50 && a.curve.back().data_seconds == 4 * 50 * 0.05);
     const double oracle_loss = one.oracles[a.basis == "rbf" ? 0 : 1].report.oracle_loss;
     for (size_t k = 0; k < a.curve.size() && k < b.curve.size(); ++k) {
@@ -44,14 +46,16 @@ int main() {
   // SAC does not use the basis: the structured runs are the rbf runs, measured against another oracle.
   for (const auto& r : one.runs) {
     if (r.learner != "sac" || r.basis != "structured") continue;
-    const auto rbf = std::find_if(one.runs.begin(), one.runs.end(),
-                                  [&](const ComparisonRun& q) { return q.learner == "sac" && q.basis == "rbf" && q.seed == r.seed; });
+    const auto rbf = std::find_if(one.runs.begin(), one.runs.end(), [&](const ComparisonRun& q) {
+      return q.learner == "sac" && q.basis == "rbf" && q.seed == r.seed;
+    });
     CHECK(rbf != one.runs.end() && rbf->curve.back().loss == r.curve.back().loss);
     CHECK(rbf != one.runs.end() && rbf->curve.back().loss_gap != r.curve.back().loss_gap);
   }
   // The oracle is that of a full experiment on the same basis (another training seed): same test batch.
   PendulumExperimentConfig full = cfg.run;
-  full.learner = "pg", full.basis = "structured", full.seed = 2, full.basis_seed = cfg.basis_seed, full.progress = false;
+  full.learner = "pg", full.basis = "structured", full.seed = 2, full.basis_seed = cfg.basis_seed,
+  full.progress = false;
   const PendulumResult res = run_pendulum_experiment(full);
   CHECK_NEAR(res.oracle_loss, one.oracles[1].report.oracle_loss, 0.0);
   CHECK_NEAR(res.curve.back().loss, one.runs[3 /* pg, structured, seed 2 */].curve.back().loss, 0.0);

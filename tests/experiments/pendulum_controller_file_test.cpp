@@ -1,18 +1,19 @@
 // The learned pendulum controller as a file: a save/load round trip keeps every record bit for bit; a truncated,
 // corrupt, foreign, wrong-version or inconsistent file (valid checksum, but a NaN weight, an absurd mass, a theta of
 // the wrong length) is refused with a message saying what is wrong.
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <unistd.h>
 
 #include "check.hpp"
 #include "minnorm/clf/mechanical_clf_terms.hpp"
-#include "minnorm_experiments/pendulum_controller_file.hpp"
 #include "minnorm/io/checkpoint.hpp"
 #include "minnorm/systems/double_pendulum_clf.hpp"
+#include "minnorm_experiments/pendulum_controller_file.hpp"
 
 using namespace minnorm;
+using namespace minnorm::experiments;
 namespace fs = std::filesystem;
 
 static std::string error_of(const std::function<void()>& f) {
@@ -173,8 +174,8 @@ int main() {
     h.controller = "clf_terms";
     h.terms.centres = Eigen::Matrix<double, Eigen::Dynamic, 2>::Zero(4, 2);
     h.terms.width = 1e-300;
-    h.terms.theta = VectorX::Zero(MechanicalClfTerms<4>(RbfBasis<2>(Matrix<2, 2>::Identity(), h.terms.centres, 1.0))
-                                      .num_params());
+    h.terms.theta =
+        VectorX::Zero(MechanicalClfTerms<4>(RbfBasis<2>(Matrix<2, 2>::Identity(), h.terms.centres, 1.0)).num_params());
     refused(h, "record 'terms_width' = 1e-300, expected in [0.001, 100]");
   }
   {

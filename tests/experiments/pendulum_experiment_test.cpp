@@ -9,6 +9,7 @@
 #include "minnorm_experiments/pendulum_experiment.hpp"
 
 using namespace minnorm;
+using namespace minnorm::experiments;
 
 static PendulumExperimentConfig small(const std::string& learner, double limit) {
   PendulumExperimentConfig c;
@@ -46,7 +47,8 @@ int main() {
     CHECK_MSG(one.theta == two.theta, learner << ": theta differs between 1 and 2 threads");
     CHECK_MSG(one.loss == two.loss && one.oracle_loss == two.oracle_loss && one.model_only_loss == two.model_only_loss,
               learner << ": losses " << one.loss << " vs " << two.loss);
-    CHECK(one.learned.R_total == two.learned.R_total && one.learned.stabilized_fraction == two.learned.stabilized_fraction);
+    CHECK(one.learned.R_total == two.learned.R_total &&
+          one.learned.stabilized_fraction == two.learned.stabilized_fraction);
     CHECK(one.oracle.stabilized_fraction == two.oracle.stabilized_fraction);
     CHECK_MSG(one.curve.size() == two.curve.size() && one.curve.back().loss == two.curve.back().loss,
               learner << ": learning curve differs between 1 and 2 threads");

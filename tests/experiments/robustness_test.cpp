@@ -1,7 +1,7 @@
 // The robustness study (minnorm_experiments/robustness.hpp) on a tiny grid: --threads 1 and 2 give identical
 // walks, noiseless cells are copied to every seed, noise changes a walk, and bad grids are refused.
-#include "check.hpp"
 #include "minnorm_experiments/robustness.hpp"
+#include "check.hpp"
 
 using namespace minnorm;
 using namespace minnorm::bullet;

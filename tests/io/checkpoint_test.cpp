@@ -3,12 +3,12 @@
 // /dev/zero, a huge size are refused at once); NaN, Inf and absurd (3e38) entries behind a valid checksum
 // are refused naming record and entry; version 1 files still load; SAC training resumed from a checkpoint
 // (learner, replay, and generator) continues exactly as the uninterrupted run.
-#include <filesystem>
-#include <fstream>
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
-#include <unistd.h>
 
 #include "check.hpp"
 #include "minnorm/learn/sac_train.hpp"
@@ -110,8 +110,10 @@ int main() {
     io::CheckpointWriter w;
     Eigen::MatrixXf f = Eigen::MatrixXf::Ones(3, 2);
     Eigen::MatrixXd d = Eigen::MatrixXd::Ones(2, 2);
-    if (bad == 1e300) d(1, 0) = bad;
-    else f(2, 1) = static_cast<float>(bad);
+    if (bad == 1e300)
+      d(1, 0) = bad;
+    else
+      f(2, 1) = static_cast<float>(bad);
     w.matrix("weights", f);
     w.matrix("moments", d);
     w.save(path);
@@ -122,9 +124,10 @@ int main() {
       r.matrix("weights", f2);
       r.matrix("moments", d2);
     });
-    CHECK_MSG(contains(e, bad == 1e300 ? "record 'moments' entry (1, 0) is 1e+300" : "record 'weights' entry (2, 1) is") &&
-                  contains(e, "finite and within +-1e+18"),
-              bad << ": '" << e << "'");
+    CHECK_MSG(
+        contains(e, bad == 1e300 ? "record 'moments' entry (1, 0) is 1e+300" : "record 'weights' entry (2, 1) is") &&
+            contains(e, "finite and within +-1e+18"),
+        bad << ": '" << e << "'");
   }
   // A shape in a record's header larger than the file is refused before any allocation.
   {

@@ -100,8 +100,8 @@ int main() {
     Cli c2 = make_lists();
     CHECK(parse(c2, {"--levels", ""}) && levels.empty());
   }
-  for (const char* bad : {"1e308", "0x10", " 1e-3", "1e-3 ", "+0.1", "nan", "inf", "0", "0.1,,0.2", "0.1,",
-                         ",0.1", "abc", "1e-3,0.001"}) {
+  for (const char* bad : {"1e308", "0x10", " 1e-3", "1e-3 ", "+0.1", "nan", "inf", "0", "0.1,,0.2", "0.1,", ",0.1",
+                          "abc", "1e-3,0.001"}) {
     const std::string e = usage_error(make_lists, {"--levels", bad});
     CHECK_MSG(has(e, "--levels: "), "'" << bad << "' gave '" << e << "'");
   }
@@ -124,15 +124,15 @@ int main() {
 
   // run_app: the program's name without its folder; bad input files exit 2, write errors 1.
   {
-    const auto [rc, err] = run("/some/build/dir/prog", [] () -> int { throw UsageError("bad flag"); });
+    const auto [rc, err] = run("/some/build/dir/prog", []() -> int { throw UsageError("bad flag"); });
     CHECK_MSG(rc == 2 && err == "prog: error: bad flag\n", rc << " '" << err << "'");
   }
   {
-    const auto [rc, err] = run("prog", [] () -> int { throw ParseError("m.urdf:3: link 'x': bad"); });
+    const auto [rc, err] = run("prog", []() -> int { throw ParseError("m.urdf:3: link 'x': bad"); });
     CHECK_MSG(rc == 2 && has(err, "m.urdf:3: link 'x': bad"), rc << " '" << err << "'");
   }
   {
-    const auto [rc, err] = run("prog", [] () -> int { throw WriteError("cannot write 'out/x.json': disk full"); });
+    const auto [rc, err] = run("prog", []() -> int { throw WriteError("cannot write 'out/x.json': disk full"); });
     CHECK_MSG(rc == 1 && has(err, "cannot write 'out/x.json'"), rc << " '" << err << "'");
   }
   Json j;

@@ -28,9 +28,9 @@ int main() {
   CHECK(svg.find(">left</text>") != std::string::npos && svg.find(">right</text>") != std::string::npos);
   CHECK(svg.find("fill='#cccccc'") != std::string::npos);  // the NaN cell
   CHECK(svg.find(">-</text>") != std::string::npos);
-  CHECK(detail::rgb_hex(detail::heat_colour(0)) == "#d73027");  // low end: red
-  CHECK(detail::rgb_hex(detail::heat_colour(1)) == "#66bd63");  // high end: green
-  CHECK(detail::rgb_hex(detail::heat_colour(2)) == "#66bd63");  // clamped
+  CHECK(detail::rgb_hex(detail::heat_colour(0)) == "#d73027");                    // low end: red
+  CHECK(detail::rgb_hex(detail::heat_colour(1)) == "#66bd63");                    // high end: green
+  CHECK(detail::rgb_hex(detail::heat_colour(2)) == "#66bd63");                    // clamped
   CHECK(count(svg, "fill='#d73027'") >= 1 && count(svg, "fill='#66bd63'") >= 2);  // the 0 and the two 100s
   Heatmap bad = h;
   bad.panels[1].values.pop_back();

@@ -40,11 +40,13 @@ int main() {
   CHECK(io::printable(std::string("nul\0x", 5)) == "nul\\x00x");
   // UTF-8: kept when well formed (2, 3 and 4 bytes), escaped when not or when a C1 control (U+009B, a CSI).
   CHECK(io::printable("\xce\xb8 \xe2\x89\xa4 \xf0\x9f\x99\x82") == "\xce\xb8 \xe2\x89\xa4 \xf0\x9f\x99\x82");
-  CHECK(io::printable("\xc2\x9b" "2J") == "\\xc2\\x9b2J");
-  CHECK(io::printable("\x9b" "2J") == "\\x9b2J");
-  CHECK(io::printable("\xc0\xaf") == "\\xc0\\xaf");   // overlong '/'
+  CHECK(io::printable("\xc2\x9b"
+                      "2J") == "\\xc2\\x9b2J");
+  CHECK(io::printable("\x9b"
+                      "2J") == "\\x9b2J");
+  CHECK(io::printable("\xc0\xaf") == "\\xc0\\xaf");           // overlong '/'
   CHECK(io::printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");  // a surrogate
-  CHECK(io::printable("\xe2\x89") == "\\xe2\\x89");   // cut inside a character
+  CHECK(io::printable("\xe2\x89") == "\\xe2\\x89");           // cut inside a character
   // shorten: cut first (60 bytes), then escaped.
   const std::string long_name = std::string(70, 'a') + "\n";
   CHECK(io::shorten(long_name) == std::string(60, 'a') + "... (71 bytes)");

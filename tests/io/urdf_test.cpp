@@ -50,11 +50,12 @@ std::string gait_error(const std::string& text) {
 bool has(const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; }
 }  // namespace
 
-#define CHECK_ERROR(msg, ...)                                         \
-  do {                                                                \
-    const std::string m_ = (msg);                                     \
-    std::cout << "  error: " << m_ << "\n";                           \
-    for (const std::string& p_ : std::initializer_list<std::string>{__VA_ARGS__}) CHECK_MSG(has(m_, p_), "'" << m_ << "' lacks '" << p_ << "'"); \
+#define CHECK_ERROR(msg, ...)                                                     \
+  do {                                                                            \
+    const std::string m_ = (msg);                                                 \
+    std::cout << "  error: " << m_ << "\n";                                       \
+    for (const std::string& p_ : std::initializer_list<std::string>{__VA_ARGS__}) \
+      CHECK_MSG(has(m_, p_), "'" << m_ << "' lacks '" << p_ << "'");              \
   } while (false)
 
 int main() {
@@ -78,10 +79,13 @@ int main() {
   const std::string L = "broken.urdf:";
   // Missing attribute (line of <mass> in the torso).
   CHECK_ERROR(urdf_error(replace_once(good, "<mass value=\"12.0\"/>", "<mass/>")),
-              L + std::to_string(line_of(good, "<mass value=\"12.0\"/>")) + ":", "link 'torso'", "missing attribute 'value'");
+              L + std::to_string(line_of(good, "<mass value=\"12.0\"/>")) + ":", "link 'torso'",
+              "missing attribute 'value'");
   // Unknown element.
-  CHECK_ERROR(urdf_error(replace_once(good, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><dynamics damping=\"0.1\"/>")),
-              L + std::to_string(line_of(good, "<axis xyz=\"0 1 0\"/>")) + ":", "joint 'q1_right'", "unsupported element <dynamics>");
+  CHECK_ERROR(
+      urdf_error(replace_once(good, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><dynamics damping=\"0.1\"/>")),
+      L + std::to_string(line_of(good, "<axis xyz=\"0 1 0\"/>")) + ":", "joint 'q1_right'",
+      "unsupported element <dynamics>");
   CHECK_ERROR(urdf_error(replace_once(good, "<link name=\"torso\">", "<gazebo/><link name=\"torso\">")),
               "unsupported element <gazebo>");
   // Bad number.
@@ -97,9 +101,11 @@ int main() {
   CHECK_ERROR(urdf_error(replace_once(good, "<axis xyz=\"0 1 0\"/>", "")),
               L + std::to_string(line_of(good, "<joint name=\"q1_right\"")) + ":", "joint 'q1_right': missing <axis>");
   // Mismatched closing tag.
-  CHECK_ERROR(urdf_error(replace_once(good, "</inertial>", "</inertia>")), "closing tag </inertia> does not match <inertial>");
+  CHECK_ERROR(urdf_error(replace_once(good, "</inertial>", "</inertia>")),
+              "closing tag </inertia> does not match <inertial>");
   // Unsupported joint type and axis.
-  CHECK_ERROR(urdf_error(replace_once(good, "type=\"revolute\"", "type=\"prismatic\"")), "type 'prismatic' not supported");
+  CHECK_ERROR(urdf_error(replace_once(good, "type=\"revolute\"", "type=\"prismatic\"")),
+              "type 'prismatic' not supported");
   CHECK_ERROR(urdf_error(replace_once(good, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"1 0 0\"/>")), "axis must be 0 1 0");
   // Asymmetric legs, unknown link, missing transmission, bad transmission value, DOCTYPE, entities.
   {
@@ -173,6 +179,7 @@ int main() {
   CHECK_ERROR(gait_error(replace_once(g, "dq0 ", "dq9 ")), "unknown key 'dq9'");
   CHECK_ERROR(gait_error(replace_once(g, "theta_minus 2.903", "# theta_minus 2.903")), "missing key 'theta_minus'");
   CHECK_ERROR(gait_error(g + "q0 1 2 3 4 5 6 7\n"), "key 'q0' repeated");
-  CHECK_ERROR(gait_error(replace_once(g, "theta_plus  3.384545423940834", "theta_plus  2.0")), "must exceed theta_minus");
+  CHECK_ERROR(gait_error(replace_once(g, "theta_plus  3.384545423940834", "theta_plus  2.0")),
+              "must exceed theta_minus");
   return minnorm_test::report();
 }

@@ -1,7 +1,7 @@
 // ARS lowers the loss of the toy problem from rewards alone, and is deterministic for a seed.
+#include "minnorm/learn/ars.hpp"
 #include "check.hpp"
 #include "learn/toy_problem.hpp"
-#include "minnorm/learn/ars.hpp"
 
 using namespace minnorm;
 

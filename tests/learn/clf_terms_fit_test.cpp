@@ -1,10 +1,10 @@
 // Learner "terms" on the double pendulum (truth: masses and lengths 1; model: 0.5), small budget: it meets the
 // Learner concept, sees only transitions (env_steps counts them), recovers the true plant's a and b from them, and its
 // min-norm law is close to the true u*; the same seed gives the same parameters; bad settings are refused.
+#include "minnorm/learn/clf_terms_fit.hpp"
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
-#include "minnorm/learn/clf_terms_fit.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
@@ -51,7 +51,8 @@ int main() {
   }
   CHECK_MSG(err_a < 0.03 * scale_a, "a: mean error " << err_a / 400 << ", scale " << scale_a / 400);
   CHECK_MSG(err_b < 0.03 * scale_b, "b: mean error " << err_b / 400 << ", |b| " << scale_b / 400);
-  const auto e = controller_errors(ctrl, [&](const Vector<4>& x) { return truth.act(x); }, states);
+  const auto e = controller_errors(
+      ctrl, [&](const Vector<4>& x) { return truth.act(x); }, states);
   const auto e_model = controller_errors([&](const Vector<4>& x) { return model.act(x); },
                                          [&](const Vector<4>& x) { return truth.act(x); }, states);
   CHECK_MSG(e.R_total < 0.05 && e_model.R_total > 0.5, "R_total " << e.R_total << ", model's " << e_model.R_total);

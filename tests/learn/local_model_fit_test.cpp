@@ -2,9 +2,9 @@
 // answer is the optimum of the exact data loss on its probed states (no perturbation improves it); on the
 // double pendulum its expected loss comes within a few percent of the oracle's, from transitions only;
 // the same seed gives the same answer; bad settings are refused.
+#include "minnorm/learn/local_model_fit.hpp"
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
-#include "minnorm/learn/local_model_fit.hpp"
 #include "minnorm/learn/oracle.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
@@ -47,7 +47,7 @@ int main() {
     for (int e = 0; e < 20; ++e) fit.epoch(rng);
     CHECK(fit.env_steps() == 1000);
     CHECK(fit.problem().plant.queries == 1000);  // the learner owns its copy of the plant
-    CHECK(fit.probed_states() == 333);  // 3 rollouts per state, the last one incomplete
+    CHECK(fit.probed_states() == 333);           // 3 rollouts per state, the last one incomplete
     const VectorX theta = fit.theta();
     CHECK_MSG(fit.last_solve().kkt_violation < 1e-5, "kkt violation " << fit.last_solve().kkt_violation);
     // The exact objective on the probed states: the fitted one must equal it and be minimal.
@@ -62,7 +62,8 @@ int main() {
     };
     const double best = objective(theta);
     CHECK_NEAR(fit.last_solve().loss, best, 1e-9 * best);
-    CHECK_MSG(best < objective(VectorX::Zero(P)) * 0.9, "fit " << best << " vs model-only " << objective(VectorX::Zero(P)));
+    CHECK_MSG(best < objective(VectorX::Zero(P)) * 0.9,
+              "fit " << best << " vs model-only " << objective(VectorX::Zero(P)));
     int lower = 0;
     for (int t = 0; t < 30; ++t) {
       VectorX d(P);
@@ -82,11 +83,12 @@ int main() {
       return VectorX(fit.theta());
     };
     const VectorX theta = run(7);
-    CHECK(theta == run(7));   // same seed, same numbers
+    CHECK(theta == run(7));  // same seed, same numbers
     CHECK(theta != run(8));
     Rng erng(11);
     const auto oracle_states = region.sample(erng, 2000), test = region.sample(erng, 5000);
-    const PenaltySolution orc = oracle_minimize(policy, plant, clf, oracle_states, lambda, {}, LocalModelFitConfig{}.theta_ridge);
+    const PenaltySolution orc =
+        oracle_minimize(policy, plant, clf, oracle_states, lambda, {}, LocalModelFitConfig{}.theta_ridge);
     const double fit_loss = data_loss(policy, theta, plant, clf, test, lambda);
     const double oracle_loss = data_loss(policy, orc.theta, plant, clf, test, lambda);
     const double model_loss = data_loss(policy, VectorX::Zero(P), plant, clf, test, lambda);

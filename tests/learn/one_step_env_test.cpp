@@ -1,8 +1,8 @@
 // One-step residual environment: it owns what it is given (built from temporaries, it still works), reset draws
 // from the region, step applies u = u_m + scale a through the residual bound, and its reward is
 // -reward_scale (||u||^2 + lambda max(0, Delta~)) computed here by hand; actions outside [-1, 1] are refused.
-#include "check.hpp"
 #include "minnorm/learn/one_step_env.hpp"
+#include "check.hpp"
 
 using namespace minnorm;
 
@@ -12,8 +12,8 @@ struct Gain {  // u_m = -2 x
 };
 OneStepResidualEnv<Gain, detail::Hold1, detail::Bowl1> make_env() {
   // Every argument a temporary that dies here: the environment must keep its own copies.
-  return {Gain{}, detail::Hold1{}, detail::Bowl1{}, EllipsoidSampler<1>(Matrix<1, 1>::Identity(), 0.25),
-          /*lambda*/ 100.0, /*scale*/ 3.0, /*reward_scale*/ 0.5};
+  return {Gain{},           detail::Hold1{}, detail::Bowl1{},     EllipsoidSampler<1>(Matrix<1, 1>::Identity(), 0.25),
+          /*lambda*/ 100.0, /*scale*/ 3.0,   /*reward_scale*/ 0.5};
 }
 }  // namespace
 

@@ -1,9 +1,9 @@
 // The oracle's solution satisfies its optimality conditions: the interior-point duality gap is closed, the hinge
 // multipliers are complementary to the margins, and no random perturbation of theta lowers the exact data loss.
+#include "minnorm/learn/oracle.hpp"
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
-#include "minnorm/learn/oracle.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/systems/double_pendulum.hpp"

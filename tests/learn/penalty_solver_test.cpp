@@ -194,8 +194,8 @@ int main() {
         ++kink, at_kink.push_back(i);
       }
     }
-    CHECK_MSG(active > 0 && inactive > 0, "not a test of the hinge: " << active << " active, " << inactive
-                                                                      << " inactive states");
+    CHECK_MSG(active > 0 && inactive > 0,
+              "not a test of the hinge: " << active << " active, " << inactive << " inactive states");
     CHECK_MSG(bad == 0, bad << " states violate complementarity");
     CHECK_MSG(g.norm() / g_scale < 1e-6, "stationarity residual " << g.norm() / g_scale);
     // The same from the problem alone: multipliers of the kink states, fitted to cancel the rest of the gradient,
@@ -212,8 +212,7 @@ int main() {
     } else {
       CHECK_MSG(g_fixed.norm() / g_scale < 1e-6, "stationarity residual " << g_fixed.norm() / g_scale);
     }
-    std::printf("random problem: %d active, %d inactive, %d at the kink; loss %.10g\n", active, inactive, kink,
-                r.loss);
+    std::printf("random problem: %d active, %d inactive, %d at the kink; loss %.10g\n", active, inactive, kink, r.loss);
     // Convex: no nearby point is lower.
     int lower = 0;
     for (int t = 0; t < 40; ++t) {

@@ -1,8 +1,8 @@
 // The policy-gradient estimator is unbiased on a toy problem with a closed-form smoothed loss, and a
 // short seeded run on the double pendulum lowers the data loss and the CLF violations.
+#include "minnorm/learn/policy_gradient.hpp"
 #include "check.hpp"
 #include "learn/toy_problem.hpp"
-#include "minnorm/learn/policy_gradient.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
 #include "minnorm/eval/controller_metrics.hpp"
 #include "minnorm/learn/oracle.hpp"
@@ -42,8 +42,8 @@ int main() {
                                        : toy::smoothed_gradient(theta, lambda, cfg.noise);
       for (int i = 0; i < 2; ++i)
         CHECK_MSG(std::abs(mean(i) - exact(i)) < 4 * se(i) + 2e-3 * std::abs(exact(i)),
-                  (orthogonal ? "orthogonal" : "gaussian") << " component " << i << ": estimate " << mean(i) << " +- "
-                                                           << se(i) << ", exact " << exact(i));
+                  (orthogonal ? "orthogonal" : "gaussian")
+                      << " component " << i << ": estimate " << mean(i) << " +- " << se(i) << ", exact " << exact(i));
       CHECK(pg.env_steps() == static_cast<long>(reps) * cfg.rollouts);
     }
   }

@@ -2,8 +2,8 @@
 // uniformly, reproducibly from a seed, and without allocating once the batch is sized.
 #undef NDEBUG  // Eigen reports a forbidden allocation through assert: keep it in Release builds
 #define EIGEN_RUNTIME_NO_MALLOC
-#include "check.hpp"
 #include "minnorm/learn/replay_buffer.hpp"
+#include "check.hpp"
 
 using Eigen::VectorXd;
 

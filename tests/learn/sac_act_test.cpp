@@ -70,13 +70,14 @@ int main() {
   // The learner's controller: one value called from both threads, each call in its caller's workspace, and
   // the convenience call (a workspace of its thread) agrees, also after that workspace served another actor.
   const SacResidualController<ZeroBase, kObs, kAct> ctrl(
-      std::make_shared<const ResidualMlpPolicy<float>>(model.actor, ResidualBound(kAct, 1.0)),
-      ZeroBase{});
+      std::make_shared<const ResidualMlpPolicy<float>>(model.actor, ResidualBound(kAct, 1.0)), ZeroBase{});
   auto call = [&](int i, SquashedGaussianEvalWorkspace<float>& ws) { return ctrl(xs[static_cast<size_t>(i)], ws); };
-  const auto c1 = run<SquashedGaussianEvalWorkspace<float>>(1, call), c2 = run<SquashedGaussianEvalWorkspace<float>>(2, call);
+  const auto c1 = run<SquashedGaussianEvalWorkspace<float>>(1, call),
+             c2 = run<SquashedGaussianEvalWorkspace<float>>(2, call);
   differ = 0;
   for (int i = 0; i < kInputs; ++i)
-    differ += c1[static_cast<size_t>(i)] != c2[static_cast<size_t>(i)] || c1[static_cast<size_t>(i)] != one[static_cast<size_t>(i)];
+    differ += c1[static_cast<size_t>(i)] != c2[static_cast<size_t>(i)] ||
+              c1[static_cast<size_t>(i)] != one[static_cast<size_t>(i)];
   CHECK_MSG(differ == 0, differ << " controller outputs differ (threads or from sac_act_deterministic)");
   CHECK(ctrl(xs[3]) == c1[3]);
   {

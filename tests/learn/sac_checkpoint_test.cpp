@@ -36,7 +36,9 @@ static void check_same(const Sac<Scalar>& a, const Sac<Scalar>& b) {
   CHECK(ma.q1_target.params() == mb.q1_target.params() && ma.q2_target.params() == mb.q2_target.params());
   CHECK(ma.log_alpha == mb.log_alpha);
   const auto &sa = a.state(), &sb = b.state();
-  for (auto [x, y] : {std::pair{&sa.actor_opt, &sb.actor_opt}, {&sa.q1_opt, &sb.q1_opt}, {&sa.q2_opt, &sb.q2_opt},
+  for (auto [x, y] : {std::pair{&sa.actor_opt, &sb.actor_opt},
+                      {&sa.q1_opt, &sb.q1_opt},
+                      {&sa.q2_opt, &sb.q2_opt},
                       {&sa.alpha_opt, &sb.alpha_opt}})
     CHECK(x->m() == y->m() && x->v() == y->v() && x->t() == y->t());
   CHECK(sa.updates == sb.updates && sa.env_steps == sb.env_steps);

@@ -66,8 +66,9 @@ static void check_update_gradients() {
   sa << batch.obs, batch.action;
   nn::MlpWorkspace<double> w1, w2;
   const MatrixXd q1n = before.q1_target().forward(next_sa, w1), q2n = before.q2_target().forward(next_sa, w2);
-  const Eigen::RowVectorXd y = batch.reward.array() + 0.99 * (1 - batch.terminated.array()) *
-                                                          (q1n.array().min(q2n.array()) - alpha * next_pi.log_prob.array());
+  const Eigen::RowVectorXd y =
+      batch.reward.array() +
+      0.99 * (1 - batch.terminated.array()) * (q1n.array().min(q2n.array()) - alpha * next_pi.log_prob.array());
   auto critic_loss = [&](const nn::Mlp<double>& q, const VectorXd& p) {
     nn::Mlp<double> net = q;
     net.params() = p;
@@ -75,10 +76,12 @@ static void check_update_gradients() {
     return 0.5 * (net.forward(sa, w) - y).squaredNorm() / 7.0;
   };
   Sac<double> b2 = before;
-  const VectorXd f1 = minnorm_test::fd_gradient([&](const VectorXd& p) { return critic_loss(b2.q1(), p); }, b2.q1().params());
+  const VectorXd f1 =
+      minnorm_test::fd_gradient([&](const VectorXd& p) { return critic_loss(b2.q1(), p); }, b2.q1().params());
   CHECK_MSG((sac.last_q1_grad() - f1).cwiseAbs().maxCoeff() <= minnorm_test::fd_tolerance(f1),
             "critic grad err " << (sac.last_q1_grad() - f1).cwiseAbs().maxCoeff());
-  const VectorXd f2 = minnorm_test::fd_gradient([&](const VectorXd& p) { return critic_loss(b2.q2(), p); }, b2.q2().params());
+  const VectorXd f2 =
+      minnorm_test::fd_gradient([&](const VectorXd& p) { return critic_loss(b2.q2(), p); }, b2.q2().params());
   CHECK((sac.last_q2_grad() - f2).cwiseAbs().maxCoeff() <= minnorm_test::fd_tolerance(f2));
 
   // Actor loss mean(alpha log pi - min Q) through the critics after their step, same eps.
@@ -161,9 +164,9 @@ int main() {
     Rng rng(7);
     SacUpdateStats last;
     train_sac(sac, env, 3000, rng, end_step_callback([&](auto&, const SacStepInfo& i) {
-      if (i.update) last = *i.update;
-      return false;
-    }));
+                if (i.update) last = *i.update;
+                return false;
+              }));
     double worst = 0;
     for (double o : {-0.8, 0.0, 0.7}) {
       worst = std::max(worst, std::abs(sac.act_deterministic(Vector<2>(o, -o))(0) - 0.5));

@@ -1,9 +1,9 @@
 // Penalty loss: Delta~ tends to the continuous-time grad V (f + g u) + sigma as dt -> 0; the loss of a
 // residual RBF policy is convex in theta along random segments on a fixed sample set (the paper's
 // lemma), exactly with the continuous-time Delta and within rounding with the dt = 0.01 data estimate.
+#include "minnorm/loss/penalty_loss.hpp"
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
-#include "minnorm/loss/penalty_loss.hpp"
 #include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/systems/double_pendulum.hpp"

@@ -1,6 +1,6 @@
 // Activations: values (our double tanh against std::tanh, saturation) and backward by finite differences.
-#include "check.hpp"
 #include "minnorm/nn/activations.hpp"
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 #include "nn/fd.hpp"
 

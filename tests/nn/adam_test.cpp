@@ -1,6 +1,6 @@
 // Adam: one step matches the PyTorch formula by hand; it minimizes a badly scaled quadratic.
-#include "check.hpp"
 #include "minnorm/nn/adam.hpp"
+#include "check.hpp"
 
 using Eigen::VectorXd;
 

@@ -1,6 +1,6 @@
 // Dense layer: forward is W X + b; every backward output matches finite differences.
-#include "check.hpp"
 #include "minnorm/nn/dense.hpp"
+#include "check.hpp"
 #include "nn/fd.hpp"
 
 using Eigen::MatrixXd;

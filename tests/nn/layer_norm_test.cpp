@@ -1,6 +1,6 @@
 // LayerNorm: each column has mean beta and (biased) std gamma; backward matches finite differences.
-#include "check.hpp"
 #include "minnorm/nn/layer_norm.hpp"
+#include "check.hpp"
 #include "minnorm/core/random.hpp"
 #include "nn/fd.hpp"
 
@@ -17,7 +17,8 @@ int main() {
   minnorm::fill_normal(R, rng);
   minnorm::fill_normal(gamma, rng);
   minnorm::fill_normal(beta, rng);
-  auto forward = [&](MatrixXd z, const VectorXd& g, const VectorXd& b, MatrixXd* xhat = nullptr, RowVectorXd* is = nullptr) {
+  auto forward = [&](MatrixXd z, const VectorXd& g, const VectorXd& b, MatrixXd* xhat = nullptr,
+                     RowVectorXd* is = nullptr) {
     MatrixXd y(w, B);
     RowVectorXd inv(B);
     minnorm::nn::layer_norm_forward(z, inv, g, b, y, 1e-5);
@@ -39,8 +40,8 @@ int main() {
   auto loss = [&](const MatrixXd& z, const VectorXd& g, const VectorXd& b) {
     return (R.array() * forward(z, g, b).array()).sum();
   };
-  const VectorXd fz = minnorm_test::fd_gradient([&](const VectorXd& z) { return loss(z.reshaped(w, B), gamma, beta); },
-                                                Z.reshaped());
+  const VectorXd fz =
+      minnorm_test::fd_gradient([&](const VectorXd& z) { return loss(z.reshaped(w, B), gamma, beta); }, Z.reshaped());
   const VectorXd fg = minnorm_test::fd_gradient([&](const VectorXd& g) { return loss(Z, g, beta); }, gamma);
   const VectorXd fb = minnorm_test::fd_gradient([&](const VectorXd& b) { return loss(Z, gamma, b); }, beta);
   CHECK_MATRIX_NEAR(VectorXd(dZ.reshaped()), fz, minnorm_test::fd_tolerance(fz));

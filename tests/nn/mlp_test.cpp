@@ -1,7 +1,7 @@
 // MLP: shapes, seeded init, and the backward pass (parameters and input) against finite differences,
 // with and without LayerNorm, tanh and relu; float agrees with double.
-#include "check.hpp"
 #include "minnorm/nn/mlp.hpp"
+#include "check.hpp"
 #include "nn/fd.hpp"
 
 using Eigen::MatrixXd;

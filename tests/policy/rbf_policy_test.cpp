@@ -1,8 +1,8 @@
 // RBF policies: features times theta equals act(x, theta) (plain and structured); the residual form
 // adds u_m; with theta = 0 the residual policy is the model's controller; bad theta is rejected.
+#include "minnorm/policy/rbf_policy.hpp"
 #include "check.hpp"
 #include "minnorm/control/min_norm_controller.hpp"
-#include "minnorm/policy/rbf_policy.hpp"
 #include "minnorm/policy/residual_policy.hpp"
 #include "minnorm/policy/structured_basis.hpp"
 #include "minnorm/systems/double_pendulum.hpp"
@@ -53,7 +53,8 @@ int main() {
     for (int t = 0; t < 20; ++t) {
       const Vector<4> x = region.sample(rng);
       const Vector<2> u = p.act(x);
-      for (int bytes = 16; bytes <= 64; bytes += 16) CHECK_MSG(act_shifted(p, x, bytes) == u, "stack shifted by " << bytes);
+      for (int bytes = 16; bytes <= 64; bytes += 16)
+        CHECK_MSG(act_shifted(p, x, bytes) == u, "stack shifted by " << bytes);
     }
   }
   // Structured multipliers carry u_m itself: m = [u_m; b / (||b||^2 + floor)].

@@ -1,8 +1,8 @@
 // Residual MLP policy and its bound: starts near u_m (|residual| tiny against its scale), stays within the
 // scale bound and the actuator box, composes normalized actions as clip(u_m + S . clip(a)), and reads its
 // actor only (two workspaces give the same answer as one).
-#include "check.hpp"
 #include "minnorm/policy/residual_mlp_policy.hpp"
+#include "check.hpp"
 
 using Eigen::VectorXd;
 using namespace minnorm;

@@ -1,8 +1,8 @@
 // Squashed Gaussian: log-prob equals the change-of-variables density computed directly; the
 // reparameterized gradient of L = sum(R . a) + sum(c . log pi) matches finite differences in the
 // parameters; clamped log std has zero gradient; same seed, same samples.
-#include "check.hpp"
 #include "minnorm/policy/squashed_gaussian.hpp"
+#include "check.hpp"
 #include "nn/fd.hpp"
 
 using Eigen::MatrixXd;

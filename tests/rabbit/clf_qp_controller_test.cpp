@@ -41,7 +41,7 @@ int main() {
     CHECK(tight.last_ok());
     CHECK(u.cwiseAbs().maxCoeff() <= 5.0 + 1e-9);
     CHECK(a + (b * u)(0) <= tight.last_delta() + 1e-6);  // the CLF row holds with the slack
-    CHECK(tight.last_delta() > 0);                        // the box binds: the slack is used
+    CHECK(tight.last_delta() > 0);                       // the box binds: the slack is used
   }
   // On the gait's own states: the QP (huge p, the closed form's box) against the min-norm controller.
   RabbitController mn(model, gait);

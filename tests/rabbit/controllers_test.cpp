@@ -2,8 +2,8 @@
 // a > 0, else u = 0; bounded (a) stays in the box and equals the closed form when the box is loose;
 // (b) makes Vdot = -(c3/eps) V through yddot; (c) makes yddot the PD target; a true-model (x2)
 // controller gives exactly twice the torque; L_f V, L_g V against finite differences of V along the flow.
-#include "check.hpp"
 #include "minnorm/rabbit/controllers.hpp"
+#include "check.hpp"
 
 using namespace minnorm;
 using namespace minnorm::rabbit;

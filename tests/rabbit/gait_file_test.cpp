@@ -43,11 +43,14 @@ int main() {
   const struct {
     std::string from, to, expect;
   } cases[] = {
-      {"2.42225522164138 ", "1e300 ", "key 'alpha_q1R' value 1 is 1e+300: outside the physical range [-12.57, 12.57] rad"},
+      {"2.42225522164138 ", "1e300 ",
+       "key 'alpha_q1R' value 1 is 1e+300: outside the physical range [-12.57, 12.57] rad"},
       {"2.94002391033518", "13", "key 'alpha_q1R' value 6 is 13: outside the physical range [-12.57, 12.57] rad"},
       {"theta_minus 2.903323878938605", "theta_minus -1e300", "key 'theta_minus' value 1 is -1e+300: outside"},
-      {"q0       -0.161463255651884", "q0       -11", "key 'q0' value 1 is -11: outside the physical range [-10, 10] m"},
-      {"dq0       0.781190436522269", "dq0       1e300", "key 'dq0' value 1 is 1e+300: outside the physical range [-100, 100] m/s"},
+      {"q0       -0.161463255651884", "q0       -11",
+       "key 'q0' value 1 is -11: outside the physical range [-10, 10] m"},
+      {"dq0       0.781190436522269", "dq0       1e300",
+       "key 'dq0' value 1 is 1e+300: outside the physical range [-100, 100] m/s"},
       {"-4.476488", "-400", "key 'dq_minus' value 7 is -400: outside the physical range [-100, 100] rad/s"},
   };
   for (const auto& c : cases) {

@@ -1,8 +1,8 @@
 // Gait: Bezier endpoints are the first and last coefficients; first and second derivatives against
 // finite differences (also outside [0, 1], tau is not clamped); phase of the published states
 // (tau 0.049 after impact, about 1.04 before); the gait file in models/ equals the published gait.
-#include "check.hpp"
 #include "minnorm/rabbit/gait.hpp"
+#include "check.hpp"
 #include "minnorm/rabbit/gait_file.hpp"
 
 using namespace minnorm::rabbit;

@@ -19,14 +19,15 @@ HybridSimResult run(double c, double p, Law law, double limit = std::numeric_lim
   const RabbitController ctl(default_model(c), g, cc);
   HybridSimConfig sc;
   sc.max_steps = 50;
-  return simulate_hybrid(default_model(p), g, [&](const Q& q, const Q& v) { return ctl.act(q, v); }, g.q0, g.dq0, sc);
+  return simulate_hybrid(
+      default_model(p), g, [&](const Q& q, const Q& v) { return ctl.act(q, v); }, g.q0, g.dq0, sc);
 }
 void print(const char* law, double c, double p, const HybridSimResult& r) {
   std::cout << law << " (" << c << "," << p << "): steps " << r.steps;
   if (r.fell) std::cout << ", fell at " << r.fall_time << " s";
-  std::cout << ", steps before the toe pulls " << r.steps_before_pull << ", speed " << r.mean_speed
-            << ", torque rms " << r.torque_rms << " peak " << r.torque_peak << ", ||y|| rms " << r.y_rms
-            << ", min Fz " << r.min_stance_fz << ", max |Fx/Fz| " << r.max_stance_friction_ratio << ", last change "
+  std::cout << ", steps before the toe pulls " << r.steps_before_pull << ", speed " << r.mean_speed << ", torque rms "
+            << r.torque_rms << " peak " << r.torque_peak << ", ||y|| rms " << r.y_rms << ", min Fz " << r.min_stance_fz
+            << ", max |Fx/Fz| " << r.max_stance_friction_ratio << ", last change "
             << (r.records.empty() ? 0.0 : r.records.back().state_change) << "\n";
 }
 }  // namespace

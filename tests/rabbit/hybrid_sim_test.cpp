@@ -3,9 +3,9 @@
 // rms 21.5 N m; the same law on the x2 plant falls within a few steps; the true-model law on the x2 plant walks with
 // twice the torque. The full 50-step table is in hybrid_sim_table_test (slow).
 // The gait's design step, time and speed (gait_design).
+#include "minnorm/rabbit/hybrid_sim.hpp"
 #include "check.hpp"
 #include "minnorm/rabbit/controllers.hpp"
-#include "minnorm/rabbit/hybrid_sim.hpp"
 
 using namespace minnorm::rabbit;
 
@@ -17,7 +17,8 @@ HybridSimResult run(double c, double p, Law law, int steps) {
   const RabbitController ctl(default_model(c), g, cc);
   HybridSimConfig sc;
   sc.max_steps = steps;
-  return simulate_hybrid(default_model(p), g, [&](const Q& q, const Q& v) { return ctl.act(q, v); }, g.q0, g.dq0, sc);
+  return simulate_hybrid(
+      default_model(p), g, [&](const Q& q, const Q& v) { return ctl.act(q, v); }, g.q0, g.dq0, sc);
 }
 void print(const char* name, const HybridSimResult& r) {
   std::cout << name << ": steps " << r.steps << (r.fell ? " FELL at " : " ") << (r.fell ? r.fall_time : r.time)

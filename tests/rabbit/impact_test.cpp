@@ -1,9 +1,9 @@
 // Impact: the published pre-impact state maps to the published post-impact state (FROST's gait) within
 // 1e-3; the landing toe stops; the impact is valid (friction cone, lift-off); without the rotor
 // inertia the knee velocity is very different (4.08 rad/s instead of -0.55).
+#include "minnorm/rabbit/impact.hpp"
 #include "check.hpp"
 #include "minnorm/rabbit/gait.hpp"
-#include "minnorm/rabbit/impact.hpp"
 
 using namespace minnorm::rabbit;
 

@@ -1,6 +1,6 @@
 # One namespace scheme (docs/architecture.md, "Namespaces"): every header and compiled source opens, at the top
-# level, only its folder's namespace (its internals may nest `detail` or an anonymous namespace in it, or open
-# <namespace>::detail). Fails naming
+# level, only its folder's namespace (its internals may nest `detail`, `<something>_detail` or an anonymous
+# namespace in it, or open <namespace>::detail). Fails naming
 # file:line and the namespace expected. Usage: cmake -DSOURCE_DIR=<repository> [-DMIN_FILES=n] -P namespaces.cmake
 # (MIN_FILES, default 50: fewer files found means a wrong SOURCE_DIR).
 cmake_policy(VERSION 3.20)
@@ -38,16 +38,21 @@ foreach(f ${files})
     continue()
   endif()
   math(EXPR checked "${checked} + 1")
-  file(STRINGS "${f}" lines)
+  # One list entry per line: brackets and semicolons would make CMake merge or split entries.
+  file(READ "${f}" text)
+  string(REPLACE "[" "(" text "${text}")
+  string(REPLACE "]" ")" text "${text}")
+  string(REPLACE ";" "," text "${text}")
+  string(REPLACE "\n" ";" lines "${text}")
   set(n 0)
   set(opened OFF)
   foreach(line IN LISTS lines)
     math(EXPR n "${n} + 1")
     if(line MATCHES "^namespace ([A-Za-z_:]+) {")
       set(ns "${CMAKE_MATCH_1}")
-      if(ns STREQUAL expected)
+      if(ns STREQUAL expected OR ns MATCHES "^${expected}::[a-z_]*detail$")
         set(opened ON)
-      elseif(NOT (ns STREQUAL "${expected}::detail" OR (opened AND ns STREQUAL "detail")))
+      elseif(NOT (ns MATCHES "^${expected}::[a-z_]*detail$" OR (opened AND ns MATCHES "^[a-z_]*detail$")))
         string(APPEND bad "\n  ${rel}:${n}: namespace ${ns}, expected ${expected}")
       endif()
     endif()

@@ -1,9 +1,9 @@
 // Double pendulum physics: energy conserved with zero input; M symmetric positive definite;
 // f + g u equals the direct dynamics; at rest hanging down the potential is -(m1+m2) g l1 - m2 g l2.
+#include "minnorm/systems/double_pendulum.hpp"
 #include "check.hpp"
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/rk4.hpp"
-#include "minnorm/systems/double_pendulum.hpp"
 
 using namespace minnorm;
 

@@ -1,8 +1,8 @@
 // Pendulum-v1: one step by hand (semi-implicit Euler, reward on the pre-step state), clipping of
 // torque and speed, angle wrapping, 200-step truncation (never termination), seeded resets, and
 // physics: without torque the hanging pendulum stays put and the upright one falls.
-#include "check.hpp"
 #include "minnorm/systems/pendulum_swingup.hpp"
+#include "check.hpp"
 
 using minnorm::PendulumSwingup;
 

@@ -24,8 +24,8 @@ using SameMatrix = std::type_identity_t<Mat>;
 template <class Mat = MatrixX>
 Mat solve_lyapunov(const SameMatrix<Mat>& A, const SameMatrix<Mat>& Q) {
   const Eigen::Index n = A.rows();
-  MINNORM_REQUIRE(A.cols() == n && Q.rows() == n && Q.cols() == n, "solve_lyapunov: A is ", A.rows(), "x",
-                  A.cols(), ", Q is ", Q.rows(), "x", Q.cols());
+  MINNORM_REQUIRE(A.cols() == n && Q.rows() == n && Q.cols() == n, "solve_lyapunov: A is ", A.rows(), "x", A.cols(),
+                  ", Q is ", Q.rows(), "x", Q.cols());
   MINNORM_REQUIRE(n <= 40, "solve_lyapunov: n = ", n, " is too large for the Kronecker form (n <= 40)");
   MINNORM_CHECK_FINITE(A, "solve_lyapunov: A");
   MINNORM_CHECK_FINITE(Q, "solve_lyapunov: Q");
@@ -60,8 +60,7 @@ template <class Mat = MatrixX>
 Mat solve_care(const SameMatrix<Mat>& A, const SameMatrix<Mat>& B, const SameMatrix<Mat>& Q, const SameMatrix<Mat>& R,
                int newton_steps = 20, double tol = 1e-12) {
   const Eigen::Index n = A.rows(), m = B.cols();
-  MINNORM_REQUIRE(A.cols() == n && B.rows() == n && Q.rows() == n && Q.cols() == n && R.rows() == m &&
-                      R.cols() == m,
+  MINNORM_REQUIRE(A.cols() == n && B.rows() == n && Q.rows() == n && Q.cols() == n && R.rows() == m && R.cols() == m,
                   "solve_care: A ", A.rows(), "x", A.cols(), ", B ", B.rows(), "x", B.cols(), ", Q ", Q.rows(), "x",
                   Q.cols(), ", R ", R.rows(), "x", R.cols());
   const Eigen::LLT<Mat> Rllt(R);

@@ -25,7 +25,10 @@ class ClfTermsController {
   // input_limit: |u_j| <= input_limit (infinity: none). margin: the law asks dV/dt <= -(1 + margin) sigma.
   ClfTermsController(Model model, std::shared_ptr<const Terms> terms, VectorX theta,
                      double input_limit = std::numeric_limits<double>::infinity(), double margin = 0)
-      : model_(std::move(model)), terms_(std::move(terms)), theta_(std::move(theta)), limit_(input_limit),
+      : model_(std::move(model)),
+        terms_(std::move(terms)),
+        theta_(std::move(theta)),
+        limit_(input_limit),
         margin_(margin) {
     MINNORM_REQUIRE(terms_ != nullptr, "ClfTermsController: no features");
     MINNORM_REQUIRE(theta_.size() == terms_->num_params(), "ClfTermsController: theta has ", theta_.size(),

@@ -31,11 +31,16 @@ enum class QpStatus {
 
 inline const char* qp_status_name(QpStatus s) {
   switch (s) {
-    case QpStatus::optimal: return "optimal";
-    case QpStatus::infeasible: return "infeasible";
-    case QpStatus::not_positive_definite: return "not_positive_definite";
-    case QpStatus::max_iterations: return "max_iterations";
-    case QpStatus::non_finite_input: return "non_finite_input";
+    case QpStatus::optimal:
+      return "optimal";
+    case QpStatus::infeasible:
+      return "infeasible";
+    case QpStatus::not_positive_definite:
+      return "not_positive_definite";
+    case QpStatus::max_iterations:
+      return "max_iterations";
+    case QpStatus::non_finite_input:
+      return "non_finite_input";
   }
   return "unknown";
 }
@@ -89,8 +94,8 @@ class DenseQp {
 
   // Factor H once (it is often constant in a control loop); false if it is not positive definite.
   bool set_hessian(const Eigen::Ref<const MatN>& H) {
-    MINNORM_REQUIRE(H.rows() == n_ && H.cols() == n_, "DenseQp: H is ", H.rows(), "x", H.cols(), ", expected ", n_,
-                    "x", n_);
+    MINNORM_REQUIRE(H.rows() == n_ && H.cols() == n_, "DenseQp: H is ", H.rows(), "x", H.cols(), ", expected ", n_, "x",
+                    n_);
     have_h_ = false;
     if (!H.allFinite()) return false;
     llt_.compute(H);
@@ -112,7 +117,8 @@ class DenseQp {
   }
 
   // Solves with H from set_hessian().
-  const Result& solve(const Eigen::Ref<const VecN>& g, const Eigen::Ref<const MatMN>& A, const Eigen::Ref<const VecM>& b) {
+  const Result& solve(const Eigen::Ref<const VecN>& g, const Eigen::Ref<const MatMN>& A,
+                      const Eigen::Ref<const VecM>& b) {
     MINNORM_REQUIRE(g.size() == n_ && A.rows() == m_ && A.cols() == n_ && b.size() == m_, "DenseQp: g has ", g.size(),
                     " entries, A is ", A.rows(), "x", A.cols(), ", b has ", b.size(), "; expected ", n_, ", ", m_, "x",
                     n_, ", ", m_);
@@ -127,10 +133,10 @@ class DenseQp {
   }
 
   // Factors H, then solves.
-  const Result& solve(const Eigen::Ref<const MatN>& H, const Eigen::Ref<const VecN>& g, const Eigen::Ref<const MatMN>& A,
-                      const Eigen::Ref<const VecM>& b) {
-    MINNORM_REQUIRE(H.rows() == n_ && H.cols() == n_, "DenseQp: H is ", H.rows(), "x", H.cols(), ", expected ", n_,
-                    "x", n_);
+  const Result& solve(const Eigen::Ref<const MatN>& H, const Eigen::Ref<const VecN>& g,
+                      const Eigen::Ref<const MatMN>& A, const Eigen::Ref<const VecM>& b) {
+    MINNORM_REQUIRE(H.rows() == n_ && H.cols() == n_, "DenseQp: H is ", H.rows(), "x", H.cols(), ", expected ", n_, "x",
+                    n_);
     if (!H.allFinite()) {
       res_.z.setZero(), res_.lambda.setZero(), res_.iterations = 0, res_.active = 0;
       return finish(QpStatus::non_finite_input);
@@ -175,9 +181,9 @@ class DenseQp {
         if (is_active(i, q)) continue;
         if (s_(i) < -threshold(A, b, i) && s_(i) < worst) worst = s_(i), p = i;
       }
-      if (p < 0) break;  // primal feasible, dual feasible: optimal
+      if (p < 0) break;             // primal feasible, dual feasible: optimal
       np_ = -A.row(p).transpose();  // the GI form n' z >= b0 with n = -A_p', b0 = -b_p
-      double u_plus = 0;  // multiplier of the constraint being added
+      double u_plus = 0;            // multiplier of the constraint being added
       // Step 2: move towards satisfying constraint p, dropping blocking constraints.
       while (true) {
         if (++iter > max_iter) {

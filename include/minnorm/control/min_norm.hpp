@@ -17,8 +17,8 @@ namespace minnorm {
 template <int NU>
 struct MinNormResult {
   Vector<NU> u;
-  bool feasible = true;    // false: no u in the box satisfies a + b u <= 0; u then minimizes a + b u
-  double multiplier = 0;   // KKT multiplier nu of the half-space (2u + nu b^T + box terms = 0)
+  bool feasible = true;   // false: no u in the box satisfies a + b u <= 0; u then minimizes a + b u
+  double multiplier = 0;  // KKT multiplier nu of the half-space (2u + nu b^T + box terms = 0)
 };
 
 // Below this ||b||^2 the half-space has no usable direction (b = 0 where a = 0 too on the
@@ -53,10 +53,10 @@ Vector<NU> min_norm_closed_form(double a, const Matrix<1, NU>& b) {
 template <int NU>
 MinNormResult<NU> min_norm_bounded(double a, const Matrix<1, NU>& b, const Vector<NU>& lo, const Vector<NU>& hi) {
   const int n = static_cast<int>(b.cols());
-  MINNORM_REQUIRE(lo.size() == n && hi.size() == n, "min_norm_bounded: b has ", n, " entries, lo ", lo.size(),
-                  ", hi ", hi.size());
-  MINNORM_REQUIRE((lo.array() <= hi.array()).all(), "min_norm_bounded: lo > hi in some entry: lo = ",
-                  lo.transpose(), ", hi = ", hi.transpose());
+  MINNORM_REQUIRE(lo.size() == n && hi.size() == n, "min_norm_bounded: b has ", n, " entries, lo ", lo.size(), ", hi ",
+                  hi.size());
+  MINNORM_REQUIRE((lo.array() <= hi.array()).all(), "min_norm_bounded: lo > hi in some entry: lo = ", lo.transpose(),
+                  ", hi = ", hi.transpose());
   MINNORM_CHECK_FINITE(a, "min_norm_bounded: a");
   MINNORM_CHECK_FINITE(b, "min_norm_bounded: b");
   auto u_of = [&](double nu) {

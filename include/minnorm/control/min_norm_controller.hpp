@@ -11,7 +11,7 @@
 namespace minnorm {
 
 template <ControlAffineSystem S, class C>
-  requires Clf<C, S::nx>
+requires Clf<C, S::nx>
 class MinNormController {
  public:
   using State = typename S::State;

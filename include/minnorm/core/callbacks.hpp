@@ -13,39 +13,35 @@
 namespace minnorm {
 
 template <class Cb, class L>
-concept EndEpochCallback = requires(Cb& cb, L& l, int e) { cb.end_epoch(l, e); };
+concept EndEpochCallback = requires(Cb& cb, L& l, int e) {
+  cb.end_epoch(l, e);
+};
 
 template <class Cb, class L, class Info>
-concept EndStepCallback = requires(Cb& cb, L& l, const Info& info) { cb.end_step(l, info); };
+concept EndStepCallback = requires(Cb& cb, L& l, const Info& info) {
+  cb.end_step(l, info);
+};
 
 // A lambda as a callback; usable as const when the lambda is (one that is not `mutable`).
 template <class F>
 struct EndEpochFunction {
   F f;
   template <class L>
-    requires std::invocable<F&, L&, int>
-  decltype(auto) end_epoch(L& l, int epoch) {
-    return f(l, epoch);
-  }
+  requires std::invocable<F&, L&, int>
+  decltype(auto) end_epoch(L& l, int epoch) { return f(l, epoch); }
   template <class L>
-    requires std::invocable<const F&, L&, int>
-  decltype(auto) end_epoch(L& l, int epoch) const {
-    return f(l, epoch);
-  }
+  requires std::invocable<const F&, L&, int>
+  decltype(auto) end_epoch(L& l, int epoch) const { return f(l, epoch); }
 };
 template <class F>
 struct EndStepFunction {
   F f;
   template <class L, class Info>
-    requires std::invocable<F&, L&, const Info&>
-  decltype(auto) end_step(L& l, const Info& info) {
-    return f(l, info);
-  }
+  requires std::invocable<F&, L&, const Info&>
+  decltype(auto) end_step(L& l, const Info& info) { return f(l, info); }
   template <class L, class Info>
-    requires std::invocable<const F&, L&, const Info&>
-  decltype(auto) end_step(L& l, const Info& info) const {
-    return f(l, info);
-  }
+  requires std::invocable<const F&, L&, const Info&>
+  decltype(auto) end_step(L& l, const Info& info) const { return f(l, info); }
 };
 template <class F>
 EndEpochFunction<std::decay_t<F>> end_epoch_callback(F&& f) {

@@ -17,8 +17,10 @@ namespace minnorm {
 //              State dynamics(const State&, const Input&) const; };
 template <class S>
 concept ControlAffineSystem = requires(const S& s, const typename S::State& x, const typename S::Input& u) {
-  requires std::same_as<std::remove_cv_t<decltype(S::nx)>, int>;
-  requires std::same_as<std::remove_cv_t<decltype(S::nu)>, int>;
+  requires std::same_as < std::remove_cv_t<decltype(S::nx)>,
+  int > ;
+  requires std::same_as < std::remove_cv_t<decltype(S::nu)>,
+  int > ;
   typename S::State;
   typename S::Input;
   { s.f(x) } -> std::convertible_to<Vector<S::nx>>;
@@ -45,7 +47,7 @@ concept QuadraticClfLike = Clf<C, N> && requires(const C& c) {
 // A state-feedback policy: u = act(x) for a state x.
 template <class P, class State>
 concept Policy = requires(const P& p, const State& x) {
-  { p.act(x) };
+  {p.act(x)};
 };
 
 // A policy linear in its parameters: u(x, theta) = u0(x) + Phi(x) theta, Phi nu x num_params, with the current

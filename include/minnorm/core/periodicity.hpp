@@ -15,10 +15,14 @@ enum class Period { unknown, one, two, neither };
 
 inline const char* period_name(Period p) {
   switch (p) {
-    case Period::unknown: return "unknown";
-    case Period::one: return "one";
-    case Period::two: return "two";
-    case Period::neither: return "neither";
+    case Period::unknown:
+      return "unknown";
+    case Period::one:
+      return "one";
+    case Period::two:
+      return "two";
+    case Period::neither:
+      return "neither";
   }
   return "unknown";
 }
@@ -40,9 +44,12 @@ inline PeriodCheck classify_period(const std::vector<double>& change1, const std
   if (!change2.empty()) c.change2 = median(change2);
   const auto few = [&](const std::vector<double>& v) { return static_cast<int>(v.size()) < min_count; };
   if (few(change1) || few(change2)) return c;
-  if (c.change1 <= tol) c.period = Period::one;
-  else if (c.change2 <= std::min(tol, 0.5 * c.change1)) c.period = Period::two;
-  else c.period = Period::neither;
+  if (c.change1 <= tol)
+    c.period = Period::one;
+  else if (c.change2 <= std::min(tol, 0.5 * c.change1))
+    c.period = Period::two;
+  else
+    c.period = Period::neither;
   return c;
 }
 

@@ -26,18 +26,16 @@ std::string concat(Args&&... args) {
 
 }  // namespace minnorm
 
-#define MINNORM_REQUIRE(cond, ...)                                                   \
-  do {                                                                               \
-    if (!(cond))                                                                     \
-      throw std::invalid_argument(::minnorm::detail::concat(__VA_ARGS__));           \
+#define MINNORM_REQUIRE(cond, ...)                                                    \
+  do {                                                                                \
+    if (!(cond)) throw std::invalid_argument(::minnorm::detail::concat(__VA_ARGS__)); \
   } while (false)
 
 // value: anything with .allFinite() (Eigen) or a scalar.
-#define MINNORM_CHECK_FINITE(value, ...)                                             \
-  do {                                                                               \
-    if (!::minnorm::detail::all_finite(value))                                       \
-      throw ::minnorm::NonFiniteError(::minnorm::detail::concat(                     \
-          "non-finite value in ", __VA_ARGS__));                                     \
+#define MINNORM_CHECK_FINITE(value, ...)                                                               \
+  do {                                                                                                 \
+    if (!::minnorm::detail::all_finite(value))                                                         \
+      throw ::minnorm::NonFiniteError(::minnorm::detail::concat("non-finite value in ", __VA_ARGS__)); \
   } while (false)
 
 #include <cmath>

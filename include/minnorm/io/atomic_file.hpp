@@ -110,7 +110,8 @@ inline void write_file_atomic(const std::string& path, std::string_view text) {
 class OutputSet {
  public:
   explicit OutputSet(const std::filesystem::path& dir)
-      : dir_(dir), staging_(dir / (".staging." + std::to_string(::getpid()))),
+      : dir_(dir),
+        staging_(dir / (".staging." + std::to_string(::getpid()))),
         marker_(dir / (".publishing." + std::to_string(::getpid()))) {
     std::error_code ec;
     recover(dir);

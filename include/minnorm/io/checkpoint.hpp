@@ -150,7 +150,8 @@ class CheckpointReader {
     const auto [rows, cols] = header(name, std::is_same_v<S, float> ? detail::kFloat32 : detail::kFloat64);
     // Bound the shape by the bytes left before allocating (resize), so no header can ask for more.
     const std::uint64_t room = (end_ - pos_) / sizeof(S);
-    if (rows < 0 || cols < 0 || (cols > 0 && static_cast<std::uint64_t>(rows) > room / static_cast<std::uint64_t>(cols)))
+    if (rows < 0 || cols < 0 ||
+        (cols > 0 && static_cast<std::uint64_t>(rows) > room / static_cast<std::uint64_t>(cols)))
       fail("ends inside record '", name, "' (", rows, "x", cols, ")");
     if (resize) m.resize(rows, cols);
     if (rows != m.rows() || cols != m.cols())

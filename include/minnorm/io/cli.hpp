@@ -83,9 +83,9 @@ class Cli {
 
   // Numeric flag; its default is the target's current value. [lo, hi] is inclusive.
   template <class T>
-    requires std::is_arithmetic_v<T> && (!std::same_as<T, bool>)
-  Cli& add(const std::string& name, T& target, const std::string& help,
-           T lo = std::numeric_limits<T>::lowest(), T hi = std::numeric_limits<T>::max()) {
+  requires std::is_arithmetic_v<T> &&
+      (!std::same_as<T, bool>)Cli& add(const std::string& name, T& target, const std::string& help,
+                                       T lo = std::numeric_limits<T>::lowest(), T hi = std::numeric_limits<T>::max()) {
     std::ostringstream def;
     def << target;
     std::string range;
@@ -102,8 +102,9 @@ class Cli {
   // List flag "x1,x2,...": every entry a number in [lo, hi] (parsed as a single flag's), no entry twice;
   // an empty value is the empty list.
   template <class T>
-    requires std::is_arithmetic_v<T> && (!std::same_as<T, bool>)
-  Cli& add_list(const std::string& name, std::vector<T>& target, const std::string& help, T lo, T hi) {
+  requires std::is_arithmetic_v<T> &&
+      (!std::same_as<T, bool>)Cli& add_list(const std::string& name, std::vector<T>& target, const std::string& help,
+                                            T lo, T hi) {
     std::ostringstream def, r;
     for (std::size_t i = 0; i < target.size(); ++i) def << (i ? "," : "") << target[i];
     r << " [" << lo << ", " << hi << "] each";
@@ -131,7 +132,8 @@ class Cli {
                         std::vector<std::string> parsed;
                         for (const std::string& item : split_flag_list(name, v)) {
                           if (!choices.empty() && std::find(choices.begin(), choices.end(), item) == choices.end())
-                            throw UsageError("--" + name + ": '" + shorten(item) + "' is not one of the allowed values");
+                            throw UsageError("--" + name + ": '" + shorten(item) +
+                                             "' is not one of the allowed values");
                           if (std::find(parsed.begin(), parsed.end(), item) != parsed.end())
                             throw UsageError("--" + name + ": '" + item + "' is listed twice");
                           parsed.push_back(item);
@@ -228,8 +230,7 @@ class Cli {
     os << "flags:\n";
     for (const auto& f : flags_) {
       std::string lhs = "  --" + f.name + (f.is_switch ? "" : " VALUE");
-      os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << f.help << " (default: " << f.def
-         << ")\n";
+      os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << f.help << " (default: " << f.def << ")\n";
     }
     os << "  --help                    print this help and exit\n";
   }

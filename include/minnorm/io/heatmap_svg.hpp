@@ -35,7 +35,7 @@ namespace detail {
 // A light red - yellow - green scale (ColorBrewer RdYlGn without its darkest ends), so black cell labels stay
 // readable on every colour (the canvas writes black text); t in [0, 1], linear in RGB between 7 stops.
 inline std::array<double, 3> heat_colour(double t) {
-  static const double stops[7][3] = {{215, 48, 39},   {244, 109, 67}, {253, 174, 97}, {254, 224, 139},
+  static const double stops[7][3] = {{215, 48, 39},   {244, 109, 67},  {253, 174, 97}, {254, 224, 139},
                                      {217, 239, 139}, {166, 217, 106}, {102, 189, 99}};
   t = std::clamp(t, 0.0, 1.0) * 6;
   const int i = std::min(5, static_cast<int>(t));
@@ -54,13 +54,13 @@ inline std::string rgb_hex(const std::array<double, 3>& c) {
 inline std::string render_heatmap_svg(const Heatmap& h) {
   const size_t rows = h.row_labels.size(), cols = h.col_labels.size();
   for (const HeatmapPanel& p : h.panels) {
-    if (p.values.size() != rows) throw std::invalid_argument("heatmap panel '" + p.title + "' has " +
-                                                             std::to_string(p.values.size()) + " rows, expected " +
-                                                             std::to_string(rows));
+    if (p.values.size() != rows)
+      throw std::invalid_argument("heatmap panel '" + p.title + "' has " + std::to_string(p.values.size()) +
+                                  " rows, expected " + std::to_string(rows));
     for (const auto& r : p.values)
-      if (r.size() != cols) throw std::invalid_argument("heatmap panel '" + p.title + "' has a row of " +
-                                                        std::to_string(r.size()) + " values, expected " +
-                                                        std::to_string(cols));
+      if (r.size() != cols)
+        throw std::invalid_argument("heatmap panel '" + p.title + "' has a row of " + std::to_string(r.size()) +
+                                    " values, expected " + std::to_string(cols));
   }
   size_t label_chars = 0;
   for (const auto& s : h.row_labels) label_chars = std::max(label_chars, s.size());
@@ -103,7 +103,8 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
   const int nseg = 40;
   for (int i = 0; i < nseg; ++i) {
     const double f0 = static_cast<double>(i) / nseg;
-    c.rect(bx, top + ph * (1 - f0 - 1.0 / nseg), bw, ph / nseg + 0.5, detail::rgb_hex(detail::heat_colour(f0 + 0.5 / nseg)));
+    c.rect(bx, top + ph * (1 - f0 - 1.0 / nseg), bw, ph / nseg + 0.5,
+           detail::rgb_hex(detail::heat_colour(f0 + 0.5 / nseg)));
   }
   c.rect(bx, top, bw, ph, "none", "#444");
   for (double t : detail::nice_ticks(h.vmin, h.vmax, 4)) {
@@ -112,8 +113,7 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
     c.text(bx + bw + 6, y + 3, short_number(t), 10);
   }
   if (!h.colorbar_label.empty()) c.text(bx + bw / 2, top - 10, h.colorbar_label, 11, "middle");
-  for (size_t i = 0; i < h.notes.size(); ++i)
-    c.text(ml, top + ph + 52 + 16 * static_cast<double>(i), h.notes[i], 10);
+  for (size_t i = 0; i < h.notes.size(); ++i) c.text(ml, top + ph + 52 + 16 * static_cast<double>(i), h.notes[i], 10);
   return c.str();
 }
 

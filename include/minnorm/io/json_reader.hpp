@@ -21,8 +21,8 @@ struct JsonValue {
   Kind kind = Kind::null;
   bool boolean = false;
   double number = 0;
-  std::string text;                                       // a string's value, or a number's text as written
-  std::vector<JsonValue> items;                           // an array's entries
+  std::string text;              // a string's value, or a number's text as written
+  std::vector<JsonValue> items;  // an array's entries
   // An object's members, in file order (a struct of its own: a std::pair of an incomplete JsonValue is refused by
   // clang with libstdc++).
   std::vector<JsonMember> members;
@@ -229,12 +229,26 @@ class JsonParser {
       }
       if (pos_ >= s_.size()) fail("unterminated string");
       switch (const char e = s_[pos_++]) {
-        case '"': case '\\': case '/': out += e; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+        case '\\':
+        case '/':
+          out += e;
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           std::uint32_t cp = hex4();
           if (cp >= 0xdc00 && cp <= 0xdfff) fail("unpaired surrogate in a \\u escape");

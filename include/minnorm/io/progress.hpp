@@ -13,8 +13,11 @@ namespace minnorm::io {
 class ProgressBar {
  public:
   ProgressBar(long total, std::string label, bool enabled = true)
-      : total_(total > 0 ? total : 1), label_(std::move(label)), enabled_(enabled),
-        tty_(isatty(fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()) {}
+      : total_(total > 0 ? total : 1),
+        label_(std::move(label)),
+        enabled_(enabled),
+        tty_(isatty(fileno(stderr)) != 0),
+        start_(std::chrono::steady_clock::now()) {}
 
   // done: units finished so far; info: a short status such as "loss 1.23  R 0.4".
   void update(long done, const std::string& info = "") {
@@ -34,8 +37,8 @@ class ProgressBar {
       const int decile = static_cast<int>(10 * frac);
       if (decile > last_decile_) {
         last_decile_ = decile;
-        std::fprintf(stderr, "%s %3d%% %ld/%ld  %s  %.1fs\n", label_.c_str(), 10 * decile, done, total_,
-                     info.c_str(), elapsed);
+        std::fprintf(stderr, "%s %3d%% %ld/%ld  %s  %.1fs\n", label_.c_str(), 10 * decile, done, total_, info.c_str(),
+                     elapsed);
       }
     }
   }
@@ -44,9 +47,7 @@ class ProgressBar {
     if (enabled_ && tty_) std::fprintf(stderr, "\n");
   }
 
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:
   long total_;

@@ -88,8 +88,7 @@ inline SummaryTable merge_run_summaries(std::vector<RunSummary> runs) {
   SummaryTable t;
   std::set<std::string> folders, keys;
   for (const RunSummary& r : runs) {
-    if (!folders.insert(r.run).second)
-      throw std::invalid_argument("run '" + shorten(r.run) + "' is given twice");
+    if (!folders.insert(r.run).second) throw std::invalid_argument("run '" + shorten(r.run) + "' is given twice");
     for (const auto& f : r.fields) {
       if (f.first == "run")
         throw std::invalid_argument("run '" + shorten(r.run) + "': a key named 'run' clashes with the run column");
@@ -105,9 +104,12 @@ inline SummaryTable merge_run_summaries(std::vector<RunSummary> runs) {
 inline std::string csv_text(const JsonValue* v) {
   if (!v) return "";
   switch (v->kind) {
-    case JsonValue::Kind::null: return "nan";
-    case JsonValue::Kind::boolean: return v->boolean ? "true" : "false";
-    default: return v->text;
+    case JsonValue::Kind::null:
+      return "nan";
+    case JsonValue::Kind::boolean:
+      return v->boolean ? "true" : "false";
+    default:
+      return v->text;
   }
 }
 

@@ -28,8 +28,8 @@ class SvgCanvas {
   SvgCanvas(double width, double height) : w_(width), h_(height) {}
   void line(double x1, double y1, double x2, double y2, const std::string& color, double width = 1,
             bool dashed = false) {
-    os_ << "<line x1='" << f(x1) << "' y1='" << f(y1) << "' x2='" << f(x2) << "' y2='" << f(y2) << "' stroke='"
-        << color << "' stroke-width='" << width << "'" << (dashed ? " stroke-dasharray='6,4'" : "") << "/>\n";
+    os_ << "<line x1='" << f(x1) << "' y1='" << f(y1) << "' x2='" << f(x2) << "' y2='" << f(y2) << "' stroke='" << color
+        << "' stroke-width='" << width << "'" << (dashed ? " stroke-dasharray='6,4'" : "") << "/>\n";
   }
   void polyline(const std::vector<double>& xs, const std::vector<double>& ys, const std::string& color,
                 double width = 1.5, bool dashed = false) {
@@ -56,8 +56,8 @@ class SvgCanvas {
   }
   std::string str() const {
     std::ostringstream o;
-    o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w_ << "' height='" << h_ << "' viewBox='0 0 " << w_
-      << " " << h_ << "'>\n<rect width='100%' height='100%' fill='white'/>\n"
+    o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w_ << "' height='" << h_ << "' viewBox='0 0 " << w_ << " "
+      << h_ << "'>\n<rect width='100%' height='100%' fill='white'/>\n"
       << os_.str() << "</svg>\n";
     return o.str();
   }
@@ -72,10 +72,14 @@ class SvgCanvas {
   static std::string escape(const std::string& s) {
     std::string o;
     for (char c : s) {
-      if (c == '<') o += "&lt;";
-      else if (c == '>') o += "&gt;";
-      else if (c == '&') o += "&amp;";
-      else o += c;
+      if (c == '<')
+        o += "&lt;";
+      else if (c == '>')
+        o += "&gt;";
+      else if (c == '&')
+        o += "&amp;";
+      else
+        o += c;
     }
     return o;
   }
@@ -112,15 +116,17 @@ inline std::vector<double> nice_ticks(double lo, double hi, int target = 5) {
   if (!(hi > lo)) return {lo};
   const double raw = (hi - lo) / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double n = raw / mag, step = (n < 1.5 ? 1 : n < 3 ? 2 : n < 7 ? 5 : 10) * mag;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::abs(v) < 1e-12 * step ? 0 : v);
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step)
+    t.push_back(std::abs(v) < 1e-12 * step ? 0 : v);
   return t;
 }
 // Ticks of a log axis from 10^lo to 10^hi, as log10 of round values: 1, 2, 5 x 10^k over at most two decades,
 // 1 and 3 x 10^k over at most four, and every decade (or every few) beyond.
 inline std::vector<double> log_ticks(double lo, double hi) {
   const double span = hi - lo;
-  std::vector<double> mantissas = span <= 2 ? std::vector<double>{1, 2, 5} : span <= 4 ? std::vector<double>{1, 3}
-                                                                                        : std::vector<double>{1};
+  std::vector<double> mantissas = span <= 2   ? std::vector<double>{1, 2, 5}
+                                  : span <= 4 ? std::vector<double>{1, 3}
+                                              : std::vector<double>{1};
   const int every = span <= 8 ? 1 : static_cast<int>(std::ceil(span / 8));
   std::vector<double> t;
   for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k) {
@@ -140,8 +146,8 @@ inline std::string render_svg(const Figure& fig) {
   if (!fig.title.empty()) c.text(fig.width / 2, 22, fig.title, 15, "middle");
   for (size_t p = 0; p < fig.panels.size(); ++p) {
     const Panel& pan = fig.panels[p];
-    const double y0 = top + fig.panel_height * static_cast<double>(p), px = ml, py = y0 + mt,
-                 pw = fig.width - ml - mr, ph = fig.panel_height - mt - mb;
+    const double y0 = top + fig.panel_height * static_cast<double>(p), px = ml, py = y0 + mt, pw = fig.width - ml - mr,
+                 ph = fig.panel_height - mt - mb;
     auto tr = [&](double v) { return pan.log_y ? std::log10(std::max(v, 1e-300)) : v; };
     auto tx = [&](double v) { return pan.log_x ? std::log10(std::max(v, 1e-300)) : v; };
     auto shown = [&](double x, double y) {

@@ -101,8 +101,7 @@ inline void only_attributes(const UrdfCtx& c, const XmlElement& e, std::initiali
 }
 inline void no_children(const UrdfCtx& c, const XmlElement& e) {
   if (!e.children.empty())
-    c.fail(e.children[0]->line,
-           "<" + shorten(e.name) + ">: unexpected child <" + shorten(e.children[0]->name) + ">");
+    c.fail(e.children[0]->line, "<" + shorten(e.name) + ">: unexpected child <" + shorten(e.children[0]->name) + ">");
 }
 inline bool blank(const std::string& s) {
   for (char ch : s)
@@ -149,8 +148,7 @@ inline Vec3 vec3_attr(const UrdfCtx& c, const XmlElement& e, std::string_view at
     ++n;
   }
   if (n != 3)
-    c.fail(e.line,
-           "<" + shorten(e.name) + "> " + std::string(attr) + ": expected 3 numbers, got " + std::to_string(n));
+    c.fail(e.line, "<" + shorten(e.name) + "> " + std::string(attr) + ": expected 3 numbers, got " + std::to_string(n));
   return v;
 }
 inline UrdfOrigin origin(const UrdfCtx& c, const XmlElement& e) {
@@ -164,8 +162,9 @@ inline const XmlElement* single(const UrdfCtx& c, const XmlElement& parent, std:
   const XmlElement* found = nullptr;
   for (const auto& ch : parent.children)
     if (ch->name == n) {
-      if (found) c.fail(ch->line, "<" + shorten(parent.name) + ">: more than one <" + std::string(n) + "> (first on line " +
-                                      std::to_string(found->line) + ")");
+      if (found)
+        c.fail(ch->line, "<" + shorten(parent.name) + ">: more than one <" + std::string(n) + "> (first on line " +
+                             std::to_string(found->line) + ")");
       found = ch.get();
     }
   return found;
@@ -195,7 +194,8 @@ inline UrdfShape shape(const UrdfCtx& c, const XmlElement& e) {
   if (!g) c.fail(e.line, "<" + shorten(e.name) + ">: missing <geometry>");
   only_attributes(c, *g, {});
   only_children(c, *g, {"cylinder", "sphere", "box"});
-  if (g->children.size() != 1) c.fail(g->line, "<geometry>: expected exactly one shape, got " + std::to_string(g->children.size()));
+  if (g->children.size() != 1)
+    c.fail(g->line, "<geometry>: expected exactly one shape, got " + std::to_string(g->children.size()));
   const XmlElement& k = *g->children[0];
   no_children(c, k);
   no_text(c, k);
@@ -367,7 +367,8 @@ inline UrdfRobot parse_urdf(std::string_view text, std::string_view source = "<u
   }
   for (const UrdfJoint& j : r.joints)
     for (const std::string* n : {&j.parent, &j.child})
-      if (!r.link(*n)) parse_fail(source, j.line, "joint '" + shorten(j.name) + "': unknown link '" + shorten(*n) + "'");
+      if (!r.link(*n))
+        parse_fail(source, j.line, "joint '" + shorten(j.name) + "': unknown link '" + shorten(*n) + "'");
   for (const UrdfTransmission& t : r.transmissions)
     if (!r.joint(t.joint))
       parse_fail(source, t.line, "transmission '" + shorten(t.name) + "': unknown joint '" + shorten(t.joint) + "'");

@@ -161,8 +161,8 @@ inline XmlDocument parse_xml(std::string_view text, std::string_view source = "<
       c.advance();
       if (stack.empty()) c.fail("closing tag </" + shorten(n) + "> without an opening tag");
       if (stack.back()->name != n)
-        c.fail("closing tag </" + shorten(n) + "> does not match <" + shorten(stack.back()->name) + "> opened on line " +
-               std::to_string(stack.back()->line));
+        c.fail("closing tag </" + shorten(n) + "> does not match <" + shorten(stack.back()->name) +
+               "> opened on line " + std::to_string(stack.back()->line));
       stack.pop_back();
       continue;
     }

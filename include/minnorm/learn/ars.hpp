@@ -15,7 +15,7 @@
 namespace minnorm {
 
 struct ArsConfig {
-  int rollouts = 50;        // per epoch: 2 * directions * states_per_direction
+  int rollouts = 50;  // per epoch: 2 * directions * states_per_direction
   int states_per_direction = 1;
   double top_fraction = 0.5;  // b = top_fraction * directions
   double nu = 0.02;           // exploration std in parameter space
@@ -24,7 +24,7 @@ struct ArsConfig {
 };
 
 template <class ProblemT>
-  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
+requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
 class Ars {
  public:
   using Problem = ProblemT;
@@ -71,7 +71,8 @@ class Ars {
     std::vector<int> order(dirs);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return std::max(rp[a], rm[a]) > std::max(rp[b], rm[b]) || (std::max(rp[a], rm[a]) == std::max(rp[b], rm[b]) && a < b);
+      return std::max(rp[a], rm[a]) > std::max(rp[b], rm[b]) ||
+             (std::max(rp[a], rm[a]) == std::max(rp[b], rm[b]) && a < b);
     });
     const int b = std::max(1, static_cast<int>(cfg_.top_fraction * dirs));
     double mean = 0, var = 0;

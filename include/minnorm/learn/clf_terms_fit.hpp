@@ -21,23 +21,22 @@ namespace minnorm {
 // Centres and width measured on the double pendulum with exact targets (a, b at 20,000 states): 64 centres at
 // 0.65 rad gave R 0.018 against u*, 128 at 0.5 rad R 0.008; widths of 1 rad or more fit worse (R 0.13).
 struct ClfTermsFitConfig {
-  int rollouts = 50;          // one-step rollouts per epoch (NU + 1 per probed state, carried across epochs)
-  double probe = 0.5;         // s, probing step length (N m)
-  int centres = 128;          // RBFs over q (clf/mechanical_clf_terms.hpp)
-  double width = 0.5;         // their width (rad)
-  double ridge = 1e-9;        // adds ridge * mean diag(A) to the normal equations' diagonal
-  double margin = 0;          // the law asks dV/dt <= -(1 + margin) sigma
-  bool midpoint = true;       // write each transition's equation at its midpoint (second-order in dt)
+  int rollouts = 50;     // one-step rollouts per epoch (NU + 1 per probed state, carried across epochs)
+  double probe = 0.5;    // s, probing step length (N m)
+  int centres = 128;     // RBFs over q (clf/mechanical_clf_terms.hpp)
+  double width = 0.5;    // their width (rad)
+  double ridge = 1e-9;   // adds ridge * mean diag(A) to the normal equations' diagonal
+  double margin = 0;     // the law asks dV/dt <= -(1 + margin) sigma
+  bool midpoint = true;  // write each transition's equation at its midpoint (second-order in dt)
   double input_limit = std::numeric_limits<double>::infinity();  // |u_j| bound of the law (exact box solver)
 };
 
 template <class ProblemT>
-  requires requires(const typename ProblemT::Policy& p, const typename ProblemT::State& x, double& a,
-                    Matrix<1, ProblemT::NU>& b) {
-    p.base().constraint(x, a, b);  // the model's (a_m, b_m): the residual policy's base is a min-norm controller
-    p.base().act(x);
-  } && (ProblemT::N == 2 * ProblemT::NU)
-class ClfTermsFit {
+requires requires(const typename ProblemT::Policy& p, const typename ProblemT::State& x, double& a,
+                  Matrix<1, ProblemT::NU>& b) {
+  p.base().constraint(x, a, b);  // the model's (a_m, b_m): the residual policy's base is a min-norm controller
+  p.base().act(x);
+} &&(ProblemT::N == 2 * ProblemT::NU) class ClfTermsFit {
  public:
   using Problem = ProblemT;
   using Config = ClfTermsFitConfig;
@@ -59,8 +58,7 @@ class ClfTermsFit {
                     ", expected 1 to ", Terms::kMaxCentres);
     MINNORM_REQUIRE(cfg.width > 0 && std::isfinite(cfg.width), "ClfTermsFit: width is ", cfg.width, ", expected > 0");
     MINNORM_REQUIRE(cfg.ridge >= 0 && cfg.ridge <= 1, "ClfTermsFit: ridge is ", cfg.ridge, ", expected in [0, 1]");
-    terms_ = std::make_shared<const Terms>(
-        make_mechanical_clf_terms(p_->region, cfg.centres, cfg.width, rng));
+    terms_ = std::make_shared<const Terms>(make_mechanical_clf_terms(p_->region, cfg.centres, cfg.width, rng));
     const int K = terms_->num_params();
     A_ = MatrixX::Zero(K, K);
     rhs_ = VectorX::Zero(K);

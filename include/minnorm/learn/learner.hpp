@@ -19,7 +19,7 @@ namespace minnorm {
 
 // The learning problem: minimize E_{x ~ U(W^c)} [ ||u(x)||^2 + lambda max(0, Delta~(x, u(x))) ] from transitions.
 template <class PolicyT, TransitionPlant PlantT, class ClfT>
-  requires Clf<ClfT, PlantT::State::RowsAtCompileTime>
+requires Clf<ClfT, PlantT::State::RowsAtCompileTime>
 struct PenaltyProblem {
   using Policy = PolicyT;
   using Plant = PlantT;
@@ -46,7 +46,7 @@ PenaltyProblem<Policy, Plant, C> make_penalty_problem(Policy policy, Plant plant
 
 // A policy linear in its parameters at fixed theta, as a controller (shares the problem, copies theta).
 template <class Problem>
-  requires LinearInParameters<typename Problem::Policy, typename Problem::State>
+requires LinearInParameters<typename Problem::Policy, typename Problem::State>
 class PolicyController {
  public:
   PolicyController(std::shared_ptr<const Problem> problem, VectorX theta)
@@ -62,11 +62,15 @@ class PolicyController {
 namespace detail {
 // An optional learner trait is absent, or a static constexpr bool.
 template <class T>
-concept BoolTrait = std::same_as<std::remove_cvref_t<T>, bool>;
+concept BoolTrait = std::same_as < std::remove_cvref_t<T>,
+bool > ;
 template <class L>
-concept OptionalBoolTraits =
-    (!requires { L::solves_on_demand; } || requires { requires BoolTrait<decltype(L::solves_on_demand)>; }) &&
-    (!requires { L::uses_basis; } || requires { requires BoolTrait<decltype(L::uses_basis)>; });
+concept OptionalBoolTraits = (
+                                 !requires { L::solves_on_demand; } ||
+                                 requires { requires BoolTrait<decltype(L::solves_on_demand)>; }) &&
+                             (
+                                 !requires { L::uses_basis; } ||
+                                 requires { requires BoolTrait<decltype(L::uses_basis)>; });
 }  // namespace detail
 
 // The contract of a learner. One constructor shape, L(problem, config, rng); name is what apps call it.
@@ -89,26 +93,31 @@ concept Learner = requires(L& l, const L& cl, Rng& rng) {
 template <Learner L>
 struct LearnerTraits {
   static constexpr bool solves_on_demand = [] {
-    if constexpr (requires { L::solves_on_demand; }) return L::solves_on_demand;
-    else return false;
+    if constexpr (requires { L::solves_on_demand; })
+      return L::solves_on_demand;
+    else
+      return false;
   }();
   static constexpr bool uses_basis = [] {
-    if constexpr (requires { L::uses_basis; }) return L::uses_basis;
-    else return true;
+    if constexpr (requires { L::uses_basis; })
+      return L::uses_basis;
+    else
+      return true;
   }();
 };
 
 // A learner whose answer is the theta of the problem's linear policy.
 template <class L>
 concept LinearLearner = Learner<L> && LinearInParameters<typename L::Problem::Policy, typename L::Problem::State> &&
-                        requires(L& l) {
-                          { l.theta() } -> std::convertible_to<VectorX>;
-                        };
+    requires(L& l) {
+  { l.theta() } -> std::convertible_to<VectorX>;
+};
 
 // Runs `epochs` epochs; returns the number run (fewer if a callback's end_epoch returned true: core/callbacks.hpp).
 template <Learner L, class... Callbacks>
-  requires(EndEpochCallback<std::remove_reference_t<Callbacks>, L> && ...)
-int train_learner(L& learner, int epochs, Rng& rng, Callbacks&&... callbacks) {
+requires(EndEpochCallback<std::remove_reference_t<Callbacks>, L>&&...) int train_learner(L& learner, int epochs,
+                                                                                         Rng& rng,
+                                                                                         Callbacks&&... callbacks) {
   MINNORM_REQUIRE(epochs >= 0, "train_learner: epochs is ", epochs, ", expected >= 0");
   for (int e = 1; e <= epochs; ++e) {
     learner.epoch(rng);

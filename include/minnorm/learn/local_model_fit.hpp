@@ -19,10 +19,10 @@
 namespace minnorm {
 
 struct LocalModelFitConfig {
-  int rollouts = 50;         // one-step rollouts per epoch (NU + 1 per probed state, carried across epochs)
-  double probe = 0.5;        // s, length of the probing steps (N m); the fit is exact for affine maps
-  int quad_states = 20000;   // states (no plant queries) for the known ||u||^2 part
-  double theta_ridge = 1e-5; // adds theta_ridge * mean diag E[Phi' Phi] * ||theta||^2 to the objective
+  int rollouts = 50;          // one-step rollouts per epoch (NU + 1 per probed state, carried across epochs)
+  double probe = 0.5;         // s, length of the probing steps (N m); the fit is exact for affine maps
+  int quad_states = 20000;    // states (no plant queries) for the known ||u||^2 part
+  double theta_ridge = 1e-5;  // adds theta_ridge * mean diag E[Phi' Phi] * ||theta||^2 to the objective
   PenaltySolverConfig solver = single_linearization();  // solver.threads also sets the threads of the ||u||^2 part
 
   // The fitted models are affine in u, so the solver's first linearization is already exact.
@@ -34,8 +34,8 @@ struct LocalModelFitConfig {
 };
 
 template <class ProblemT>
-  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State> &&
-           QuadraticClfLike<typename ProblemT::ClfType, ProblemT::N>  // the exact solve writes Delta~ with P
+requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State> &&
+    QuadraticClfLike<typename ProblemT::ClfType, ProblemT::N>  // the exact solve writes Delta~ with P
 class LocalModelFit {
  public:
   using Problem = ProblemT;
@@ -47,7 +47,8 @@ class LocalModelFit {
   static constexpr bool solves_on_demand = true;  // controller() and theta() solve when data has changed
 
   LocalModelFit(ProblemT problem, Config cfg, Rng& rng)
-      : p_(std::make_shared<const Problem>(std::move(problem))), cfg_(cfg),
+      : p_(std::make_shared<const Problem>(std::move(problem))),
+        cfg_(cfg),
         q_(quadratic_part(p_->policy, p_->region.sample(rng, cfg.quad_states), 0.0, false, cfg.solver.threads)) {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "LocalModelFit: rollouts is ", cfg.rollouts, ", expected >= 1");
     MINNORM_REQUIRE(cfg.probe > 0, "LocalModelFit: probe is ", cfg.probe, ", expected > 0");
@@ -112,8 +113,8 @@ class LocalModelFit {
  private:
   void solve() {
     const auto next = [&](int i, const Input& u) { return State(models_[i].c + models_[i].B * u); };
-    last_ = minimize_penalty_loss(p_->policy, q_, states_, next, p_->clf, p_->plant.dt(), p_->lambda, cfg_.solver,
-                                  theta_);
+    last_ =
+        minimize_penalty_loss(p_->policy, q_, states_, next, p_->clf, p_->plant.dt(), p_->lambda, cfg_.solver, theta_);
     theta_ = last_.theta;
     solved_states_ = states_.size();
     ++solves_;

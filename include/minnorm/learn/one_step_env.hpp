@@ -12,7 +12,7 @@
 namespace minnorm {
 
 template <class Base, TransitionPlant Plant, class C>
-  requires Policy<Base, typename Plant::State> && Clf<C, Plant::State::RowsAtCompileTime>
+requires Policy<Base, typename Plant::State> && Clf<C, Plant::State::RowsAtCompileTime>
 class OneStepResidualEnv {
  public:
   static constexpr int N = Plant::State::RowsAtCompileTime, NU = Plant::Input::RowsAtCompileTime;
@@ -21,8 +21,13 @@ class OneStepResidualEnv {
 
   OneStepResidualEnv(Base u_m, Plant plant, C clf, EllipsoidSampler<N> region, double lambda, double scale,
                      double reward_scale = 0.1)
-      : u_m_(std::move(u_m)), plant_(std::move(plant)), clf_(std::move(clf)), region_(std::move(region)),
-        bound_(NU, scale), lambda_(lambda), reward_scale_(reward_scale) {
+      : u_m_(std::move(u_m)),
+        plant_(std::move(plant)),
+        clf_(std::move(clf)),
+        region_(std::move(region)),
+        bound_(NU, scale),
+        lambda_(lambda),
+        reward_scale_(reward_scale) {
     MINNORM_REQUIRE(lambda > 0 && reward_scale > 0, "OneStepResidualEnv: lambda ", lambda, ", reward_scale ",
                     reward_scale, " must both be > 0");
   }

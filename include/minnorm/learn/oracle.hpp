@@ -11,10 +11,10 @@
 namespace minnorm {
 
 template <class Policy, TransitionPlant Plant, class C>
-  requires LinearInParameters<Policy, typename Plant::State> && QuadraticClfLike<C, Plant::State::RowsAtCompileTime>
-PenaltySolution oracle_minimize(const Policy& policy, const Plant& plant, const C& clf,
-                                const std::vector<typename Plant::State>& states, double lambda,
-                                const PenaltySolverConfig& cfg = {}, double ridge = 0) {
+requires LinearInParameters<Policy, typename Plant::State> && QuadraticClfLike<C, Plant::State::RowsAtCompileTime>
+    PenaltySolution oracle_minimize(const Policy& policy, const Plant& plant, const C& clf,
+                                    const std::vector<typename Plant::State>& states, double lambda,
+                                    const PenaltySolverConfig& cfg = {}, double ridge = 0) {
   MINNORM_REQUIRE(lambda > 0, "oracle_minimize: lambda is ", lambda, ", expected > 0");
   MINNORM_REQUIRE(ridge >= 0, "oracle_minimize: ridge is ", ridge, ", expected >= 0");
   QuadraticPart q = quadratic_part(policy, states, 0.0, false, cfg.threads);

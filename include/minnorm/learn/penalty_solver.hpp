@@ -1,5 +1,6 @@
 // The exact minimizer, over the linear parameters theta of u_i = o(x_i) + Phi(x_i) theta, of the penalty loss
-//   F(theta) = Q(theta) + (lambda / n) sum_i max(0, Delta~_i(u_i)),   Delta~_i(u) = (V(x+_i(u)) - V(x_i)) / dt + sigma(x_i),
+//   F(theta) = Q(theta) + (lambda / n) sum_i max(0, Delta~_i(u_i)),
+//   Delta~_i(u) = (V(x+_i(u)) - V(x_i)) / dt + sigma(x_i),
 // with the ||u||^2 part Q given apart (quadratic_part.hpp). The one-step map is linearized at the current inputs,
 // x+_i(u) ~ c_i + B_i u (exact for the fit learner's local models; nearly exact for a plant over a short period), so
 // with a quadratic V each Delta~_i is a convex quadratic in u and F is convex in theta. Written with slacks,
@@ -24,28 +25,28 @@
 namespace minnorm {
 
 struct PenaltySolverConfig {
-  double relative_gap = 1e-9;       // stop once the duality gap is below relative_gap (1 + F) ...
-  double stationarity_tol = 1e-6;   // ... the gradient in theta below this (relative to that of Q) ...
-  double feasibility_tol = 1e-10;   // ... and every |t_i - s_i - Delta~_i| below this (1 + t_i)
-  int max_iterations = 200;         // interior-point iterations per linearization
-  int max_linearizations = 4;       // renewals of the one-step linearization (1 is exact for an affine map)
-  double step_tol = 1e-7;           // ... stopped once ||theta_k+1 - theta_k|| <= step_tol (1 + ||theta||)
-  double ridge = 1e-12;             // added to the Newton matrix, relative to its mean diagonal
-  double fd_step = 1e-4;            // central differences on u for the input matrix B_i of a plant
-  int threads = 1;                  // per-state work and the Gram products (results do not depend on it)
+  double relative_gap = 1e-9;      // stop once the duality gap is below relative_gap (1 + F) ...
+  double stationarity_tol = 1e-6;  // ... the gradient in theta below this (relative to that of Q) ...
+  double feasibility_tol = 1e-10;  // ... and every |t_i - s_i - Delta~_i| below this (1 + t_i)
+  int max_iterations = 200;        // interior-point iterations per linearization
+  int max_linearizations = 4;      // renewals of the one-step linearization (1 is exact for an affine map)
+  double step_tol = 1e-7;          // ... stopped once ||theta_k+1 - theta_k|| <= step_tol (1 + ||theta||)
+  double ridge = 1e-12;            // added to the Newton matrix, relative to its mean diagonal
+  double fd_step = 1e-4;           // central differences on u for the input matrix B_i of a plant
+  int threads = 1;                 // per-state work and the Gram products (results do not depend on it)
 };
 
 struct PenaltySolution {
   VectorX theta;
-  double loss = 0;              // exact loss F(theta) with the transitions given
-  int outer_iterations = 0;     // linearizations
-  int newton_iterations = 0;    // interior-point iterations over all linearizations
+  double loss = 0;            // exact loss F(theta) with the transitions given
+  int outer_iterations = 0;   // linearizations
+  int newton_iterations = 0;  // interior-point iterations over all linearizations
   // Optimality of the last linearized problem: kkt_violation is its duality gap relative to 1 + F (the loss is at
   // most that far above that problem's minimum), stationarity the relative norm of its gradient in theta.
   double kkt_violation = 0, stationarity = 0;
-  double last_step = 0;         // ||theta_k+1 - theta_k|| of the last linearization
-  std::vector<double> alpha;    // the hinge multipliers in [0, 1], one per state (1: violated, 0: satisfied)
-  std::vector<double> margin;   // lambda Delta~_i at the solution (linearized)
+  double last_step = 0;        // ||theta_k+1 - theta_k|| of the last linearization
+  std::vector<double> alpha;   // the hinge multipliers in [0, 1], one per state (1: violated, 0: satisfied)
+  std::vector<double> margin;  // lambda Delta~_i at the solution (linearized)
 };
 
 namespace detail {
@@ -101,8 +102,10 @@ InteriorPointReport solve_linearized(const LinearizedPenalty<NU>& pb, VectorX& t
   };
   std::vector<Input> u(n), gD(n), Fd(n);
   const int n_warm = std::min(n, static_cast<int>(warm.t.size()));
-  std::vector<double>& t = warm.t; std::vector<double>& s = warm.s;
-  std::vector<double>& y = warm.y; std::vector<double>& v = warm.v;
+  std::vector<double>& t = warm.t;
+  std::vector<double>& s = warm.s;
+  std::vector<double>& y = warm.y;
+  std::vector<double>& v = warm.v;
   t.resize(n), s.resize(n), y.resize(n), v.resize(n);
   std::vector<double> D(n), c(n), e(n), ry(n), rv(n), rp(n), rw(n);
   std::vector<double> dt(n), ds(n), dy(n), dv(n);
@@ -183,8 +186,8 @@ InteriorPointReport solve_linearized(const LinearizedPenalty<NU>& pb, VectorX& t
           const int i = act[a0 + k];
           const Matrix<NU, NU> W = gD[i] * gD[i].transpose() / c[i] + (2.0 * v[i]) * pb.delta[i].G;
           const Eigen::SelfAdjointEigenSolver<Matrix<NU, NU>> es(W);  // W is PSD: its symmetric square root
-          const Matrix<NU, NU> L =
-              es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
+          const Matrix<NU, NU> L = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+                                   es.eigenvectors().transpose();
           R.middleRows(row(k), NU).noalias() = L * pb.F.middleRows(row(i), NU);
         }
         part[ch].selfadjointView<Eigen::Lower>().rankUpdate(R.topRows(row(m)).transpose());
@@ -195,7 +198,7 @@ InteriorPointReport solve_linearized(const LinearizedPenalty<NU>& pb, VectorX& t
     const double mean_diag = std::max(H.diagonal().mean(), 1e-300);
     for (double r = cfg.ridge;; r *= 100) {
       H.diagonal().array() += r * mean_diag;  // (the first r is tiny; later ones only after a failure)
-      llt.compute(H);  // reads the lower triangle
+      llt.compute(H);                         // reads the lower triangle
       if (llt.info() == Eigen::Success) break;
       MINNORM_CHECK_FINITE(H, "minimize_penalty_loss: Newton matrix at iteration ", rep.iterations);
       MINNORM_REQUIRE(r < 1.0, "minimize_penalty_loss: Newton matrix not positive definite even with ridge ", r, " (",
@@ -254,11 +257,11 @@ InteriorPointReport solve_linearized(const LinearizedPenalty<NU>& pb, VectorX& t
 // quadratic CLF (clf.P()). theta_init: where to start (empty: 0). warm (optional): the interior-point variables of
 // an earlier solve whose first states were the same, to start from; updated on return.
 template <class Policy, class C, class Next>
-  requires LinearInParameters<Policy, typename Policy::State> && QuadraticClfLike<C, Policy::State::RowsAtCompileTime>
-PenaltySolution minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
-                                      const std::vector<typename Policy::State>& states, Next&& next, const C& clf,
-                                      double dt, double lambda, const PenaltySolverConfig& cfg = {},
-                                      const VectorX& theta_init = {}, detail::HingeIterate* warm = nullptr) {
+requires LinearInParameters<Policy, typename Policy::State> && QuadraticClfLike<C, Policy::State::RowsAtCompileTime>
+    PenaltySolution minimize_penalty_loss(const Policy& policy, const QuadraticPart& q,
+                                          const std::vector<typename Policy::State>& states, Next&& next, const C& clf,
+                                          double dt, double lambda, const PenaltySolverConfig& cfg = {},
+                                          const VectorX& theta_init = {}, detail::HingeIterate* warm = nullptr) {
   using State = typename Policy::State;
   using Input = typename Policy::Input;
   constexpr int N = State::RowsAtCompileTime;
@@ -295,9 +298,8 @@ PenaltySolution minimize_penalty_loss(const Policy& policy, const QuadraticPart&
   };
   const auto exact_loss = [&](const VectorX& theta) {
     inputs(theta);
-    const double hinge = parallel_sum(n, cfg.threads, [&](int i) {
-      return std::max(0.0, delta_tilde<N>(clf, states[i], next(i, u[i]), dt));
-    });
+    const double hinge = parallel_sum(
+        n, cfg.threads, [&](int i) { return std::max(0.0, delta_tilde<N>(clf, states[i], next(i, u[i]), dt)); });
     const double L = q.value(theta) + w * hinge;
     MINNORM_CHECK_FINITE(L, "minimize_penalty_loss: the loss over ", n, " states");
     return L;

@@ -3,7 +3,8 @@
 // difference is the action-conditioned baseline, so the penalty's gradient at u is estimated by
 // g_u = (h(u + w) - h(u - w)) w / (2 s^2), h = lambda max(0, Delta~). With orthogonal probing (default)
 // each state gets nu antithetic pairs along a random orthonormal frame scaled by s, so in the region
-// where h is locally affine g_u = grad h exactly, and only the choice of states adds noise. The ||u||^2 part is known, so its
+// where h is locally affine g_u = grad h exactly, and only the choice of states adds noise. The ||u||^2 part is known,
+// so its
 // gradient is exact (quadratic_part.hpp) and its Hessian 2 A, A = E[Phi' Phi], preconditions the step
 // (a natural gradient in the function space of u): theta <- theta - eta_t (A + r)^-1 (grad Q + g) / 2,
 // eta_t = 1 / (1 + t / t0)^kappa (robust stochastic approximation), answer = average of the iterates
@@ -19,20 +20,20 @@
 namespace minnorm {
 
 struct PolicyGradientConfig {
-  int rollouts = 50;           // per epoch, in antithetic pairs (must be even)
-  double noise = 0.3;          // s, std of the probing noise w (orthogonal: its length)
-  bool orthogonal = true;      // nu antithetic pairs per state along a random orthonormal frame
-  double step = 0.03;          // eta at t = 0 (larger steps amplify the penalty-gradient noise)
-  double step_t0 = 20;         // epochs before the step starts to decay
-  double step_power = 0.75;    // kappa in (0.5, 1]
-  double average_from = 0.5;   // average the iterates after this share of the epochs
-  int quad_states = 20000;     // states (no plant queries) for the known ||u||^2 part
-  double ridge = 0.3;          // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
-  int threads = 1;             // for E[Phi' Phi] (results do not depend on it)
+  int rollouts = 50;          // per epoch, in antithetic pairs (must be even)
+  double noise = 0.3;         // s, std of the probing noise w (orthogonal: its length)
+  bool orthogonal = true;     // nu antithetic pairs per state along a random orthonormal frame
+  double step = 0.03;         // eta at t = 0 (larger steps amplify the penalty-gradient noise)
+  double step_t0 = 20;        // epochs before the step starts to decay
+  double step_power = 0.75;   // kappa in (0.5, 1]
+  double average_from = 0.5;  // average the iterates after this share of the epochs
+  int quad_states = 20000;    // states (no plant queries) for the known ||u||^2 part
+  double ridge = 0.3;         // ridge on E[Phi' Phi], relative to its mean diagonal (preconditioner only)
+  int threads = 1;            // for E[Phi' Phi] (results do not depend on it)
 };
 
 template <class ProblemT>
-  requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
+requires LinearInParameters<typename ProblemT::Policy, typename ProblemT::State>
 class PolicyGradient {
  public:
   using Problem = ProblemT;

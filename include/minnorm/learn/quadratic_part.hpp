@@ -15,8 +15,8 @@
 namespace minnorm {
 
 struct QuadraticPart {
-  MatrixX A;   // E[Phi' Phi]
-  VectorX c;   // E[Phi' o]
+  MatrixX A;      // E[Phi' Phi]
+  VectorX c;      // E[Phi' o]
   double c0 = 0;  // E[o' o]
   // Of A + ridge I, when factorized. Optional because a default-constructed Eigen::LLT leaves its status
   // unset, and copying or moving it then reads an indeterminate value (UBSan flags it).
@@ -60,9 +60,9 @@ MatrixX gram_matrix(int n, int P, int threads, Rows&& rows) {
 }
 
 template <class Pol, class State>
-  requires LinearInParameters<Pol, State>
-QuadraticPart quadratic_part(const Pol& policy, const std::vector<State>& states, double ridge, bool factorize = true,
-                             int threads = 1) {
+requires LinearInParameters<Pol, State> QuadraticPart quadratic_part(const Pol& policy,
+                                                                     const std::vector<State>& states, double ridge,
+                                                                     bool factorize = true, int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "quadratic_part: no states");
   const int P = policy.num_params(), n = static_cast<int>(states.size());
   QuadraticPart q;

@@ -43,8 +43,8 @@ class ReplayBuffer {
   void add(const Eigen::MatrixBase<DO>& obs, const Eigen::MatrixBase<DA>& action, double reward,
            const Eigen::MatrixBase<DN>& next_obs, bool terminated) {
     MINNORM_REQUIRE(obs.size() == obs_dim_ && next_obs.size() == obs_dim_ && action.size() == act_dim_,
-                    "ReplayBuffer::add: sizes obs ", obs.size(), ", action ", action.size(), ", next ",
-                    next_obs.size(), ", expected ", obs_dim_, ", ", act_dim_, ", ", obs_dim_);
+                    "ReplayBuffer::add: sizes obs ", obs.size(), ", action ", action.size(), ", next ", next_obs.size(),
+                    ", expected ", obs_dim_, ", ", act_dim_, ", ", obs_dim_);
     obs_.col(head_) = obs.template cast<Scalar>();
     action_.col(head_) = action.template cast<Scalar>();
     next_obs_.col(head_) = next_obs.template cast<Scalar>();
@@ -87,8 +87,9 @@ class ReplayBuffer {
   const RowS& reward_storage() const { return reward_; }
   const RowS& terminated_storage() const { return terminated_; }
   void set_cursor(Eigen::Index size, Eigen::Index head) {
-    MINNORM_REQUIRE(size >= 0 && size <= capacity_ && head >= 0 && head < capacity_ && (size == capacity_ || head == size),
-                    "ReplayBuffer::set_cursor: size ", size, ", head ", head, " invalid for capacity ", capacity_);
+    MINNORM_REQUIRE(
+        size >= 0 && size <= capacity_ && head >= 0 && head < capacity_ && (size == capacity_ || head == size),
+        "ReplayBuffer::set_cursor: size ", size, ", head ", head, " invalid for capacity ", capacity_);
     size_ = size, head_ = head;
   }
 

@@ -14,10 +14,10 @@
 #include "minnorm/learn/sac_act.hpp"
 #include "minnorm/learn/sac_checkpoint.hpp"
 #include "minnorm/learn/sac_config.hpp"
-#include "minnorm/learn/sac_workspace.hpp"
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/learn/sac_state.hpp"
 #include "minnorm/learn/sac_update.hpp"
+#include "minnorm/learn/sac_workspace.hpp"
 
 namespace minnorm {
 
@@ -31,8 +31,11 @@ class Sac {
   using RowS = nn::RowVec<Scalar>;
 
   explicit Sac(SacConfig config)
-      : config_(resolved_sac_config(std::move(config))), model_(config_), state_(config_, model_),
-        update_data_(config_, model_), act_data_(model_) {}
+      : config_(resolved_sac_config(std::move(config))),
+        model_(config_),
+        state_(config_, model_),
+        update_data_(config_, model_),
+        act_data_(model_) {}
 
   const SacConfig& config() const { return config_; }
   int obs_dim() const { return config_.obs_dim; }

@@ -5,8 +5,8 @@
 
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
-#include "minnorm/learn/sac_workspace.hpp"
 #include "minnorm/learn/sac_model.hpp"
+#include "minnorm/learn/sac_workspace.hpp"
 
 namespace minnorm {
 

@@ -151,8 +151,8 @@ void describe_sac(V& v, Model& model, State& state, bool& with_replay, Text& rng
 // Whole learner state into w: networks, targets, Adam moments, temperature, counters, episode cursor,
 // optionally the replay contents, and rng_state (the caller's generator as text, may be empty).
 template <class Scalar>
-void save_sac(io::CheckpointWriter& w, const SacModel<Scalar>& model, const SacState<Scalar>& state,
-              bool with_replay, const std::string& rng_state = "") {
+void save_sac(io::CheckpointWriter& w, const SacModel<Scalar>& model, const SacState<Scalar>& state, bool with_replay,
+              const std::string& rng_state = "") {
   detail::SacRecordWriter v(w);
   describe_sac(v, model, state, with_replay, rng_state);
 }

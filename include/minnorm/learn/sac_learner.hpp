@@ -16,15 +16,15 @@ namespace minnorm {
 
 struct SacLearnerConfig {
   SacConfig sac;      // obs_dim and act_dim are set from the problem
-  int rollouts = 50;         // env steps (one-step episodes) per epoch
-  double scale = 10;         // residual range per input (N m)
+  int rollouts = 50;  // env steps (one-step episodes) per epoch
+  double scale = 10;  // residual range per input (N m)
   double reward_scale = 0.1;
 };
 
 // u = base(x) + scale tanh(mu(x)) (policy/residual_mlp_policy.hpp) from a copy of the actor. The actor is only
 // read: a call evaluates it in a workspace of its caller, so any number of threads may call one controller at once.
 template <class Base, int N, int NU>
-  requires Policy<Base, Vector<N>>
+requires Policy<Base, Vector<N>>
 class SacResidualController {
  public:
   using Workspace = ResidualMlpPolicy<float>::Workspace;
@@ -47,9 +47,9 @@ static_assert(Controller<SacResidualController<detail::Zero1, 1, 1>, Vector<1>, 
 
 // The problem's policy must name its model-based part u_m = policy.base() (a ResidualPolicy).
 template <class ProblemT>
-  requires requires(const typename ProblemT::Policy& p) {
-    { p.base() } -> Policy<typename ProblemT::State>;
-  }
+requires requires(const typename ProblemT::Policy& p) {
+  { p.base() } -> Policy<typename ProblemT::State>;
+}
 class SacLearner {
  public:
   using Problem = ProblemT;
@@ -62,7 +62,8 @@ class SacLearner {
   using Base = std::remove_cvref_t<decltype(std::declval<const typename Problem::Policy&>().base())>;
 
   SacLearner(ProblemT problem, Config cfg, Rng& /*rng: SAC's networks are seeded by cfg.sac.seed*/)
-      : cfg_(with_dims(cfg)), sac_(std::make_unique<Sac<float>>(cfg_.sac)),
+      : cfg_(with_dims(cfg)),
+        sac_(std::make_unique<Sac<float>>(cfg_.sac)),
         env_(problem.policy.base(), std::move(problem.plant), std::move(problem.clf), std::move(problem.region),
              problem.lambda, cfg_.scale, cfg_.reward_scale) {
     MINNORM_REQUIRE(cfg.rollouts >= 1, "SacLearner: rollouts is ", cfg.rollouts, ", expected >= 1");

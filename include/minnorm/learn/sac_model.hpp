@@ -36,7 +36,7 @@ struct SacModel {
 
   SquashedGaussianPolicy<Scalar> actor;
   nn::Mlp<Scalar> q1, q2, q1_target, q2_target;  // Q(s, a) on the stacked (s; a)
-  VecS log_alpha;                                 // 1 entry: the temperature is learned in log space
+  VecS log_alpha;                                // 1 entry: the temperature is learned in log space
 
   SacModel() = default;
   // Networks initialized from config.seed (actor, then q1, then q2, from one generator); targets start

@@ -14,12 +14,12 @@ namespace minnorm {
 
 // What a callback's end_step(sac, info) sees after every env step (core/callbacks.hpp).
 struct SacStepInfo {
-  long long env_step = 0;           // env steps so far (this one included)
+  long long env_step = 0;  // env steps so far (this one included)
   double reward = 0;
-  bool episode_end = false;         // terminated or truncated at this step
-  double episode_return = 0;        // of the episode that just ended (when episode_end)
+  bool episode_end = false;   // terminated or truncated at this step
+  double episode_return = 0;  // of the episode that just ended (when episode_end)
   long episode_length = 0;
-  long episodes = 0;                // finished so far
+  long episodes = 0;                       // finished so far
   const SacUpdateStats* update = nullptr;  // last gradient step of this env step, if any
 };
 
@@ -35,8 +35,8 @@ nn::Vec<Scalar> to_vec(const Obs& o) {
 // vectors. The env is reset lazily (at the first step of an episode), so training split into several calls gives
 // the same numbers as one call.
 template <class Scalar, Environment E, class... Callbacks>
-  requires(EndStepCallback<std::remove_reference_t<Callbacks>, Sac<Scalar>, SacStepInfo> && ...)
-long long train_sac(Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callbacks&&... callbacks) {
+requires(EndStepCallback<std::remove_reference_t<Callbacks>, Sac<Scalar>, SacStepInfo>&&...) long long train_sac(
+    Sac<Scalar>& sac, E& env, long long steps, Rng& rng, Callbacks&&... callbacks) {
   MINNORM_REQUIRE(env.observation_dim() == sac.obs_dim() && env.action_dim() == sac.act_dim(),
                   "train: environment has obs ", env.observation_dim(), ", act ", env.action_dim(),
                   "; learner expects ", sac.obs_dim(), ", ", sac.act_dim());

@@ -8,9 +8,9 @@
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
 #include "minnorm/learn/sac_config.hpp"
-#include "minnorm/learn/sac_workspace.hpp"
 #include "minnorm/learn/sac_model.hpp"
 #include "minnorm/learn/sac_state.hpp"
+#include "minnorm/learn/sac_workspace.hpp"
 
 namespace minnorm {
 

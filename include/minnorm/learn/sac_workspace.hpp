@@ -21,7 +21,7 @@ struct SacUpdateWorkspace {
   TransitionBatch<Scalar> batch;
   SquashedGaussianSampleWorkspace<Scalar> pi, next_pi;  // actions at s and at s'
   nn::MlpWorkspace<Scalar> q1_ws, q2_ws, q1t_ws, q2t_ws;
-  MatS sa, next_sa, d_a;                              // (s; a), (s'; a'), dL/da
+  MatS sa, next_sa, d_a;  // (s; a), (s'; a'), dL/da
   RowS target, dq1, dq2, d_logp;
   VecS q1_grad, q2_grad, actor_grad, alpha_grad;
 

@@ -18,7 +18,7 @@ inline double delta_tilde(double v, double v_next, double sigma, double dt) { re
 
 // ... and from the CLF itself.
 template <int N, class C>
-  requires Clf<C, N>
+requires Clf<C, N>
 double delta_tilde(const C& clf, const Vector<N>& x, const Vector<N>& x_next, double dt) {
   return delta_tilde(clf.value(x), clf.value(x_next), clf.sigma(x), dt);
 }
@@ -43,7 +43,7 @@ struct Transition {
 
 // Mean data loss of policy parameters theta over fixed states, by querying the plant once per state.
 template <class P, TransitionPlant Plant, class C>
-  requires LinearInParameters<P, typename Plant::State> && Clf<C, Plant::State::RowsAtCompileTime>
+requires LinearInParameters<P, typename Plant::State> && Clf<C, Plant::State::RowsAtCompileTime>
 double data_loss(const P& policy, const VectorX& theta, const Plant& plant, const C& clf,
                  const std::vector<typename Plant::State>& states, double lambda, int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "data_loss: no states");
@@ -60,7 +60,7 @@ double data_loss(const P& policy, const VectorX& theta, const Plant& plant, cons
 // The same for any controller u = ctrl(x) (for learners whose policy is not linear in parameters).
 // threads > 1 needs a ctrl that is safe to call concurrently.
 template <class Ctrl, TransitionPlant Plant, class C>
-  requires Controller<Ctrl, typename Plant::State, typename Plant::Input> && Clf<C, Plant::State::RowsAtCompileTime>
+requires Controller<Ctrl, typename Plant::State, typename Plant::Input> && Clf<C, Plant::State::RowsAtCompileTime>
 double controller_data_loss(const Ctrl& ctrl, const Plant& plant, const C& clf,
                             const std::vector<typename Plant::State>& states, double lambda, int threads = 1) {
   MINNORM_REQUIRE(!states.empty(), "controller_data_loss: no states");

@@ -15,9 +15,12 @@ enum class Activation { tanh, relu, identity };
 
 inline const char* activation_name(Activation a) {
   switch (a) {
-    case Activation::tanh: return "tanh";
-    case Activation::relu: return "relu";
-    default: return "identity";
+    case Activation::tanh:
+      return "tanh";
+    case Activation::relu:
+      return "relu";
+    default:
+      return "identity";
   }
 }
 
@@ -45,9 +48,14 @@ template <class Derived>
 void activation_forward(Activation a, Eigen::DenseBase<Derived>& z) {
   using Scalar = typename Derived::Scalar;
   switch (a) {
-    case Activation::tanh: tanh_inplace(z); break;
-    case Activation::relu: z.derived().array() = z.derived().array().max(Scalar(0)); break;
-    case Activation::identity: break;
+    case Activation::tanh:
+      tanh_inplace(z);
+      break;
+    case Activation::relu:
+      z.derived().array() = z.derived().array().max(Scalar(0));
+      break;
+    case Activation::identity:
+      break;
   }
 }
 
@@ -63,7 +71,9 @@ void activation_backward(Activation a, const Eigen::MatrixBase<DH>& h, const Eig
     case Activation::relu:
       dz.derived().array() = (h.derived().array() > Scalar(0)).select(dh.derived().array(), Scalar(0));
       break;
-    case Activation::identity: dz.derived() = dh.derived(); break;
+    case Activation::identity:
+      dz.derived() = dh.derived();
+      break;
   }
 }
 

@@ -22,8 +22,8 @@ class Adam {
 
   Adam() = default;
   Adam(Eigen::Index n, AdamConfig config = {}) : config_(config), m_(VecS::Zero(n)), v_(VecS::Zero(n)) {
-    MINNORM_REQUIRE(config.lr > 0 && config.beta1 >= 0 && config.beta1 < 1 && config.beta2 >= 0 &&
-                        config.beta2 < 1 && config.eps > 0,
+    MINNORM_REQUIRE(config.lr > 0 && config.beta1 >= 0 && config.beta1 < 1 && config.beta2 >= 0 && config.beta2 < 1 &&
+                        config.eps > 0,
                     "Adam: bad config lr ", config.lr, " beta1 ", config.beta1, " beta2 ", config.beta2, " eps ",
                     config.eps);
   }

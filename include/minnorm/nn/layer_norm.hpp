@@ -61,8 +61,8 @@ void layer_norm_backward(const Eigen::MatrixBase<DX>& xhat, const Eigen::MatrixB
   // Column by column (contiguous, scalars broadcast): clang 14 did not vectorize the same pass written with three
   // row-vector broadcasts (bench_sac, float: 1,039 -> 1,474 updates/s with clang; g++ unchanged, same bits).
   for (Eigen::Index j = 0; j < dZ.cols(); ++j)
-    dZ.col(j).array() = (dZ.col(j).array() - m1.derived()(j) - xhat.derived().col(j).array() * m2.derived()(j)) *
-                        inv_std.derived()(j);
+    dZ.col(j).array() =
+        (dZ.col(j).array() - m1.derived()(j) - xhat.derived().col(j).array() * m2.derived()(j)) * inv_std.derived()(j);
 }
 
 }  // namespace minnorm::nn

@@ -24,7 +24,7 @@ template <class Scalar>
 using RowVec = Eigen::Matrix<Scalar, 1, Eigen::Dynamic>;
 
 struct MlpConfig {
-  std::vector<int> widths;                  // {in, hidden..., out}; at least {in, out}
+  std::vector<int> widths;                   // {in, hidden..., out}; at least {in, out}
   Activation activation = Activation::tanh;  // of the hidden layers; the output is linear
   bool layer_norm = false;                   // LayerNorm before each hidden activation
   double layer_norm_eps = 1e-5;              // PyTorch's default
@@ -34,12 +34,12 @@ struct MlpConfig {
 // Activations of one batch size, sized by make_workspace for the network that uses them (resized for another).
 template <class Scalar>
 struct MlpWorkspace {
-  std::vector<Mat<Scalar>> h;        // h[l]: output of layer l (after LN + activation); last = y
-  std::vector<Mat<Scalar>> xhat;     // normalized pre-activations (LayerNorm only)
+  std::vector<Mat<Scalar>> h;     // h[l]: output of layer l (after LN + activation); last = y
+  std::vector<Mat<Scalar>> xhat;  // normalized pre-activations (LayerNorm only)
   std::vector<RowVec<Scalar>> inv_std;
-  std::vector<Mat<Scalar>> delta;    // backward: gradient w.r.t. layer l's output, then its pre-activation
-  Mat<Scalar> dx;                    // gradient w.r.t. the input
-  RowVec<Scalar> m1, m2;             // LayerNorm backward scratch
+  std::vector<Mat<Scalar>> delta;  // backward: gradient w.r.t. layer l's output, then its pre-activation
+  Mat<Scalar> dx;                  // gradient w.r.t. the input
+  RowVec<Scalar> m1, m2;           // LayerNorm backward scratch
   Eigen::Index batch = -1;
   const Mat<Scalar>& output() const { return h.back(); }
 };
@@ -109,8 +109,10 @@ class Mlp {
     MINNORM_REQUIRE(X.rows() == input_dim(), "Mlp::forward: input has ", X.rows(), " rows, expected ", input_dim());
     make_workspace(ws, X.cols());
     for (size_t l = 0; l < layers_.size(); ++l) {
-      if (l == 0) forward_layer(l, X, ws);
-      else forward_layer(l, ws.h[l - 1], ws);
+      if (l == 0)
+        forward_layer(l, X, ws);
+      else
+        forward_layer(l, ws.h[l - 1], ws);
     }
     return ws.output();
   }
@@ -118,10 +120,10 @@ class Mlp {
   // Backward of sum(dY . Y) after forward(X, ws). grad (num_params) is overwritten when
   // want_param_grad; the input gradient goes to ws.dx when want_input_grad.
   template <class DX, class DY>
-  void backward(const Eigen::MatrixBase<DX>& X, const Eigen::MatrixBase<DY>& dY, MlpWorkspace<Scalar>& ws,
-                VecS* grad, bool want_input_grad = false) const {
-    MINNORM_REQUIRE(ws.batch == X.cols() && dY.cols() == X.cols() && dY.rows() == output_dim(),
-                    "Mlp::backward: dY is ", dY.rows(), "x", dY.cols(), ", expected ", output_dim(), "x", ws.batch);
+  void backward(const Eigen::MatrixBase<DX>& X, const Eigen::MatrixBase<DY>& dY, MlpWorkspace<Scalar>& ws, VecS* grad,
+                bool want_input_grad = false) const {
+    MINNORM_REQUIRE(ws.batch == X.cols() && dY.cols() == X.cols() && dY.rows() == output_dim(), "Mlp::backward: dY is ",
+                    dY.rows(), "x", dY.cols(), ", expected ", output_dim(), "x", ws.batch);
     if (grad) {
       MINNORM_REQUIRE(grad->size() == num_params(), "Mlp::backward: grad has ", grad->size(), " entries, expected ",
                       num_params());
@@ -142,11 +144,15 @@ class Mlp {
         }
       }
       if (grad) {
-        if (l == 0) dense_backward_params(X, d, map_w(*grad, l), seg(*grad, layers_[l].b, layers_[l].out));
-        else dense_backward_params(ws.h[l - 1], d, map_w(*grad, l), seg(*grad, layers_[l].b, layers_[l].out));
+        if (l == 0)
+          dense_backward_params(X, d, map_w(*grad, l), seg(*grad, layers_[l].b, layers_[l].out));
+        else
+          dense_backward_params(ws.h[l - 1], d, map_w(*grad, l), seg(*grad, layers_[l].b, layers_[l].out));
       }
-      if (l > 0) dense_backward_input(W(l), d, ws.delta[l - 1]);
-      else if (want_input_grad) dense_backward_input(W(l), d, ws.dx);
+      if (l > 0)
+        dense_backward_input(W(l), d, ws.delta[l - 1]);
+      else if (want_input_grad)
+        dense_backward_input(W(l), d, ws.dx);
     }
   }
 
@@ -176,7 +182,9 @@ class Mlp {
   };
 
   template <class V>
-  static auto seg(V& v, Eigen::Index off, Eigen::Index n) { return v.segment(off, n); }
+  static auto seg(V& v, Eigen::Index off, Eigen::Index n) {
+    return v.segment(off, n);
+  }
   template <class V>
   auto map_w(V& v, size_t l) const {
     using M = std::conditional_t<std::is_const_v<V>, const MatS, MatS>;

@@ -19,8 +19,8 @@ class RbfBasis {
   RbfBasis(const EllipsoidSampler<N>& region, int count, double width_in_spacings, std::uint64_t seed)
       : whiten_(region.whitening()) {
     MINNORM_REQUIRE(count >= 1, "RbfBasis: count is ", count, ", expected >= 1");
-    MINNORM_REQUIRE(width_in_spacings > 0 && std::isfinite(width_in_spacings), "RbfBasis: width is ",
-                    width_in_spacings, ", expected finite and > 0");
+    MINNORM_REQUIRE(width_in_spacings > 0 && std::isfinite(width_in_spacings), "RbfBasis: width is ", width_in_spacings,
+                    ", expected finite and > 0");
     Rng rng(seed);
     Centres c(count, N);
     for (int k = 0; k < count; ++k) c.row(k) = region.whiten(region.sample(rng)).transpose();

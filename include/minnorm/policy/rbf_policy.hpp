@@ -21,12 +21,13 @@ struct UnitMultiplier {
 // What multiplies each RBF: `size` values m(x) (UnitMultiplier; MinNormStructure in structured_basis.hpp).
 template <class M, int N>
 concept RbfMultipliers = requires(const M& m, const Vector<N>& x) {
-  requires std::same_as<std::remove_cv_t<decltype(M::size)>, int>;
+  requires std::same_as < std::remove_cv_t<decltype(M::size)>,
+  int > ;
   { m(x) } -> std::convertible_to<Vector<M::size>>;
 };
 
 template <int N, int NU, class Multipliers = UnitMultiplier<N>>
-  requires RbfMultipliers<Multipliers, N>
+requires RbfMultipliers<Multipliers, N>
 class RbfPolicy {
  public:
   static constexpr int M = Multipliers::size;

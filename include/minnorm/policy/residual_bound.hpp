@@ -11,7 +11,7 @@
 namespace minnorm {
 
 struct ResidualBound {
-  Eigen::VectorXd scale;                                  // S per input, each > 0
+  Eigen::VectorXd scale;                                 // S per input, each > 0
   double box = std::numeric_limits<double>::infinity();  // |u_j| <= box after the sum
 
   ResidualBound(Eigen::VectorXd s, double input_box = std::numeric_limits<double>::infinity())

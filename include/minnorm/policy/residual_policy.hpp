@@ -9,7 +9,7 @@
 namespace minnorm {
 
 template <class Base, class Learned>
-  requires Policy<Base, typename Learned::State> && Policy<Learned, typename Learned::State>
+requires Policy<Base, typename Learned::State> && Policy<Learned, typename Learned::State>
 class ResidualPolicy {
  public:
   using State = typename Learned::State;

@@ -54,8 +54,8 @@ class SquashedGaussianPolicy {
 
   SquashedGaussianPolicy() = default;
   explicit SquashedGaussianPolicy(SquashedGaussianConfig config) : config_(std::move(config)) {
-    MINNORM_REQUIRE(config_.obs_dim >= 1 && config_.act_dim >= 1, "SquashedGaussianPolicy: obs_dim ",
-                    config_.obs_dim, ", act_dim ", config_.act_dim, ", expected >= 1");
+    MINNORM_REQUIRE(config_.obs_dim >= 1 && config_.act_dim >= 1, "SquashedGaussianPolicy: obs_dim ", config_.obs_dim,
+                    ", act_dim ", config_.act_dim, ", expected >= 1");
     MINNORM_REQUIRE(config_.log_std_min < config_.log_std_max, "SquashedGaussianPolicy: log_std_min ",
                     config_.log_std_min, " >= log_std_max ", config_.log_std_max);
     nn::MlpConfig c;
@@ -110,8 +110,8 @@ class SquashedGaussianPolicy {
   template <class DO>
   void sample_with_noise(const Eigen::MatrixBase<DO>& obs, SquashedGaussianSampleWorkspace<Scalar>& s) const {
     const int m = act_dim();
-    MINNORM_REQUIRE(s.eps.rows() == m && s.eps.cols() == obs.cols(), "SquashedGaussianPolicy: noise is ",
-                    s.eps.rows(), "x", s.eps.cols(), ", expected ", m, "x", obs.cols());
+    MINNORM_REQUIRE(s.eps.rows() == m && s.eps.cols() == obs.cols(), "SquashedGaussianPolicy: noise is ", s.eps.rows(),
+                    "x", s.eps.cols(), ", expected ", m, "x", obs.cols());
     make_batch(s, obs.cols());
     const MatS& y = net_.forward(obs, s.net);
     const auto lo = static_cast<Scalar>(config_.log_std_min), hi = static_cast<Scalar>(config_.log_std_max);
@@ -144,8 +144,7 @@ class SquashedGaussianPolicy {
     auto d_log_std = s.d_out.bottomRows(m);
     d_mu.array() = d_a.derived().array() * (Scalar(1) - s.a.array().square()) +
                    Scalar(2) * s.a.array() * d_log_prob.derived().array().replicate(m, 1);
-    d_log_std.array() = d_mu.array() * s.std_dev.array() * s.eps.array() -
-                        d_log_prob.derived().array().replicate(m, 1);
+    d_log_std.array() = d_mu.array() * s.std_dev.array() * s.eps.array() - d_log_prob.derived().array().replicate(m, 1);
     d_log_std.array() = s.clamped.select(Scalar(0), d_log_std.array());  // clamp has zero slope
     net_.backward(obs, s.d_out, s.net, &grad);
   }

@@ -33,9 +33,9 @@ struct ControlOutput {
   double V = 0.0, rate = 0.0;  // V and the required decrease (c3/eps) V
   double lf_v = 0.0;           // L_f V
   Eigen::Matrix<double, 1, 4> lg_v = Eigen::Matrix<double, 1, 4>::Zero();
-  double a = 0.0;              // L_f V + rate: the constraint is a + L_g V u <= 0
-  double multiplier = 0.0;     // of the CLF constraint (law a); 0 for the others
-  bool feasible = true;        // the CLF constraint holds at u (model's prediction)
+  double a = 0.0;                    // L_f V + rate: the constraint is a + L_g V u <= 0
+  double multiplier = 0.0;           // of the CLF constraint (law a); 0 for the others
+  bool feasible = true;              // the CLF constraint holds at u (model's prediction)
   Vec2 stance_force = Vec2::Zero();  // predicted ground force on the stance toe at u
 };
 

@@ -57,7 +57,8 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
                             {"q_minus", 7, g.q_minus.data()},
                             {"dq_minus", 7, g.dq_minus.data()}}};
   std::array<std::array<double, 6>, 4> alpha_rows{};
-  for (int r = 0; r < 4; ++r) keys[static_cast<std::size_t>(2 + r)].dst = alpha_rows[static_cast<std::size_t>(r)].data();
+  for (int r = 0; r < 4; ++r)
+    keys[static_cast<std::size_t>(2 + r)].dst = alpha_rows[static_cast<std::size_t>(r)].data();
 
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 byte order mark
   int line_no = 0;
@@ -85,11 +86,12 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
       if (tok[0] == k.name) key = &k;
     if (!key) io::parse_fail(source, line_no, "unknown key '" + io::shorten(tok[0]) + "'");
     if (key->line)
-      io::parse_fail(source, line_no, "key '" + std::string(key->name) + "' repeated (first on line " +
-                                          std::to_string(key->line) + ")");
+      io::parse_fail(source, line_no,
+                     "key '" + std::string(key->name) + "' repeated (first on line " + std::to_string(key->line) + ")");
     if (static_cast<int>(tok.size()) - 1 != key->count)
-      io::parse_fail(source, line_no, "key '" + std::string(key->name) + "' has " + std::to_string(tok.size() - 1) +
-                                          " values, expected " + std::to_string(key->count));
+      io::parse_fail(source, line_no,
+                     "key '" + std::string(key->name) + "' has " + std::to_string(tok.size() - 1) +
+                         " values, expected " + std::to_string(key->count));
     for (int k = 0; k < key->count; ++k) {
       const std::string_view t = tok[static_cast<std::size_t>(k + 1)];
       if (!io::parse_double(t, key->dst[k]))
@@ -109,8 +111,10 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
     if (!k.line) io::parse_fail(source, line_no, "missing key '" + std::string(k.name) + "'");
   if (!(g.theta_plus - g.theta_minus >= kMinPhaseRange)) {
     char msg[200];
-    std::snprintf(msg, sizeof msg, "theta_plus %.17g must exceed theta_minus %.17g by at least %g rad (a step's phase "
-                  "range)", g.theta_plus, g.theta_minus, kMinPhaseRange);
+    std::snprintf(msg, sizeof msg,
+                  "theta_plus %.17g must exceed theta_minus %.17g by at least %g rad (a step's phase "
+                  "range)",
+                  g.theta_plus, g.theta_minus, kMinPhaseRange);
     io::parse_fail(source, keys[1].line, msg);
   }
   for (int r = 0; r < 4; ++r)
@@ -121,7 +125,8 @@ inline Gait parse_gait(std::string_view text, std::string_view source = "<gait>"
 inline Gait read_gait_file(const std::string& path) { return parse_gait(io::read_text_file(path), path); }
 
 #ifdef MINNORM_MODELS_DIR
-// The default gait file, models/rabbit_gait.txt, where rabbit/models_dir.hpp finds it (installed or in the source tree).
+// The default gait file, models/rabbit_gait.txt, where rabbit/models_dir.hpp finds it (installed or in the source
+// tree).
 inline std::string default_rabbit_gait_path() { return default_model_file("rabbit_gait.txt"); }
 #endif
 

@@ -18,11 +18,11 @@
 namespace minnorm::rabbit {
 
 struct HybridSimConfig {
-  double dt = 1e-3;          // control period and RK4 step, s
-  int max_steps = 50;        // stop after this many impacts
-  double max_time = 120.0;   // s
-  double fall_height = 0.4;  // m, hip z below this is a fall
-  bool locate_impact = true; // bisect the crossing inside the step (else impact at the step's end)
+  double dt = 1e-3;           // control period and RK4 step, s
+  int max_steps = 50;         // stop after this many impacts
+  double max_time = 120.0;    // s
+  double fall_height = 0.4;   // m, hip z below this is a fall
+  bool locate_impact = true;  // bisect the crossing inside the step (else impact at the step's end)
   // Which ground crossings of the swing toe are impacts (touchdown.hpp); the others pass through the ground
   // and a fall is caught by the hip height, as in the reference table.
   TouchdownRule touchdown{};
@@ -31,18 +31,18 @@ struct HybridSimConfig {
 // One sample per control period, for logs and plots.
 struct HybridSample {
   double t;
-  int step;         // impacts so far
-  double x_world;   // hip x in the world frame
-  Q q, qdot;        // plant state (stance-relative x) at the start of the period
-  U u;              // torque held over the period
+  int step;        // impacts so far
+  double x_world;  // hip x in the world frame
+  Q q, qdot;       // plant state (stance-relative x) at the start of the period
+  U u;             // torque held over the period
   Vec2 stance_force;
 };
 
 struct StepRecord {
-  double t = 0.0;            // time of the impact
-  Q q_plus, qdot_plus;       // post-impact state (swapped, x from the new stance toe)
-  double step_length = 0.0;  // landing toe x relative to the old stance toe
-  double state_change = 0.0; // || (q+, qdot+) - previous (q+, qdot+) || (inf for the first)
+  double t = 0.0;             // time of the impact
+  Q q_plus, qdot_plus;        // post-impact state (swapped, x from the new stance toe)
+  double step_length = 0.0;   // landing toe x relative to the old stance toe
+  double state_change = 0.0;  // || (q+, qdot+) - previous (q+, qdot+) || (inf for the first)
   ImpactResult impact;
 };
 
@@ -50,12 +50,12 @@ struct HybridSimResult {
   int steps = 0;
   bool fell = false;
   double fall_time = std::numeric_limits<double>::quiet_NaN();
-  double time = 0.0;        // simulated seconds
-  double distance = 0.0;    // hip x travelled, m
-  double mean_speed = 0.0;  // distance / time
-  double torque_rms = 0.0;  // sqrt(mean over samples of ||u||^2 / 4)
-  double torque_peak = 0.0; // max |u_i|
-  double y_rms = 0.0;       // sqrt(mean ||y||^2), rad
+  double time = 0.0;         // simulated seconds
+  double distance = 0.0;     // hip x travelled, m
+  double mean_speed = 0.0;   // distance / time
+  double torque_rms = 0.0;   // sqrt(mean over samples of ||u||^2 / 4)
+  double torque_peak = 0.0;  // max |u_i|
+  double y_rms = 0.0;        // sqrt(mean ||y||^2), rad
   double min_stance_fz = std::numeric_limits<double>::infinity();
   double max_stance_friction_ratio = 0.0;  // max |Fx / Fz| while Fz > 0
   int invalid_impacts = 0;

@@ -34,9 +34,9 @@ Eigen::Matrix<double, 4, 7> output_jacobian(const Gait& g, const Q& q);
 
 // Everything a CLF controller needs at (q, qdot), from a model of any mass scale.
 struct HzdTerms : Outputs {
-  Vec4 lf2y;                      // L_f^2 y
-  Mat4 lglfy;                     // L_g L_f y (decoupling matrix)
-  StanceAffine stance;            // qddot and the stance force, affine in u
+  Vec4 lf2y;            // L_f^2 y
+  Mat4 lglfy;           // L_g L_f y (decoupling matrix)
+  StanceAffine stance;  // qddot and the stance force, affine in u
 };
 
 HzdTerms hzd_terms(const Model& m, const Gait& g, const Q& q, const Q& qdot);

@@ -16,11 +16,11 @@ inline constexpr std::array<int, 7> kLegSwap = {0, 1, 2, 5, 6, 3, 4};
 Q swap_legs(const Q& v);
 
 struct ImpactResult {
-  Q q;              // post-impact, legs swapped, x measured from the new stance toe
-  Q qdot;           // post-impact velocity, legs swapped
-  Q qdot_unswapped; // dq+ before the relabelling
-  Vec2 impulse;     // Lambda: ground impulse on the landing toe (x, z), N s
-  Vec2 landing_toe; // position of the landing toe before re-referencing (its x is the step length)
+  Q q;                            // post-impact, legs swapped, x measured from the new stance toe
+  Q qdot;                         // post-impact velocity, legs swapped
+  Q qdot_unswapped;               // dq+ before the relabelling
+  Vec2 impulse;                   // Lambda: ground impulse on the landing toe (x, z), N s
+  Vec2 landing_toe;               // position of the landing toe before re-referencing (its x is the step length)
   double friction_ratio = 0.0;    // |Lambda_x / Lambda_z|
   double liftoff_velocity = 0.0;  // vertical velocity of the old stance toe just after impact
   bool valid = false;             // Lambda_z > 0, friction_ratio <= mu_max and the old stance toe lifts off

@@ -16,7 +16,7 @@ struct RabbitModelFiles {
   std::string model_path = default_rabbit_urdf_path();
   std::string gait_path = default_rabbit_gait_path();
   RabbitDescription description{};  // set by load()
-  Gait gait = published_gait();      // set by load()
+  Gait gait = published_gait();     // set by load()
 
   template <class Cli>
   void add_flags(Cli& cli) {

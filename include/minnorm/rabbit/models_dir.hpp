@@ -10,7 +10,8 @@
 namespace minnorm::rabbit {
 
 #ifdef MINNORM_MODELS_DIR
-// The installed file next to the executable if there is one, else the MINNORM_MODELS_DIR one (which an error then names).
+// The installed file next to the executable if there is one, else the MINNORM_MODELS_DIR one (which an error then
+// names).
 inline std::string default_model_file(const std::string& name) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -59,8 +59,8 @@ inline Link link_from(const io::UrdfRobot& r, const io::UrdfLink& l, double leng
   physical(length, kMinLength, kMaxLength, "m", r.source, length_line, w + ": length");
   need(zero3(I.origin.rpy), r.source, I.line, w + ": rotated <inertial> frame (rpy) not supported");
   need(I.origin.xyz[0] == 0.0 && I.origin.xyz[1] == 0.0 && I.origin.xyz[2] >= 0.0, r.source, I.line,
-       w + ": COM must lie on the link's +z axis, got xyz " + num(I.origin.xyz[0]) + " " + num(I.origin.xyz[1]) +
-           " " + num(I.origin.xyz[2]));
+       w + ": COM must lie on the link's +z axis, got xyz " + num(I.origin.xyz[0]) + " " + num(I.origin.xyz[1]) + " " +
+           num(I.origin.xyz[2]));
   need(I.ixy == 0.0 && I.ixz == 0.0 && I.iyz == 0.0, r.source, I.line,
        w + ": products of inertia must be 0 (planar model)");
   physical(I.ixx, kMinInertia, kMaxInertia, "kg m^2", r.source, I.line, w + ": ixx");
@@ -130,7 +130,8 @@ inline RabbitDescription rabbit_from_urdf(const io::UrdfRobot& r) {
   for (int s = 0; s < 2; ++s) {
     const std::string S = side[s];
     const io::UrdfJoint& hip = detail::rabbit_joint(r, "q1_" + S, "torso", "femur_" + S);
-    need(detail::zero3(hip.origin.xyz), r.source, hip.line, "joint 'q1_" + S + "': the hip must be at the torso origin");
+    need(detail::zero3(hip.origin.xyz), r.source, hip.line,
+         "joint 'q1_" + S + "': the hip must be at the torso origin");
     const io::UrdfJoint& knee = detail::rabbit_joint(r, "q2_" + S, "femur_" + S, "tibia_" + S);
     need(knee.origin.xyz[2] > 0.0, r.source, knee.line, "joint 'q2_" + S + "': knee offset must be positive");
     femur[s] = detail::link_from(r, *r.link("femur_" + S), knee.origin.xyz[2], knee.line, fixx[s]);
@@ -177,15 +178,17 @@ inline RabbitDescription rabbit_from_urdf(const io::UrdfRobot& r) {
          "joint '" + std::string(jn) + "': effort limit " + num(j.effort) + " differs from " + num(effort));
     effort = j.effort;
   }
-  need(r.transmissions.size() == 4, r.source, 1, "robot '" + io::shorten(r.name) + "': expected 4 transmissions, got " +
-                                                     std::to_string(r.transmissions.size()));
+  need(r.transmissions.size() == 4, r.source, 1,
+       "robot '" + io::shorten(r.name) + "': expected 4 transmissions, got " + std::to_string(r.transmissions.size()));
   m.gear_ratio = gear;
   m.rotor_inertia = rotor;
   m.torque_limit = effort;
   return d;
 }
 
-inline RabbitDescription read_rabbit_urdf(const std::string& path) { return rabbit_from_urdf(io::read_urdf_file(path)); }
+inline RabbitDescription read_rabbit_urdf(const std::string& path) {
+  return rabbit_from_urdf(io::read_urdf_file(path));
+}
 
 #ifdef MINNORM_MODELS_DIR
 // The default model file, models/rabbit.urdf, where rabbit/models_dir.hpp finds it (installed or in the source tree).

@@ -23,8 +23,9 @@ class DoublePendulum {
   using Input = Vector<2>;
 
   explicit DoublePendulum(DoublePendulumParams p = {}) : p_(p) {
-    MINNORM_REQUIRE(p.m1 > 0 && p.m2 > 0 && p.l1 > 0 && p.l2 > 0, "DoublePendulum: masses and lengths must be > 0, got m1 ",
-                    p.m1, " m2 ", p.m2, " l1 ", p.l1, " l2 ", p.l2);
+    MINNORM_REQUIRE(p.m1 > 0 && p.m2 > 0 && p.l1 > 0 && p.l2 > 0,
+                    "DoublePendulum: masses and lengths must be > 0, got m1 ", p.m1, " m2 ", p.m2, " l1 ", p.l1, " l2 ",
+                    p.l2);
   }
   // The paper's pair: true plant (all 1) and the half-size model (all 0.5).
   static DoublePendulum truth() { return DoublePendulum({1, 1, 1, 1, 9.81}); }
