@@ -564,3 +564,13 @@ endif()
 # Checkpoint fixtures written by earlier versions (kept small: each under 100 KB).
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/learn/sac_checkpoint_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   MINNORM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/learn/data")
+
+# Long tests first: without timings of its own (a fresh clone) ctest starts tests by COST, highest first, so the
+# longest do not run alone at the end of a parallel run.
+foreach(t packaging/find_package packaging/add_subdirectory apps/three_link_arm_stabilizes
+          experiments/pendulum_experiment_test apps/train_rabbit_interrupted apps/compare_learners_smoke
+          packaging/installed_bullet apps/pendulum_policy_roundtrip)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST 100)
+  endif()
+endforeach()
