@@ -89,7 +89,9 @@ endif()
 
 # Helper: link an app or test against the compiled parts whose headers its source includes
 # (minnorm/rabbit/ -> minnorm::rabbit, minnorm_bullet/ -> minnorm::bullet, minnorm_experiments/ ->
-# minnorm::experiments); when such a part is not built, the target is left out of the build and its test skipped.
+# minnorm::experiments, and its RABBIT reports -> minnorm::experiments_rabbit, which needs Bullet: the pendulum apps
+# do not); when such a part is not built, the target is left out of the build and its test skipped.
+set(MINNORM_RABBIT_REPORTS_REGEX "minnorm_experiments/(rabbit_report|walk_report|robustness|robustness_report)\\.hpp")
 # It gets -march=native with MINNORM_NATIVE only when it links no compiled part (which decide for themselves).
 function(minnorm_link_for_source target source)
   target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)
@@ -102,13 +104,15 @@ function(minnorm_link_for_source target source)
     target_compile_options(${target} PRIVATE -march=native)
     target_link_libraries(${target} PRIVATE minnorm_native_warnings)
   endif()
-  foreach(part rabbit experiments bullet)
-    set(dir minnorm/${part}/)
-    if(NOT part STREQUAL "rabbit")
-      set(dir minnorm_${part}/)
+  foreach(part rabbit experiments bullet experiments_rabbit)
+    if(part STREQUAL "rabbit")
+      set(pattern "minnorm/rabbit/")
+    elseif(part STREQUAL "experiments_rabbit")
+      set(pattern "${MINNORM_RABBIT_REPORTS_REGEX}")
+    else()
+      set(pattern "minnorm_${part}/")
     endif()
-    string(FIND "${includes}" "${dir}" at)
-    if(at EQUAL -1)
+    if(NOT includes MATCHES "${pattern}")
       continue()
     endif()
     if(TARGET minnorm_${part})
