@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
              "penalty weight on max(0, Delta~); above the CLF-QP multiplier 2 ||u*|| / ||b|| (about 1e4 along "
              "the x2 gait), else the reward's optimum accepts CLF violations",
              0.0, 1e9)
+        .add("phase-rate-weight", ec.phase_rate_weight,
+             "weight on (tau_dot - tau_dot_ref(tau))^2 in the reward, tau_dot_ref the phase rate of the nominal "
+             "controller's gait on the x1 model: the designed gait's speed (0: the CLF reward alone)",
+             0.0, 1e6)
         .add("residual-limit", ec.residual_limit, "bound S of the learned residual per joint, N m", 1e-3, 150.0)
         .add("torque-limit", ec.torque_limit,
              "actuator box |u_j| <= limit, N m: the learned u is clipped to it by construction, and the nominal "

@@ -18,6 +18,7 @@
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
+#include "minnorm_bullet/phase_rate_reference.hpp"
 #include "minnorm_bullet/walk.hpp"
 
 namespace minnorm::bullet {
@@ -69,6 +70,12 @@ struct RabbitEnvConfig {
   // 1 ms, 1e-3 rad of noise on q would swamp it). Drawn from noise_seed; none by default.
   NoiseLevel noise{};
   std::uint64_t noise_seed = 0;
+  // The designed gait's speed (phase_rate_reference.hpp): with phase_rate_weight > 0 every step's reward also
+  // loses phase_rate_weight (tau_dot - tau_dot_ref(tau))^2 (after scaling, s^-2), tau_dot_ref the phase rate of
+  // the nominal controller's own gait on the x1 model. The CLF term alone leaves the speed free: policies trained
+  // without it walked 0.65 to 1.06 x the design speed from one snapshot to the next (one run, 8 starts x 30 steps).
+  double phase_rate_weight = 0;
+  int phase_rate_grace_periods = 3;  // no phase term in this many 1 ms periods after a touchdown or a start
   RabbitPlantConfig plant{};
   // The x1 model (default: the built-in one; the apps' --model reads a URDF): the nominal controller's
   // model, and the plant's scaled by plant_mass_scale.
@@ -102,6 +109,7 @@ RabbitObservation rabbit_observation(const Q& q, const Q& qdot, const U& u_m, do
 struct RabbitStepInfo {
   U u_m = U::Zero(), u = U::Zero();
   double V0 = 0, V1 = 0, rate0 = 0, delta = 0;  // delta = Delta~ (0 at a step switch: the impact jump)
+  double phase_rate_error = 0;                  // tau_dot - tau_dot_ref(tau) after the step (0 when not charged)
   double reward = 0;
   bool stepped = false, fell = false, time_limit = false;
   bool stance_lifted = false;  // the fall was called early: the stance toe lifted (end_on_stance_lift)
@@ -139,6 +147,8 @@ class RabbitEnv {
   const rabbit::RabbitController& nominal() const { return nominal_; }
   const rabbit::Gait& gait() const { return gait_; }
   const RabbitEnvConfig& config() const { return config_; }
+  // The designed gait's phase rate (computed only with phase_rate_weight > 0; else empty).
+  const PhaseRateReference& phase_rate_reference() const { return phase_ref_; }
   // Time spent in the plant and in the nominal controller (for the report), and plant steps taken.
   double plant_seconds() const { return plant_seconds_; }
   double controller_seconds() const { return controller_seconds_; }
@@ -154,6 +164,7 @@ class RabbitEnv {
   rabbit::RabbitController nominal_;
   RabbitPlant plant_;
   ResidualBound bound_;  // u = clip(u_m + S a) in the actuator box
+  PhaseRateReference phase_ref_;
   rabbit::ControlOutput nominal_out_{};
   RabbitStepInfo info_{};
   double t_ = 0, plant_seconds_ = 0, controller_seconds_ = 0;

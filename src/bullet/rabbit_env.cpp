@@ -42,13 +42,21 @@ RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
           prob(config.published_start_prob) && prob(config.buffer_start_prob) && prob(config.chain_prob) &&
           config.published_start_prob + config.buffer_start_prob <= 1 && config.start_buffer_capacity >= 1 &&
           config.end_on_stance_lift >= 0 && valid_link_mass_range(config.link_mass_min, config.link_mass_max) &&
-          config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0,
+          config.noise.sigma_q >= 0 && config.noise.sigma_qdot >= 0 && config.noise.sigma_u >= 0 &&
+          config.phase_rate_weight >= 0 && std::isfinite(config.phase_rate_weight) &&
+          config.phase_rate_grace_periods >= 0,
       "RabbitEnv: residual_limit ", config.residual_limit, ", lambda ", config.lambda, ", reward_scale ",
       config.reward_scale, ", max_episode_time ", config.max_episode_time, ", published_start_prob ",
       config.published_start_prob, ", buffer_start_prob ", config.buffer_start_prob, ", chain_prob ", config.chain_prob,
       ", start_buffer_capacity ", config.start_buffer_capacity, ", end_on_stance_lift ", config.end_on_stance_lift,
       ", link masses [", config.link_mass_min, ", ", config.link_mass_max, "] x, noise ", config.noise.sigma_q,
-      " rad, ", config.noise.sigma_qdot, " rad/s, ", config.noise.sigma_u, " N m");
+      " rad, ", config.noise.sigma_qdot, " rad/s, ", config.noise.sigma_u, " N m, phase_rate_weight ",
+      config.phase_rate_weight, ", phase_rate_grace_periods ", config.phase_rate_grace_periods);
+  if (config.phase_rate_weight > 0) {
+    RabbitPlantConfig model_plant = config.plant;  // the designer's model: every link as the model's
+    model_plant.link_mass_factors = {1, 1, 1, 1, 1};
+    phase_ref_ = bullet::phase_rate_reference(config.base_model, model_plant, config.torque_limit);
+  }
 }
 
 rabbit::ControllerConfig RabbitEnv::nominal_config(const RabbitEnvConfig& c) {
@@ -148,7 +156,16 @@ StepResult<RabbitEnv::Observation> RabbitEnv::step(const Action& a) {
   }
   // Across the step switch V jumps (impact and relabelling): no input explains it, so no penalty.
   s.delta = ev.stepped ? 0.0 : delta_tilde(s.V0, s.V1, s.rate0, RabbitPlant::dt);
-  s.reward = std::max(config_.reward_floor, penalty_reward(s.u, s.delta, config_.lambda, config_.reward_scale));
+  // Not in the first periods after a touchdown or a start: Bullet spreads an impact over one or two periods, and
+  // tau_dot rings there (to -5 1/s against 2.4 on the gait) whatever the input does.
+  double phase_cost = 0;
+  if (config_.phase_rate_weight > 0 && since_reset_periods_ >= config_.phase_rate_grace_periods) {
+    const Q& q = plant_.q();
+    s.phase_rate_error = rabbit::phase_tau_dot(gait_, plant_.qdot()) - phase_ref_(rabbit::phase_tau(gait_, q));
+    phase_cost = config_.phase_rate_weight * s.phase_rate_error * s.phase_rate_error;
+  }
+  s.reward =
+      std::max(config_.reward_floor, penalty_reward(s.u, s.delta, config_.lambda, config_.reward_scale) - phase_cost);
   if (s.fell) s.reward -= config_.fall_penalty;
   s.time_limit = !s.fell && !s.stepped && t_ >= config_.max_episode_time - 0.5 * RabbitPlant::dt;
   last_stepped_ = s.stepped && !s.fell;
