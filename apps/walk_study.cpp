@@ -97,7 +97,13 @@ int main(int argc, char** argv) {
     for (const std::string& c : controllers) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
-        for (const std::string& p : policies) {
+        for (const std::string& p : policies)
+          if (std::count(policies.begin(), policies.end(), p) > 1)
+            throw io::UsageError("--policy: '" + p + "' is given twice");
+        // Distinct names (the report is keyed by them); snapshots of one run share the run's name plus their step.
+        const std::vector<std::string> names = curve ? policies : bullet::policy_names(policies);
+        for (size_t i = 0; i < policies.size(); ++i) {
+          const std::string& p = policies[i];
           SquashedGaussianPolicy<float> actor;
           io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(p); });
           std::filesystem::path parent = std::filesystem::path(p).parent_path();
@@ -108,7 +114,9 @@ int main(int argc, char** argv) {
             curve_steps[cs.size()] = step;
             if (parent.filename() == "snapshots") parent = parent.parent_path();
           }
-          const std::string run = parent.filename().string().empty() ? p : parent.filename().string();
+          const std::string run = !curve                               ? names[i]
+                                  : parent.filename().string().empty() ? p
+                                                                       : parent.filename().string();
           if (curve) curve_runs.resize(cs.size() + 1), curve_runs[cs.size()] = run;
           const std::string tag = curve ? " @" + std::to_string(curve_steps[cs.size()]) : "";
           cs.push_back(bullet::learned_study_controller("learned " + run + tag, actor, sc.env));

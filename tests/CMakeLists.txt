@@ -557,11 +557,12 @@ if(MINNORM_BUILD_APPS AND TARGET train_pendulum AND NOT train_pendulum_SKIPPED)
 endif()
 
 # The policy train_rabbit saves reproduces its own evaluation when simulate_rabbit loads it.
-if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND TARGET simulate_rabbit AND NOT train_rabbit_SKIPPED
-   AND NOT simulate_rabbit_SKIPPED)
+if(MINNORM_BUILD_APPS AND TARGET train_rabbit AND TARGET simulate_rabbit AND TARGET walk_study
+   AND NOT train_rabbit_SKIPPED AND NOT simulate_rabbit_SKIPPED AND NOT walk_study_SKIPPED)
   add_test(NAME apps/rabbit_policy_roundtrip
-    COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_rabbit> -DSIMULATE=$<TARGET_FILE:simulate_rabbit> -DSTEPS=4
-            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_roundtrip -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_policy_roundtrip.cmake)
+    COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:train_rabbit> -DSIMULATE=$<TARGET_FILE:simulate_rabbit>
+            -DWALK_STUDY=$<TARGET_FILE:walk_study> -DSTEPS=4 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rabbit_roundtrip
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/rabbit_policy_roundtrip.cmake)
 endif()
 
 # Checkpoint fixtures written by earlier versions (kept small: each under 100 KB).

@@ -128,6 +128,11 @@ struct StudyCurvePoint {
 };
 // "…/policy_5000.ckpt" -> 5000; -1 if the name does not have that form.
 long long snapshot_env_step(const std::string& path);
+// Short, distinct names for policy files, one per path, for reports keyed by name: a train_rabbit run's
+// "<run>/policy.ckpt" (or "<run>/snapshots/policy_<step>.ckpt") is named by its run folder, any other file by its
+// name without ".ckpt"; where two paths would share a name, both are named by their whole path (so policies kept
+// side by side in one folder, or runs of one name in two places, are never merged). The same path twice is refused.
+std::vector<std::string> policy_names(const std::vector<std::string>& paths);
 void write_study_curve(const std::string& csv_path, const std::string& svg_path, const std::string& title,
                        const std::vector<StudyCurvePoint>& points, int max_steps);
 

@@ -281,6 +281,23 @@ long long snapshot_env_step(const std::string& path) {
   return std::stoll(digits);
 }
 
+std::vector<std::string> policy_names(const std::vector<std::string>& paths) {
+  std::vector<std::string> names;
+  for (const std::string& p : paths) {
+    MINNORM_REQUIRE(std::count(paths.begin(), paths.end(), p) == 1, "policy_names: '", p, "' is given twice");
+    const std::filesystem::path path(p);
+    std::filesystem::path parent = path.parent_path();
+    const bool run_file = path.filename() == "policy.ckpt" || snapshot_env_step(p) >= 0;
+    if (run_file && parent.filename() == "snapshots") parent = parent.parent_path();
+    std::string name = run_file ? parent.filename().string() : path.stem().string();
+    names.push_back(name.empty() ? p : name);
+  }
+  std::vector<std::string> out = names;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (std::count(names.begin(), names.end(), names[i]) > 1) out[i] = paths[i];
+  return out;
+}
+
 void write_study_curve(const std::string& csv_path, const std::string& svg_path, const std::string& title,
                        const std::vector<StudyCurvePoint>& points, int max_steps) {
   io::CsvWriter csv(csv_path, {"run", "env_step", "reached_cap", "walks", "median_steps"});

@@ -1,5 +1,6 @@
 # train_rabbit (tiny budget) saves policy.ckpt; simulate_rabbit --controller learned --policy on it, from
-# the same start, must reproduce the learned controller's evaluation in train_rabbit's summary.json.
+# the same start, must reproduce the learned controller's evaluation in train_rabbit's summary.json. Two copies of
+# the policy side by side in one folder are two controllers of walk_study's report, not one.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${TRAIN} --env-steps 1500 --eval-steps ${STEPS} --eval-interval 100000 --quiet --out ${OUT}/train
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -24,3 +25,25 @@ foreach(k steps_walked fell torque_rms tracking_error_rms mean_speed)
   endif()
   message(STATUS "${k}: ${a} == ${b}")
 endforeach()
+
+file(MAKE_DIRECTORY ${OUT}/kept)
+file(COPY_FILE ${OUT}/train/policy.ckpt ${OUT}/kept/seed_a.ckpt)
+file(COPY_FILE ${OUT}/train/policy.ckpt ${OUT}/kept/seed_b.ckpt)
+execute_process(COMMAND ${WALK_STUDY} --policy ${OUT}/kept/seed_a.ckpt,${OUT}/kept/seed_b.ckpt --controllers learned
+                        --residual-limit ${limit} --starts 1 --steps 2 --threads 1 --quiet --out ${OUT}/study
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "walk_study failed (${rc})\n${out}\n${err}")
+endif()
+file(READ ${OUT}/study/summary.json study)
+string(JSON n LENGTH "${study}" controllers)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "walk_study --policy seed_a.ckpt,seed_b.ckpt (one folder): ${n} controllers in summary.json")
+endif()
+foreach(name "learned seed_a" "learned seed_b")
+  string(JSON steps ERROR_VARIABLE missing GET "${study}" controllers "${name}" median_steps)
+  if(missing)
+    message(FATAL_ERROR "walk_study's summary.json has no controller '${name}': ${missing}")
+  endif()
+endforeach()
+message(STATUS "walk_study: two policies of one folder, two controllers")

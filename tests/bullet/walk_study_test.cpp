@@ -2,11 +2,13 @@
 // bit; the distribution counts what the walks did (milestones, median, falls by cause); the nominal controller
 // falls on the x2 plant and its falls carry a cause; seeds of training, selection and evaluation stay apart.
 // The gait metrics of the distribution; noisy walks are the same on one and two threads, differ from the
-// noise-free ones, and zero noise changes nothing.
+// noise-free ones, and zero noise changes nothing. Policy files get distinct names.
 #include "minnorm_bullet/walk_study.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "check.hpp"
 
@@ -102,5 +104,15 @@ int main() {
   CHECK(bullet::reference_study_controller("nominal", ec).name == "nominal");
   CHECK(bullet::reference_study_controller("true", ec).name == "true");
   CHECK_THROWS(bullet::reference_study_controller("learned", ec));
+  // Policy names: a run's policy.ckpt and its snapshots by the run folder, other files by their stem; names two
+  // paths would share become the paths (a report keyed by name would otherwise keep one of them).
+  using Names = std::vector<std::string>;
+  CHECK(bullet::policy_names({"out/a/policy.ckpt", "out/b/policy.ckpt"}) == Names({"a", "b"}));
+  CHECK(bullet::policy_names({"out/a/snapshots/policy_5000.ckpt"}) == Names({"a"}));
+  CHECK(bullet::policy_names({"p/seed0.ckpt", "p/seed1.ckpt"}) == Names({"seed0", "seed1"}));
+  CHECK(bullet::policy_names({"x/a/policy.ckpt", "y/a/policy.ckpt", "z/b.ckpt"}) ==
+        Names({"x/a/policy.ckpt", "y/a/policy.ckpt", "b"}));
+  CHECK(bullet::policy_names({"policy.ckpt"}) == Names({"policy.ckpt"}));
+  CHECK_THROWS(bullet::policy_names({"a/policy.ckpt", "a/policy.ckpt"}));
   return minnorm_test::report();
 }
