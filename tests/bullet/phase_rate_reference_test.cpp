@@ -35,6 +35,7 @@ void reference_matches_a_walk() {
   double mean = 0;
   for (double d : late) mean += d / late.size();
   CHECK_NEAR(ref.step_time, mean, 1e-9);
+  std::printf("reference: %.3f m/s, step %.4f s\n", ref.speed, ref.step_time);
   CHECK(ref.speed > 0.6 && ref.speed < 1.0);
   // Over a step tau runs about 1 in step_time seconds: the mean phase rate is near 1 / step_time.
   double rate_mean = 0;
