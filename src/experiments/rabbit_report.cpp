@@ -172,6 +172,7 @@ void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc
       .set("data_seconds", static_cast<double>(tr.env_steps) * bullet::RabbitPlant::dt)
       .set("wall_seconds", info.wall_seconds)
       .set("lambda", ec.lambda)
+      .set("phase_rate_weight", ec.phase_rate_weight)
       .set("residual_limit", ec.residual_limit)
       .set("torque_limit", ec.torque_limit)
       .set("train_link_mass_min", ec.link_mass_min)
