@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/gait.hpp"
 #include "minnorm/rabbit/model.hpp"
 #include "minnorm_bullet/rabbit_plant.hpp"
@@ -21,11 +22,11 @@ struct PhaseRateReference {
   double operator()(double tau) const;
 };
 
-// Law (a) on `model` (the controller's model, so nothing of the real plant) walks `steps` steps on the Bullet
-// plant built from that model from the gait's published post-impact state; steps [steps / 2, steps) are kept
-// (the first ones are the transient from the published state to the closed loop's own orbit). Refuses a
-// reference walk that falls.
-PhaseRateReference phase_rate_reference(const rabbit::Model& model, const RabbitPlantConfig& plant, double torque_limit,
-                                        int steps = 20, int bins = 50);
+// The controller `law` (the environment's nominal settings: law (a) and its torque box) on `model` (the controller's
+// model, so nothing of the real plant) walks `steps` steps on the Bullet plant built from that model from the gait's
+// published post-impact state; steps [steps / 2, steps) are kept (the first ones are the transient from the
+// published state to the closed loop's own orbit). Refuses a reference walk that falls.
+PhaseRateReference phase_rate_reference(const rabbit::Model& model, const RabbitPlantConfig& plant,
+                                        const rabbit::ControllerConfig& law, int steps = 20, int bins = 50);
 
 }  // namespace minnorm::bullet

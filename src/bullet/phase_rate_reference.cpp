@@ -22,19 +22,16 @@ double PhaseRateReference::operator()(double tau) const {
 }
 
 PhaseRateReference phase_rate_reference(const rabbit::Model& model, const RabbitPlantConfig& plant_config,
-                                        double torque_limit, int steps, int bins) {
-  MINNORM_REQUIRE(steps >= 4 && bins >= 2 && torque_limit > 0, "phase_rate_reference: steps ", steps, ", bins ", bins,
-                  ", torque_limit ", torque_limit);
+                                        const rabbit::ControllerConfig& law_config, int steps, int bins) {
+  MINNORM_REQUIRE(steps >= 4 && bins >= 2 && law_config.torque_limit > 0, "phase_rate_reference: steps ", steps,
+                  ", bins ", bins, ", torque_limit ", law_config.torque_limit);
   const rabbit::Gait& gait = plant_config.gait;
-  rabbit::ControllerConfig cc;
-  cc.law = rabbit::Law::min_norm_u;
-  cc.torque_limit = torque_limit;
-  const auto law = std::make_shared<const rabbit::RabbitController>(model, gait, cc);
+  const auto law = std::make_shared<const rabbit::RabbitController>(model, gait, law_config);
   RabbitPlant plant(model, plant_config);
   plant.set_state(gait.q0, gait.dq0);
   WalkConfig wc;
   wc.max_steps = steps;
-  wc.torque_limit = torque_limit;
+  wc.torque_limit = law_config.torque_limit;
   wc.record = false;
   const int first_kept = steps / 2;
   std::vector<std::pair<double, double>> samples;  // (tau, tau_dot) over the kept steps

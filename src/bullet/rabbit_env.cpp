@@ -55,7 +55,7 @@ RabbitEnv::RabbitEnv(const RabbitEnvConfig& config)
   if (config.phase_rate_weight > 0) {
     RabbitPlantConfig model_plant = config.plant;  // the designer's model: every link as the model's
     model_plant.link_mass_factors = {1, 1, 1, 1, 1};
-    phase_ref_ = bullet::phase_rate_reference(config.base_model, model_plant, config.torque_limit);
+    phase_ref_ = bullet::phase_rate_reference(config.base_model, model_plant, nominal_config(config));
   }
 }
 

@@ -19,7 +19,8 @@ using rabbit::Q;
 namespace {
 void reference_matches_a_walk() {
   const bullet::RabbitEnvConfig ec;  // x1 model, 150 N m box
-  const bullet::PhaseRateReference ref = bullet::phase_rate_reference(ec.base_model, ec.plant, ec.torque_limit);
+  const bullet::PhaseRateReference ref =
+      bullet::phase_rate_reference(ec.base_model, ec.plant, bullet::RabbitEnv::nominal_config(ec));
   CHECK(ref.tau_dot.size() == 50);
   for (double r : ref.tau_dot) CHECK(std::isfinite(r) && r > 0);
   CHECK(ref.tau_lo < 0.1 && ref.tau_hi > 0.95);
@@ -109,7 +110,9 @@ void reward_term() {
 
 void falling_reference_refused() {
   const bullet::RabbitEnvConfig ec;
-  CHECK_THROWS(bullet::phase_rate_reference(ec.base_model, ec.plant, 2.0));  // a 2 N m box cannot walk
+  rabbit::ControllerConfig weak = bullet::RabbitEnv::nominal_config(ec);
+  weak.torque_limit = 2.0;  // a 2 N m box cannot walk
+  CHECK_THROWS(bullet::phase_rate_reference(ec.base_model, ec.plant, weak));
 }
 }  // namespace
 
