@@ -78,9 +78,7 @@ int main(int argc, char** argv) {
         .add("eval-start-seed", eval_start_seed,
              "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)", 0L,
              std::numeric_limits<long>::max())
-        .add("snapshots", snapshot_dir,
-             "directory for every selection snapshot as policy_<env step>.ckpt (default: "
-             "none)")
+        .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt")
         .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1,
              256)
         .add("out", out, "output directory")

@@ -151,6 +151,7 @@ int main() {
     pos.print_help(help);
     CHECK_MSG(has(help.str(), "usage: prog [flags] RUN...\n") && has(help.str(), "  RUN...                    runs"),
               help.str());
+    CHECK_MSG(has(help.str(), "key (default: none)\n"), help.str());  // an empty default is named, not left blank
     CHECK(has(usage_error([] { return Cli("prog", "test"); }, {"a"}), "unexpected argument 'a'"));
     CHECK(has(usage_error([&] { return Cli("prog", "test").add_positional("RUN", files, "runs"); }, {""}),
               "empty RUN argument"));

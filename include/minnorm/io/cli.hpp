@@ -230,7 +230,8 @@ class Cli {
     os << "flags:\n";
     for (const auto& f : flags_) {
       std::string lhs = "  --" + f.name + (f.is_switch ? "" : " VALUE");
-      os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << f.help << " (default: " << f.def << ")\n";
+      os << lhs << std::string(lhs.size() < 28 ? 28 - lhs.size() : 1, ' ') << f.help
+         << " (default: " << (f.def.empty() ? "none" : f.def) << ")\n";
     }
     os << "  --help                    print this help and exit\n";
   }
