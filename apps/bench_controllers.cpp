@@ -24,6 +24,7 @@
 #include "minnorm/rabbit/clf_qp_controller.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_experiments/walk_report.hpp"
 
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   return io::run_app("bench_controllers", [&] {
     int states = 10000, repeats = 20, batch = 100;
     long seed = 1;
-    double slack_weight = 1e10, torque_limit = 150, residual_limit = 40;
+    double slack_weight = 1e10, torque_limit = 150, residual_limit = 0;
     std::string policy_file, out = "out/bench_controllers";
     rabbit::RabbitModelFiles files;
     io::Cli cli("bench_controllers",
@@ -53,8 +54,10 @@ int main(int argc, char** argv) {
         .add("seed", seed, "seed of the untrained network (without --policy) and of any extra recording starts", 0L,
              std::numeric_limits<long>::max())
         .add("policy", policy_file, "policy.ckpt of train_rabbit; empty: a seeded untrained network of the same shape")
-        .add("residual-limit", residual_limit, "residual bound S of the learned controller (train_rabbit's)", 1e-3,
-             150.0)
+        .add("residual-limit", residual_limit,
+             "residual bound S of the learned controller, N m: 0 takes the --policy file's (without --policy: "
+             "train_rabbit's default); another value must agree with the file's",
+             0.0, 150.0)
         .add("slack-weight", slack_weight, "p in min ||u||^2 + p delta^2 of the CLF-QP", 1e-6, 1e15)
         .add("torque-limit", torque_limit, "per-joint torque bound of the bounded controllers, N m", 1.0, 1e4)
         .add("out", out, "output directory (summary.json)");
@@ -67,7 +70,13 @@ int main(int argc, char** argv) {
     // of the same shape.
     SquashedGaussianPolicy<float> actor =
         make_sac_actor<float>(bullet::rabbit_sac_config(static_cast<std::uint64_t>(seed)));
-    if (!policy_file.empty()) io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
+    if (!policy_file.empty()) {
+      bullet::RabbitPolicy p;
+      io::load_flag_file("--policy", [&] { p = bullet::load_rabbit_policy(policy_file, residual_limit); });
+      actor = p.actor, residual_limit = p.residual_limit;
+    } else if (residual_limit == 0) {
+      residual_limit = bullet::default_rabbit_train_config().env.residual_limit;
+    }
     const auto dir = io::prepare_out_dir(out);
     io::OutputSet outputs(dir);  // clears what a killed run left; summary.json appears at publish()
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
+#include "minnorm/io/format.hpp"
 #include "minnorm/io/heatmap_svg.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/progress.hpp"
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     // itself: laws (b) and (c) on the same true model walked 30 of 30 at q 1e-3 and at qdot 2e-2. Noise on the
     // hip's x, z alone changes nothing (the dynamics and outputs do not depend on them).
     std::vector<double> q_levels = {3e-4, 1e-3}, qdot_levels = {5e-3, 2e-2}, u_levels = {10, 40};
-    double mass_min = 1.0, mass_max = 3.0, mass_step = 0.25;
+    double mass_min = 1.0, mass_max = 3.0, mass_step = 0.25, residual_limit = 0;
     int seeds = 3, max_steps = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long seed = 1, train_seed = 0;
     bool quiet = false;
@@ -42,6 +43,11 @@ int main(int argc, char** argv) {
                  "policy.ckpt files of train_rabbit, comma-separated, one learned panel each; "
                  "empty: train one with train_rabbit's defaults (about 1 minute)")
         .add("train-seed", train_seed, "seed of that training (without --policy)", 0L, std::numeric_limits<long>::max())
+        .add("residual-limit", residual_limit,
+             "residual bound S, N m: with --policy, 0 takes each file's own (a file of an older train_rabbit records "
+             "none) and another value must agree with it; without, the bound of the training here (0: "
+             "train_rabbit's default)",
+             0.0, 150.0)
         .add("mass-min", mass_min, "smallest plant mass scale", 0.1, 10.0)
         .add("mass-max", mass_max, "largest plant mass scale", 0.1, 10.0)
         .add("mass-step", mass_step, "mass scale step", 0.01, 10.0)
@@ -76,11 +82,12 @@ int main(int argc, char** argv) {
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(train_seed);
     tc.threads = threads;
+    if (policy_files.empty() && residual_limit > 0) tc.env.residual_limit = residual_limit;
     bullet::use_model_files(tc.env, files);
     rc.env = tc.env;
-    std::vector<SquashedGaussianPolicy<float>> actors(std::max<size_t>(1, policy_files.size()));
+    std::vector<bullet::RabbitPolicy> actors(std::max<size_t>(1, policy_files.size()));
     for (size_t i = 0; i < policy_files.size(); ++i)  // checked before any work
-      io::load_flag_file("--policy", [&] { actors[i] = bullet::load_rabbit_actor(policy_files[i]); });
+      io::load_flag_file("--policy", [&] { actors[i] = bullet::load_rabbit_policy(policy_files[i], residual_limit); });
     const auto dir = io::prepare_out_dir(out);
     // All outputs (a policy trained here too) are published together at the end (io/atomic_file.hpp).
     io::OutputSet outputs(dir);
@@ -99,7 +106,7 @@ int main(int argc, char** argv) {
           }));
       bar.finish();
       train_seconds = tr.wall_seconds;
-      actors[0] = bullet::load_rabbit_actor(tc.best_path);
+      actors[0] = bullet::load_rabbit_policy(tc.best_path);
     }
     rc.controllers = {RobustController::nominal, RobustController::true_model};
     experiments::LearnedPolicies learned;
@@ -107,8 +114,10 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < actors.size(); ++i) {
       rc.controllers.push_back(RobustController::learned);
       learned.push_back(&actors[i]);
-      learned_titles.push_back(policy_files.empty() ? "learned (trained here, seed " + std::to_string(train_seed) + ")"
-                                                    : "learned: " + policy_files[i]);
+      const std::string bound = "S = " + io::short_number(actors[i].residual_limit) + " N m";
+      learned_titles.push_back(policy_files.empty()
+                                   ? "learned (trained here, seed " + std::to_string(train_seed) + ", " + bound + ")"
+                                   : "learned: " + policy_files[i] + " (" + bound + ")");
     }
 
     const auto walks0 = std::chrono::steady_clock::now();

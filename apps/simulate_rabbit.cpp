@@ -10,6 +10,7 @@
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_bullet/perturbed_start.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_experiments/walk_report.hpp"
 
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   using rabbit::Q;
   return io::run_app("simulate_rabbit", [&] {
     std::string controller = "nominal", law = "min-norm", out = "out/rabbit", policy_file;
-    double residual_limit = 40;
+    double residual_limit = 0;
     double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07, anim_start = 0, anim_seconds = 4;
     int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
         substeps = bullet::RabbitPlantConfig{}.substeps;
@@ -33,8 +34,10 @@ int main(int argc, char** argv) {
             "model the controller is built on; learned: nominal law (a) plus the residual of --policy",
             {"nominal", "true", "learned"})
         .add("policy", policy_file, "policy.ckpt of train_rabbit (with --controller learned)")
-        .add("residual-limit", residual_limit, "residual bound S the policy was trained with (train_rabbit's)", 1e-3,
-             150.0)
+        .add("residual-limit", residual_limit,
+             "residual bound S the policy was trained with, N m: 0 takes the one the policy file records (a "
+             "file of an older train_rabbit records none); another value must agree with it",
+             0.0, 150.0)
         .add("law", law,
              "control law: min-norm = (a) min-norm over u (the paper's u_m), min-norm-yddot = (b) min-norm over "
              "yddot, pd = (c) feedback linearization plus PD",
@@ -77,12 +80,15 @@ int main(int argc, char** argv) {
     if (controller == "learned") {
       if (policy_file.empty()) throw io::UsageError("--controller learned needs --policy FILE");
       if (law != "min-norm") throw io::UsageError("--controller learned uses the min-norm law (a)");
-      SquashedGaussianPolicy<float> actor;
-      io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(policy_file); });
-      learned =
-          std::make_shared<bullet::LearnedRabbitController<float>>(actor, gait, residual_limit, box, files.model());
+      bullet::RabbitPolicy policy;
+      io::load_flag_file("--policy", [&] { policy = bullet::load_rabbit_policy(policy_file, residual_limit); });
+      residual_limit = policy.residual_limit;
+      learned = std::make_shared<bullet::LearnedRabbitController<float>>(policy.actor, gait, residual_limit, box,
+                                                                         files.model());
     } else if (!policy_file.empty()) {
       throw io::UsageError("--policy needs --controller learned");
+    } else if (residual_limit > 0) {
+      throw io::UsageError("--residual-limit needs --controller learned");
     }
     // Only now, with every flag and file checked: a usage error leaves no folder behind.
     const auto dir = io::prepare_out_dir(out);

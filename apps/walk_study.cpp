@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
@@ -16,6 +17,7 @@
 #include "minnorm/io/progress.hpp"
 #include "minnorm/io/svg.hpp"
 #include "minnorm/rabbit/model_files.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_study.hpp"
 
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> policies, controllers = {"learned", "nominal", "true"};
     std::string out = "out/walk_study";
     rabbit::RabbitModelFiles files;
-    double residual_limit = 40, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
+    double residual_limit = 0, torque_limit = 150, mass_scale = 2, sq = 0.025, sv = 0.1;
     int starts = 20, steps = 1000, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long first_seed = static_cast<long>(bullet::evaluation_start_seed), noise_seed = 0, mass_seed = 0;
     bullet::WalkStudyConfig sc;
@@ -62,7 +64,10 @@ int main(int argc, char** argv) {
         .add("mass-max", sc.link_mass_max, "upper end of the link-mass draw (see --mass-min)", 0.0, 10.0)
         .add("mass-seed", mass_seed, "seed of the link-mass draws (each start its own robot)", 0L,
              std::numeric_limits<long>::max())
-        .add("residual-limit", residual_limit, "residual bound S the policies were trained with, N m", 1e-3, 150.0)
+        .add("residual-limit", residual_limit,
+             "residual bound S the policies were trained with, N m: 0 takes each policy file's own (a file of an "
+             "older train_rabbit records none); another value must agree with every file's",
+             0.0, 150.0)
         .add("torque-limit", torque_limit, "actuator box, N m", 1.0, 1e4)
         .add("out", out, "output directory")
         .add_switch("quiet", quiet, "no progress output");
@@ -75,6 +80,8 @@ int main(int argc, char** argv) {
     if (!policies.empty() && !learned)
       throw io::UsageError("--policy is given but --controllers has no 'learned' to walk it");
     if (curve && !learned) throw io::UsageError("--curve needs the learned controller in --controllers");
+    if (residual_limit > 0 && !learned)
+      throw io::UsageError("--residual-limit is given but --controllers has no 'learned' to walk");
     if (!bullet::valid_link_mass_range(sc.link_mass_min, sc.link_mass_max))
       throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     sc.mass_seed = static_cast<std::uint64_t>(mass_seed);
@@ -87,13 +94,13 @@ int main(int argc, char** argv) {
     sc.noise = noise;
     sc.noise_seed = static_cast<std::uint64_t>(noise_seed);
     sc.env.plant_mass_scale = mass_scale;
-    sc.env.residual_limit = residual_limit;
     sc.env.torque_limit = torque_limit;
     bullet::use_model_files(sc.env, files);
     torque_limit = sc.env.torque_limit;  // cut to the model's effort limit
     std::vector<bullet::StudyController> cs;
     std::vector<long long> curve_steps;  // env step and run of each controller's snapshot (--curve)
     std::vector<std::string> curve_runs;
+    std::map<std::string, double> bounds;  // residual bound of each learned controller, from its file
     for (const std::string& c : controllers) {
       if (c == "learned") {
         if (policies.empty()) throw io::UsageError("--controllers learned needs --policy FILE[,FILE...]");
@@ -104,8 +111,8 @@ int main(int argc, char** argv) {
         const std::vector<std::string> names = curve ? policies : bullet::policy_names(policies);
         for (size_t i = 0; i < policies.size(); ++i) {
           const std::string& p = policies[i];
-          SquashedGaussianPolicy<float> actor;
-          io::load_flag_file("--policy", [&] { actor = bullet::load_rabbit_actor(p); });
+          bullet::RabbitPolicy policy;
+          io::load_flag_file("--policy", [&] { policy = bullet::load_rabbit_policy(p, residual_limit); });
           std::filesystem::path parent = std::filesystem::path(p).parent_path();
           if (curve) {
             const long long step = bullet::snapshot_env_step(p);
@@ -119,7 +126,10 @@ int main(int argc, char** argv) {
                                                                        : parent.filename().string();
           if (curve) curve_runs.resize(cs.size() + 1), curve_runs[cs.size()] = run;
           const std::string tag = curve ? " @" + std::to_string(curve_steps[cs.size()]) : "";
-          cs.push_back(bullet::learned_study_controller("learned " + run + tag, actor, sc.env));
+          bullet::RabbitEnvConfig ec = sc.env;  // each policy with its own bound
+          ec.residual_limit = policy.residual_limit;
+          cs.push_back(bullet::learned_study_controller("learned " + run + tag, policy.actor, ec));
+          bounds[cs.back().name] = policy.residual_limit;
         }
       } else {
         cs.push_back(bullet::reference_study_controller(c, sc.env));  // --controllers allows only these
@@ -138,7 +148,7 @@ int main(int argc, char** argv) {
 
     io::Json j;
     j.set("starts", starts).set("first_seed", first_seed).set("steps", steps).set("sq", sq).set("sv", sv);
-    j.set("swing_toe_lifted", !raw_starts).set("mass_scale", mass_scale).set("residual_limit", residual_limit);
+    j.set("swing_toe_lifted", !raw_starts).set("mass_scale", mass_scale);
     j.set("torque_limit", torque_limit).set("threads", threads).set("wall_seconds", wall);
     j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
     j.set("link_mass_min", sc.link_mass_min).set("link_mass_max", sc.link_mass_max).set("mass_seed", mass_seed);
@@ -150,7 +160,11 @@ int main(int argc, char** argv) {
     for (const auto& d : dist) sim += d.sim_seconds;
     j.set("sim_seconds", sim);
     io::Json per;
-    for (const auto& d : dist) per.set(d.name, bullet::distribution_json(d));
+    for (const auto& d : dist) {
+      io::Json c = bullet::distribution_json(d);
+      if (bounds.count(d.name)) c.set("residual_limit", bounds.at(d.name));
+      per.set(d.name, c);
+    }
     j.set("controllers", per);
     j.write(outputs.path("summary.json"));
     bullet::write_study_walks_csv(outputs.path("walks.csv"), cs, walks);

@@ -39,8 +39,9 @@ struct RabbitTrainConfig {
   // Work that does not depend on the training (train_rabbit's reference walks): run first on the background
   // thread while SAC trains (threads >= 2), or before training (threads = 1).
   std::function<void()> side_job;
+  // Policy files (rabbit_policy_file.hpp: the residual bound, then the learner without replay).
   std::string snapshot_dir;  // non-empty: every selection snapshot is saved there as policy_<env step>.ckpt
-  std::string best_path;     // the best policy so far is saved here (no replay); empty: not saved
+  std::string best_path;     // the kept policy is saved here; empty: not saved
 };
 
 // train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (20,000 env steps, robots
@@ -84,9 +85,6 @@ struct RabbitTrainResult {
 // Walk from (q0, qdot0) on a plant at the environment's mass scale with any controller.
 WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, const Q& q0, const Q& qdot0,
                        int max_steps, bool record);
-
-// The actor of a train_rabbit policy.ckpt (or snapshot), read without building a trainer (load_sac_actor).
-SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path);
 
 // The deterministic policy of `sac` as a walking controller (a LearnedRabbitController<float>).
 rabbit::TorqueLaw learned_walk_controller(const Sac<float>& sac, const RabbitEnvConfig& ec);

@@ -21,6 +21,7 @@
 #include "minnorm/core/parallel.hpp"
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/require.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 
 namespace minnorm::experiments {
@@ -40,7 +41,7 @@ struct RobustnessConfig {
   int threads = 1;
   std::vector<RobustController> controllers = {RobustController::nominal, RobustController::true_model,
                                                RobustController::learned};
-  bullet::RabbitEnvConfig env{};  // torque box, residual limit S, plant settings (its mass scale is set per cell)
+  bullet::RabbitEnvConfig env{};  // torque box, plant settings (its mass scale is set per cell); S is each policy's
 };
 
 struct RobustnessWalk {
@@ -62,10 +63,10 @@ inline std::uint64_t robustness_walk_seed(const RobustnessConfig& c, int mass_in
   return derive_seed(c.seed, cell);
 }
 
-// One walk of the study (any thread; builds its own plant and controller); `learned` is the policy of a learned walk.
-inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const SquashedGaussianPolicy<float>* learned,
-                                      int mass_index, int noise_index, int seed_index, RobustController which,
-                                      int learned_index = 0) {
+// One walk of the study (any thread; builds its own plant and controller); `learned` is the policy (actor and residual
+// bound) of a learned walk.
+inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const bullet::RabbitPolicy* learned, int mass_index,
+                                      int noise_index, int seed_index, RobustController which, int learned_index = 0) {
   RobustnessWalk w;
   w.mass_index = mass_index, w.noise_index = noise_index, w.seed_index = seed_index, w.controller = which;
   if (which == RobustController::learned) w.learned_index = learned_index;
@@ -79,7 +80,7 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const SquashedG
   if (which == RobustController::learned) {
     MINNORM_REQUIRE(learned != nullptr, "robustness_walk: the learned controller needs a policy");
     inner = bullet::as_torque_law(std::make_shared<const bullet::LearnedRabbitController<float>>(
-        *learned, gait, ec.residual_limit, ec.torque_limit, ec.base_model));
+        learned->actor, gait, learned->residual_limit, ec.torque_limit, ec.base_model));
   } else {
     const double model_scale = which == RobustController::true_model ? w.mass_scale : 1.0;
     inner = bullet::as_torque_law(
@@ -107,7 +108,7 @@ inline size_t robustness_learned_count(const RobustnessConfig& c) {
 }
 
 // learned[i]: the policy of the i-th RobustController::learned entry of RobustnessConfig::controllers.
-using LearnedPolicies = std::vector<const SquashedGaussianPolicy<float>*>;
+using LearnedPolicies = std::vector<const bullet::RabbitPolicy*>;
 
 // Every walk of the grid, in the order (mass, noise, seed, controller); progress(done, total) is called
 // (serialized) after each walk. Runs on c.threads threads (core/parallel.hpp).
@@ -174,8 +175,7 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
 }
 
 // One policy for every learned entry (nullptr: none; refused if c has a learned controller).
-inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c,
-                                                  const SquashedGaussianPolicy<float>* learned,
+inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, const bullet::RabbitPolicy* learned,
                                                   const std::function<void(long, long)>& progress = {}) {
   return run_robustness(c, LearnedPolicies(robustness_learned_count(c), learned), progress);
 }

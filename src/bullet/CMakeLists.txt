@@ -12,7 +12,7 @@ if(NOT BulletFloat64_FOUND)
 endif()
 
 add_library(minnorm_bullet STATIC rabbit_plant.cpp walk.cpp perturbed_start.cpp rabbit_env.cpp rabbit_training.cpp
-  walk_study.cpp phase_rate_reference.cpp)
+  walk_study.cpp phase_rate_reference.cpp rabbit_policy_file.cpp)
 add_library(minnorm::bullet ALIAS minnorm_bullet)
 target_include_directories(minnorm_bullet PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

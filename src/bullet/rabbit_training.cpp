@@ -17,6 +17,7 @@
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/learn/sac_train.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_bullet/walk_study.hpp"
 
 namespace minnorm::bullet {
@@ -72,10 +73,6 @@ WalkResult rabbit_walk(const RabbitEnvConfig& ec, const rabbit::TorqueLaw& c, co
   const rabbit::ControllerConfig cc = RabbitEnv::nominal_config(ec);
   const rabbit::RabbitController meter(ec.base_model, ec.plant.gait, cc);
   return walk(plant, c, ec.plant.gait, meter.clf(), wc);
-}
-
-SquashedGaussianPolicy<float> load_rabbit_actor(const std::string& path) {
-  return load_sac_actor<float>(path, rabbit_sac_config(0));
 }
 
 rabbit::TorqueLaw learned_walk_controller(const Sac<float>& sac, const RabbitEnvConfig& ec) {
@@ -248,7 +245,7 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
     snaps.emplace_back();
     Snapshot& snap = snaps.back();
     snap.point.env_step = step;
-    sac.save(snap.record, false);
+    write_rabbit_policy(snap.record, sac, cfg.env.residual_limit);
     const std::vector<StudyController> controllers = {learned_study_controller("learned", sac.actor(), cfg.env)};
     const auto t0 = clock::now();
     queue.wait_below(2);

@@ -9,6 +9,7 @@
 #include "minnorm/io/csv.hpp"
 #include "minnorm/io/json.hpp"
 #include "minnorm/io/svg.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 #include "minnorm_experiments/walk_report.hpp"
 
 namespace minnorm::experiments {
@@ -155,7 +156,8 @@ RabbitRun run_rabbit_experiment_with(bullet::RabbitTrainConfig train, SacConfig 
   run.sac = sac;
   run.train = bullet::train_rabbit_with(learner, train, hook);
   // The kept policy (best selection score), walked with the references from the evaluation starts.
-  run.kept_actor = std::make_shared<const SquashedGaussianPolicy<float>>(load_sac_actor<float>(train.best_path, sac));
+  run.kept_actor = std::make_shared<const SquashedGaussianPolicy<float>>(
+      bullet::load_rabbit_policy(train.best_path, train.env.residual_limit, sac).actor);
   run.evaluation = evaluate_rabbit(*run.kept_actor, train.env, eval, &reference);
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;

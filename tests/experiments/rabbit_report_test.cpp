@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "check.hpp"
+#include "minnorm_bullet/rabbit_policy_file.hpp"
 
 using namespace minnorm;
 using namespace minnorm::experiments;
@@ -54,14 +55,14 @@ int main() {
   for (const auto& e : res[0].evals) kept += e.kept;
   CHECK(kept == 1);
 
-  Sac<float> best(tiny_sac());
-  load_sac_checkpoint((dir / "policy0.ckpt").string(), best, nullptr);
+  const bullet::RabbitPolicy policy = bullet::load_rabbit_policy((dir / "policy0.ckpt").string(), 0, tiny_sac());
+  CHECK(policy.residual_limit == tc.env.residual_limit);
   experiments::RabbitEvaluationConfig evc;
   evc.starts = 2, evc.max_steps = 2;
   evc.threads = 1;
-  const auto e1 = experiments::evaluate_rabbit(best.actor(), tc.env, evc);
+  const auto e1 = experiments::evaluate_rabbit(policy.actor, tc.env, evc);
   evc.threads = 2;
-  const auto e2 = experiments::evaluate_rabbit(best.actor(), tc.env, evc);
+  const auto e2 = experiments::evaluate_rabbit(policy.actor, tc.env, evc);
   CHECK(e1.walks.size() == 6 && e2.walks.size() == 6);
   for (size_t i = 0; i < e1.walks.size() && i < e2.walks.size(); ++i) {
     CHECK(e1.walks[i].result.steps_walked == e2.walks[i].result.steps_walked);

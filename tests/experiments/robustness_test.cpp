@@ -15,7 +15,7 @@ static bool same(const RobustnessWalk& a, const RobustnessWalk& b) {
 
 int main() {
   // An untrained residual of train_rabbit's shape: what matters here is determinism, not walking.
-  const SquashedGaussianPolicy<float> actor = make_sac_actor<float>(rabbit_sac_config(3));
+  const RabbitPolicy actor{make_sac_actor<float>(rabbit_sac_config(3)), 40};
   RobustnessConfig c;
   c.mass_scales = {1.0, 2.0};
   c.noises = {NoiseLevel{}, NoiseLevel{1e-3, 0, 0}, NoiseLevel{0, 0, 20}};

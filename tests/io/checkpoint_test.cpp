@@ -73,10 +73,14 @@ int main() {
     io::CheckpointReader r(path);
     Eigen::MatrixXf m2(3, 4);
     Eigen::VectorXd v2(5);
+    // next_is looks at the next record's name without reading it (not a prefix, not a later record).
+    CHECK(r.next_is("m") && !r.next_is("v") && !r.next_is("") && !r.next_is("mm"));
     r.matrix("m", m2);
+    CHECK(r.next_is("v") && !r.next_is("m"));
     r.matrix("v", v2);
     CHECK(m2 == m && v2 == v);
     CHECK(r.integer("n") == -42 && r.text("t") == "hello" && r.at_end());
+    CHECK(!r.next_is("t"));  // at the end
   }
   const std::string good = slurp(path);
   // Truncated, corrupt, foreign, missing.

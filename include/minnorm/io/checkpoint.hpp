@@ -181,6 +181,13 @@ class CheckpointReader {
     return s;
   }
   bool at_end() const { return pos_ == end_; }
+  // Whether the next record is named `name` (nothing is read): for an optional record ahead of the others.
+  bool next_is(const std::string& name) const {
+    std::uint32_t len = 0;
+    if (end_ - pos_ < sizeof len) return false;
+    std::memcpy(&len, buf_.data() + pos_, sizeof len);
+    return len == name.size() && end_ - pos_ - sizeof len >= len && buf_.compare(pos_ + sizeof len, len, name) == 0;
+  }
   const std::string& path() const { return path_; }
 
   template <class... A>

@@ -198,12 +198,11 @@ void load_sac_checkpoint(const std::string& path, SacModel<Scalar>& model, SacSt
   if (!r.at_end()) r.fail("trailing records after the generator state");
 }
 
-// The actor alone, for a controller (no critics, optimizer moments or replay buffer are built): the file's
-// checksum is checked on open, then its learner name, shapes (against c) and actor record, the first of
-// describe_sac's records; what follows them is left unread.
+// The actor alone, for a controller (no critics, optimizer moments or replay buffer are built): the learner
+// name, shapes (against c) and actor record, the first of describe_sac's records, read from r's position; what
+// follows them is left unread.
 template <class Scalar>
-SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const SacConfig& c) {
-  io::CheckpointReader r(path);
+SquashedGaussianPolicy<Scalar> load_sac_actor(io::CheckpointReader& r, const SacConfig& c) {
   if (r.text("learner") != "sac") r.fail("not a SAC checkpoint");
   const auto n = r.integer("obs_dim"), m = r.integer("act_dim");
   if (n != c.obs_dim || m != c.act_dim)
@@ -211,6 +210,13 @@ SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const Sac
   SquashedGaussianPolicy<Scalar> a(sac_actor_config(c));
   r.matrix("actor", a.net().params());
   return a;
+}
+
+// The same from a file, whose checksum is checked on open.
+template <class Scalar>
+SquashedGaussianPolicy<Scalar> load_sac_actor(const std::string& path, const SacConfig& c) {
+  io::CheckpointReader r(path);
+  return load_sac_actor<Scalar>(r, c);
 }
 
 }  // namespace minnorm
