@@ -111,7 +111,9 @@ std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
 io::Json distribution_json(const WalkDistribution& d);
 // One line: "learned: 1000 steps from 18/20 (100: 19/20), median 1000; falls: 1 torso angle, 1 stance toe lifted".
 std::string distribution_line(const WalkDistribution& d);
-// walks.csv: one row per walk (controller, start seed, start's swing toe, steps, fall cause, metrics).
+// walks.csv: one row per walk (controller, start seed, start's swing toe, steps, fall cause, metrics, and its periodicity:
+// the median Poincare change after step 20, the largest of the last 5 changes, the period as core/periodicity.hpp's code
+// 0 unknown, 1 one, 2 two, 3 neither).
 void write_study_walks_csv(const std::string& path, const std::vector<StudyController>& controllers,
                            const std::vector<StudyWalk>& walks);
 // Steps walked from each start, one row of marks per controller (log axis), as a self-contained SVG.

@@ -103,6 +103,7 @@ double finite_median(const std::vector<double>& v) {
     if (std::isfinite(x)) f.push_back(x);
   return f.empty() ? std::nan("") : median(f);
 }
+double finite_or_nan(double x) { return std::isfinite(x) ? x : std::nan(""); }
 }  // namespace
 
 std::vector<WalkDistribution> summarize_walk_study(const WalkStudyConfig& cfg,
@@ -221,9 +222,10 @@ std::string distribution_line(const WalkDistribution& d) {
 
 void write_study_walks_csv(const std::string& path, const std::vector<StudyController>& controllers,
                            const std::vector<StudyWalk>& walks) {
-  io::CsvWriter csv(path, {"controller", "start_seed", "raw_swing_toe_z", "swing_lift_angle", "swing_toe_vz",
-                           "steps_walked", "fell", "fall_cause", "fall_time", "sim_seconds", "torque_rms",
-                           "torque_peak", "tracking_error_rms", "mean_speed", "first_stance_lift", "first_scuff"});
+  io::CsvWriter csv(
+      path, {"controller", "start_seed", "raw_swing_toe_z", "swing_lift_angle", "swing_toe_vz", "steps_walked", "fell",
+             "fall_cause", "fall_time", "sim_seconds", "torque_rms", "torque_peak", "tracking_error_rms", "mean_speed",
+             "first_stance_lift", "first_scuff", "pre_impact_change_median", "pre_impact_change_last5", "period"});
   (void)controllers;
   for (const StudyWalk& w : walks) {
     const WalkResult& r = w.result;
@@ -233,7 +235,8 @@ void write_study_walks_csv(const std::string& path, const std::vector<StudyContr
              r.fell ? 1.0 : 0.0, static_cast<double>(r.fall_cause), r.fall_time, r.sim_seconds, r.torque_rms,
              r.torque_peak, r.tracking_error_rms, r.mean_speed,
              r.stance_lift_times.empty() ? nan : r.stance_lift_times.front(),
-             r.scuff_times.empty() ? nan : r.scuff_times.front()});
+             r.scuff_times.empty() ? nan : r.scuff_times.front(), finite_or_nan(r.pre_impact_change_quantile(0.5)),
+             finite_or_nan(r.final_pre_impact_change(5)), static_cast<double>(r.period().period)});
   }
   csv.close();
 }
