@@ -73,6 +73,12 @@ int main(int argc, char** argv) {
         .add("eval-walk", tc.eval_walk_steps, "step cap of one selection walk", 1, 10000)
         .add("selection-starts", selection_starts, "perturbed starts of the selection walks (seeds 100, 101, ...)", 1,
              1000)
+        .add("gait-starts", tc.gait_starts,
+             "the first this many selection starts also walk on the exact x2 plant without noise; each such walk "
+             "that reaches the cap with a period-one gait adds its steps to the score (0: walking alone)",
+             0, 1000)
+        .add("gait-change-limit", tc.gait_change_limit,
+             "period one in a gait walk: median Poincare change after its 5th crossing at most this", 0.0, 100.0)
         .add("eval-starts", evc.starts, "perturbed starts of the final evaluation", 1, 100000)
         .add("eval-steps", evc.max_steps, "step cap of the final evaluation walks", 1, 100000)
         .add("eval-start-seed", eval_start_seed,
@@ -91,6 +97,9 @@ int main(int argc, char** argv) {
     if (!bullet::valid_link_mass_range(ec.link_mass_min, ec.link_mass_max))
       throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     // Both output folders are checked before any work (a bad --snapshots used to fail after the whole training).
+    if (tc.gait_starts > selection_starts)
+      throw io::UsageError("--gait-starts " + std::to_string(tc.gait_starts) + " exceeds --selection-starts " +
+                           std::to_string(selection_starts));
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published

@@ -33,6 +33,13 @@ struct RabbitTrainConfig {
   int eval_walk_steps = 20;
   std::vector<std::uint64_t> eval_start_seeds = {3, 4};
   StartPerturbation eval_perturbation{};
+  // The gait in the selection: the first gait_starts of eval_start_seeds also walk on the env's own plant
+  // (plant_mass_scale, every link alike, no noise) for eval_walk_steps steps, and each such walk that reaches the cap
+  // with a period-one gait adds its steps to the score: the median Poincare change (walk.hpp) after its first
+  // gait_skip crossings is at most gait_change_limit. 0 starts: the score is the walks above alone.
+  int gait_starts = 0;
+  int gait_skip = 5;
+  double gait_change_limit = 0.02;
   // Threads: >= 2 runs the selection walks on a second thread while SAC goes on training (a snapshot of the
   // policy is walked, so the numbers are the same for every thread count; only the wall time changes).
   int threads = 1;
@@ -64,7 +71,9 @@ struct RabbitCurvePoint {
 struct RabbitEvalPoint {
   long long env_step = 0;
   std::vector<int> steps_walked;  // one per evaluation start
-  int score = 0;                  // sum of steps_walked
+  std::vector<int> gait_steps;    // one per gait start: steps walked on the env's own plant
+  int periodic_walks = 0;         // of those, the walks that reached the cap with a period-one gait
+  int score = 0;                  // sum of steps_walked, plus the steps of the periodic gait walks
   bool kept = false;              // became the best policy
 };
 

@@ -59,6 +59,16 @@ RabbitTrainConfig default_rabbit_train_config() {
   // one walks from 6 to 7 of 8 with q noise and 1 to 7 with qdot noise, and as before at x1.5, x2 and mixed masses.
   c.env.link_mass_min = 1.5, c.env.link_mass_max = 2.5;
   c.env.noise = {1e-3, 2e-2, 0};
+  // Residual bound S = 80 N m per joint (RabbitEnvConfig's 40 is the paper-size recipe's): the robots above need
+  // more than 40 around u_m. Measured on seeds 0 to 3 (walk_study, 8 starts x 30 steps): 31 of 32 starts walked
+  // against 28 for 40; at 1,000 steps (20 starts, x2) 18/19/17 of 20 against 17/17/16 on seeds 0 to 2.
+  c.env.residual_limit = 80;
+  // The gait in the selection: 4 of the 8 starts also walk 10 steps on the exact x2 plant without noise, and each
+  // such walk whose Poincare change after its 5th crossing is at most 0.02 (period one) adds its steps. Walking alone
+  // kept non-periodic snapshots where periodic ones that walked nearly as well were there. On seeds 0 to 3 (walk_study
+  // from 8 held-out starts, x2): without it 0, 8, 5 and 0 of 8 walks were period one (31 of 32 reached 30 steps);
+  // with it 8, 8, 4 and 5 (30 of 32 reached 40 steps). All 8 starts as gait walks kept the same policies.
+  c.gait_starts = 4;
   return c;
 }
 
@@ -198,6 +208,10 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
       cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 && !cfg.eval_start_seeds.empty(),
       "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
       cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
+  MINNORM_REQUIRE(cfg.gait_starts >= 0 && cfg.gait_starts <= static_cast<int>(cfg.eval_start_seeds.size()) &&
+                      cfg.gait_skip >= 0 && cfg.gait_change_limit >= 0,
+                  "train_rabbit: gait_starts ", cfg.gait_starts, " (of ", cfg.eval_start_seeds.size(),
+                  " selection starts), gait_skip ", cfg.gait_skip, ", gait_change_limit ", cfg.gait_change_limit);
   const auto wall0 = clock::now();
   RabbitTrainResult res;
   // The training noise is a stream of the training seed, so two seeds see different noise.
@@ -231,6 +245,11 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
   // A policy trained for robots that are not the model is selected on such robots and through the same noise.
   sel.noise = cfg.env.noise;
   sel.link_mass_min = cfg.env.link_mass_min, sel.link_mass_max = cfg.env.link_mass_max;
+  // The gait walks: the same starts on the env's own plant, without noise.
+  WalkStudyConfig gait_sel = sel;
+  gait_sel.start_seeds.resize(std::min<size_t>(sel.start_seeds.size(), static_cast<size_t>(cfg.gait_starts)));
+  gait_sel.noise = {};
+  gait_sel.link_mass_min = gait_sel.link_mass_max = 0;
   if (!cfg.snapshot_dir.empty()) std::filesystem::create_directories(cfg.snapshot_dir);
   BackgroundQueue queue(cfg.threads >= 2);
   double side_seconds = 0;
@@ -249,7 +268,7 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
     const std::vector<StudyController> controllers = {learned_study_controller("learned", sac.actor(), cfg.env)};
     const auto t0 = clock::now();
     queue.wait_below(2);
-    queue.submit([&snap, controllers, &sel, &mu, &last_walk, &best, &cfg] {
+    queue.submit([&snap, controllers, &sel, &gait_sel, &mu, &last_walk, &best, &cfg] {
       const auto t1 = clock::now();
       const std::vector<StudyWalk> walks = run_walk_study(sel, controllers);
       RabbitEvalPoint& e = snap.point;
@@ -258,6 +277,16 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
         e.score += w.result.steps_walked;
         snap.plant_steps += std::lround(w.result.sim_seconds / RabbitPlant::dt);
       }
+      if (cfg.gait_starts > 0)
+        for (const StudyWalk& w : run_walk_study(gait_sel, controllers)) {
+          const WalkResult& r = w.result;
+          e.gait_steps.push_back(r.steps_walked);
+          const bool periodic = r.steps_walked >= cfg.eval_walk_steps &&
+                                r.pre_impact_change_quantile(0.5, cfg.gait_skip) <= cfg.gait_change_limit;
+          e.periodic_walks += periodic;
+          if (periodic) e.score += r.steps_walked;
+          snap.plant_steps += std::lround(r.sim_seconds / RabbitPlant::dt);
+        }
       snap.seconds = std::chrono::duration<double>(clock::now() - t1).count();
       if (!cfg.snapshot_dir.empty())
         snap.record.save(

@@ -84,10 +84,11 @@ void write_learning_curve(io::OutputSet& out, const bullet::RabbitTrainResult& t
   for (const auto& p : tr.curve)
     csv.row({static_cast<double>(p.env_step), static_cast<double>(p.episode), p.episode_return, p.mean_reward,
              static_cast<double>(p.length), p.fell ? 1.0 : 0.0, p.stepped ? 1.0 : 0.0, static_cast<double>(p.start)});
-  io::CsvWriter ev(out.path("eval_walks.csv"), {"env_step", "score", "min_steps_walked", "kept"});
+  io::CsvWriter ev(out.path("eval_walks.csv"), {"env_step", "score", "min_steps_walked", "kept", "periodic_walks"});
   for (const auto& e : tr.evals)
     ev.row({static_cast<double>(e.env_step), static_cast<double>(e.score),
-            static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0});
+            static_cast<double>(*std::min_element(e.steps_walked.begin(), e.steps_walked.end())), e.kept ? 1.0 : 0.0,
+            static_cast<double>(e.periodic_walks)});
   csv.close(), ev.close();  // a CsvWriter's file appears only at close() (io/atomic_file.hpp)
   io::Series r{"episode mean", {}, {}}, w{"selection score", {}, {}}, wmin{"min over starts", {}, {}};
   wmin.dashed = true;
@@ -197,7 +198,9 @@ void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc
   io::Json sel;
   std::vector<double> seeds(tc.eval_start_seeds.begin(), tc.eval_start_seeds.end());
   sel.set("start_seeds", seeds).set("walk_steps", tc.eval_walk_steps).set("interval", tc.eval_interval);
-  sel.set("max_score", tc.eval_walk_steps * static_cast<int>(tc.eval_start_seeds.size()));
+  sel.set("gait_starts", tc.gait_starts).set("gait_skip", tc.gait_skip).set("gait_change_limit", tc.gait_change_limit);
+  sel.set("max_score",
+          tc.eval_walk_steps * static_cast<int>(tc.eval_start_seeds.size() + static_cast<size_t>(tc.gait_starts)));
   j.set("selection", sel);
   io::Json starts;
   starts.set("published_start_prob", ec.published_start_prob).set("buffer_start_prob", ec.buffer_start_prob);

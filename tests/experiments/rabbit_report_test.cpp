@@ -35,6 +35,7 @@ int main() {
   bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
   tc.env_steps = 500, tc.eval_interval = 100, tc.eval_walk_steps = 2;
   tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, 2);
+  tc.gait_starts = 1;  // the gait walks too are the same on one and two threads
   bullet::RabbitTrainResult res[2];
   for (int t = 0; t < 2; ++t) {
     tc.threads = t + 1;
@@ -46,6 +47,8 @@ int main() {
   for (size_t i = 0; i < res[0].evals.size() && i < res[1].evals.size(); ++i) {
     CHECK(res[0].evals[i].env_step == res[1].evals[i].env_step);
     CHECK(res[0].evals[i].steps_walked == res[1].evals[i].steps_walked);
+    CHECK(res[0].evals[i].gait_steps == res[1].evals[i].gait_steps && res[0].evals[i].gait_steps.size() == 1u);
+    CHECK(res[0].evals[i].score == res[1].evals[i].score);
     CHECK(res[0].evals[i].kept == res[1].evals[i].kept);
   }
   CHECK(res[0].best_at == res[1].best_at && res[0].best_score == res[1].best_score);
