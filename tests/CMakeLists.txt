@@ -427,6 +427,14 @@ if(MINNORM_BUILD_APPS)
         PATTERN "^${app}: error: --${flag}: ${pattern}" ARGS --${flag} ${value} --out out)
     endforeach()
   endforeach()
+  # A residual bound with nothing learned to walk would be ignored: refused.
+  minnorm_app_test(NAME simulate_rabbit_residual_limit_unused APP simulate_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--residual-limit needs --controller learned" ARGS --residual-limit 80 --out out)
+  minnorm_app_test(NAME walk_study_residual_limit_unused APP walk_study EXPECTED 2 ABSENT out
+    PATTERN "--residual-limit is given but --controllers has no 'learned'" ARGS --controllers true
+    --residual-limit 80 --out out)
+  minnorm_app_test(NAME train_rabbit_gait_starts_too_many APP train_rabbit EXPECTED 2 ABSENT out
+    PATTERN "--gait-starts 9 exceeds --selection-starts 8" ARGS --gait-starts 9 --out out)
   minnorm_app_test(NAME walk_study_u_noise_negative APP walk_study EXPECTED 2 ABSENT out
     PATTERN "--u-noise: -1 is out of range" ARGS --u-noise -1 --out out)
   minnorm_app_test(NAME simulate_rabbit_qdot_noise_negative APP simulate_rabbit EXPECTED 2 ABSENT out
