@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
     if (tc.gait_starts > selection_starts)
       throw io::UsageError("--gait-starts " + std::to_string(tc.gait_starts) + " exceeds --selection-starts " +
                            std::to_string(selection_starts));
+    if (tc.gait_starts > 0 && tc.eval_walk_steps < tc.gait_skip + 2)
+      throw io::UsageError("--eval-walk " + std::to_string(tc.eval_walk_steps) +
+                           " is too short to judge a gait walk (at least " + std::to_string(tc.gait_skip + 2) +
+                           " steps; --gait-starts 0 turns the gait term off)");
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published

@@ -208,10 +208,14 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
       cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 && !cfg.eval_start_seeds.empty(),
       "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
       cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
-  MINNORM_REQUIRE(cfg.gait_starts >= 0 && cfg.gait_starts <= static_cast<int>(cfg.eval_start_seeds.size()) &&
-                      cfg.gait_skip >= 0 && cfg.gait_change_limit >= 0,
-                  "train_rabbit: gait_starts ", cfg.gait_starts, " (of ", cfg.eval_start_seeds.size(),
-                  " selection starts), gait_skip ", cfg.gait_skip, ", gait_change_limit ", cfg.gait_change_limit);
+  // A gait walk judges the Poincare changes after its first gait_skip crossings: a shorter walk has none, and a gait
+  // term that can never count would be silently off.
+  MINNORM_REQUIRE(
+      cfg.gait_starts >= 0 && cfg.gait_starts <= static_cast<int>(cfg.eval_start_seeds.size()) && cfg.gait_skip >= 0 &&
+          cfg.gait_change_limit >= 0 && (cfg.gait_starts == 0 || cfg.eval_walk_steps >= cfg.gait_skip + 2),
+      "train_rabbit: gait_starts ", cfg.gait_starts, " (of ", cfg.eval_start_seeds.size(),
+      " selection starts), gait_skip ", cfg.gait_skip, " (walks of ", cfg.eval_walk_steps,
+      " steps judge the changes after it: at least gait_skip + 2 steps), gait_change_limit ", cfg.gait_change_limit);
   const auto wall0 = clock::now();
   RabbitTrainResult res;
   // The training noise is a stream of the training seed, so two seeds see different noise.

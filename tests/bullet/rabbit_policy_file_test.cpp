@@ -58,7 +58,7 @@ int main() {
   bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
   tc.env_steps = 300, tc.eval_interval = 100, tc.eval_walk_steps = 1;
   tc.eval_start_seeds = {bullet::selection_start_seed};
-  tc.gait_starts = 1;
+  tc.gait_starts = 0;  // 1-step walks cannot judge a gait
   tc.env.residual_limit = 55;
   Sac<float> trainer([] {
     SacConfig c = bullet::rabbit_sac_config(0);

@@ -35,7 +35,7 @@ int main() {
   bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
   tc.env_steps = 500, tc.eval_interval = 100, tc.eval_walk_steps = 2;
   tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, 2);
-  tc.gait_starts = 1;  // the gait walks too are the same on one and two threads
+  tc.gait_starts = 1, tc.gait_skip = 0;  // the gait walks too are the same on one and two threads
   bullet::RabbitTrainResult res[2];
   for (int t = 0; t < 2; ++t) {
     tc.threads = t + 1;
