@@ -97,13 +97,9 @@ int main(int argc, char** argv) {
     if (!bullet::valid_link_mass_range(ec.link_mass_min, ec.link_mass_max))
       throw io::UsageError("--mass-min and --mass-max go together, with 0 < min <= max");
     // Both output folders are checked before any work (a bad --snapshots used to fail after the whole training).
-    if (tc.gait_starts > selection_starts)
-      throw io::UsageError("--gait-starts " + std::to_string(tc.gait_starts) + " exceeds --selection-starts " +
-                           std::to_string(selection_starts));
-    if (tc.gait_starts > 0 && tc.eval_walk_steps < tc.gait_skip + 2)
-      throw io::UsageError("--eval-walk " + std::to_string(tc.eval_walk_steps) +
-                           " is too short to judge a gait walk (at least " + std::to_string(tc.gait_skip + 2) +
-                           " steps; --gait-starts 0 turns the gait term off)");
+    tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
+    if (const std::string e = bullet::gait_selection_error(tc); !e.empty())
+      throw io::UsageError("--gait-starts, --eval-walk, --selection-starts: " + e);
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published
@@ -112,7 +108,6 @@ int main(int argc, char** argv) {
     tc.env_steps = env_steps;
     tc.seed = static_cast<std::uint64_t>(seed);
     tc.eval_interval = eval_interval;
-    tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
     tc.snapshot_dir = snapshot_dir;
     bullet::use_model_files(tc.env, files);
     tc.best_path = outputs.path("policy.ckpt");

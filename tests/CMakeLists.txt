@@ -434,9 +434,9 @@ if(MINNORM_BUILD_APPS)
     PATTERN "--residual-limit is given but --controllers has no 'learned'" ARGS --controllers true
     --residual-limit 80 --out out)
   minnorm_app_test(NAME train_rabbit_gait_starts_too_many APP train_rabbit EXPECTED 2 ABSENT out
-    PATTERN "--gait-starts 9 exceeds --selection-starts 8" ARGS --gait-starts 9 --out out)
+    PATTERN "gait_starts 9 exceeds the 8 selection starts" ARGS --gait-starts 9 --out out)
   minnorm_app_test(NAME train_rabbit_eval_walk_too_short_for_gait APP train_rabbit EXPECTED 2 ABSENT out
-    PATTERN "--eval-walk 5 is too short to judge a gait walk" ARGS --eval-walk 5 --out out)
+    PATTERN "selection walks of 5 steps are too short to judge a gait walk" ARGS --eval-walk 5 --out out)
   minnorm_app_test(NAME walk_study_u_noise_negative APP walk_study EXPECTED 2 ABSENT out
     PATTERN "--u-noise: -1 is out of range" ARGS --u-noise -1 --out out)
   minnorm_app_test(NAME simulate_rabbit_qdot_noise_negative APP simulate_rabbit EXPECTED 2 ABSENT out

@@ -51,6 +51,11 @@ struct RabbitTrainConfig {
   std::string best_path;     // the kept policy is saved here; empty: not saved
 };
 
+// What is wrong with c's gait settings, empty if nothing: at most one gait walk per selection start, gait_skip and
+// gait_change_limit not negative, and (with gait walks) selection walks long enough to judge the Poincare changes
+// after the first gait_skip crossings, gait_skip + 2 steps (a gait term that can never count would be silently off).
+std::string gait_selection_error(const RabbitTrainConfig& c);
+
 // train_rabbit's defaults, the recipe of docs/rabbit.md, "The headline: `train_rabbit`" (20,000 env steps, robots
 // that are not the model, starts at the full perturbation, half the stepped episodes chained, 2 updates per env step
 // at batch 128, selection on 8 starts x 10 steps every 1,000 env steps); RabbitTrainConfig{} keeps older values.

@@ -39,6 +39,21 @@ SacConfig rabbit_sac_config(std::uint64_t seed) {
   return c;
 }
 
+std::string gait_selection_error(const RabbitTrainConfig& c) {
+  const int starts = static_cast<int>(c.eval_start_seeds.size());
+  if (c.gait_starts < 0 || c.gait_starts > starts)
+    return "gait_starts " + std::to_string(c.gait_starts) + " exceeds the " + std::to_string(starts) +
+           " selection starts (or is negative)";
+  if (c.gait_skip < 0 || !(c.gait_change_limit >= 0))
+    return "gait_skip " + std::to_string(c.gait_skip) + " and gait_change_limit " +
+           std::to_string(c.gait_change_limit) + " must not be negative";
+  if (c.gait_starts > 0 && c.eval_walk_steps < c.gait_skip + 2)
+    return "selection walks of " + std::to_string(c.eval_walk_steps) +
+           " steps are too short to judge a gait walk (at least " + std::to_string(c.gait_skip + 2) +
+           " steps; no gait walks turn the gait term off)";
+  return "";
+}
+
 RabbitTrainConfig default_rabbit_train_config() {
   RabbitTrainConfig c;
   // 20,000 env steps (the paper's budget): the robust recipe below keeps its best policy at 8,000 to 12,000 of them
@@ -208,14 +223,8 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
       cfg.threads >= 1 && cfg.eval_interval >= 1 && cfg.eval_walk_steps >= 1 && !cfg.eval_start_seeds.empty(),
       "train_rabbit: threads ", cfg.threads, ", eval_interval ", cfg.eval_interval, ", eval_walk_steps ",
       cfg.eval_walk_steps, ", ", cfg.eval_start_seeds.size(), " evaluation starts");
-  // A gait walk judges the Poincare changes after its first gait_skip crossings: a shorter walk has none, and a gait
-  // term that can never count would be silently off.
-  MINNORM_REQUIRE(
-      cfg.gait_starts >= 0 && cfg.gait_starts <= static_cast<int>(cfg.eval_start_seeds.size()) && cfg.gait_skip >= 0 &&
-          cfg.gait_change_limit >= 0 && (cfg.gait_starts == 0 || cfg.eval_walk_steps >= cfg.gait_skip + 2),
-      "train_rabbit: gait_starts ", cfg.gait_starts, " (of ", cfg.eval_start_seeds.size(),
-      " selection starts), gait_skip ", cfg.gait_skip, " (walks of ", cfg.eval_walk_steps,
-      " steps judge the changes after it: at least gait_skip + 2 steps), gait_change_limit ", cfg.gait_change_limit);
+  const std::string gait_error = gait_selection_error(cfg);
+  MINNORM_REQUIRE(gait_error.empty(), "train_rabbit: ", gait_error);
   const auto wall0 = clock::now();
   RabbitTrainResult res;
   // The training noise is a stream of the training seed, so two seeds see different noise.
@@ -251,7 +260,7 @@ RabbitTrainResult train_rabbit_with(Sac<float>& sac, const RabbitTrainConfig& cf
   sel.link_mass_min = cfg.env.link_mass_min, sel.link_mass_max = cfg.env.link_mass_max;
   // The gait walks: the same starts on the env's own plant, without noise.
   WalkStudyConfig gait_sel = sel;
-  gait_sel.start_seeds.resize(std::min<size_t>(sel.start_seeds.size(), static_cast<size_t>(cfg.gait_starts)));
+  gait_sel.start_seeds.resize(static_cast<size_t>(cfg.gait_starts));  // at most the selection's (checked above)
   gait_sel.noise = {};
   gait_sel.link_mass_min = gait_sel.link_mass_max = 0;
   if (!cfg.snapshot_dir.empty()) std::filesystem::create_directories(cfg.snapshot_dir);

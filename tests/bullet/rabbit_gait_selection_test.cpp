@@ -1,8 +1,8 @@
 // The gait term of train_rabbit's selection score (RabbitTrainConfig::gait_starts): on the x1 plant from the
 // published state, the policy before any update (a residual near 0) is the nominal law on its own model, which walks
 // to the cap, so with a change limit of 1 (the transient from the published state is larger than the gait's own
-// 0.005) every gait walk counts; the score is the walks' steps plus those of the periodic gait walks. With a change limit of 0
-// no walk is periodic and the score is the walks alone. Bad gait settings are refused.
+// 0.005) every gait walk counts; the score is the walks' steps plus those of the periodic gait walks. With a change
+// limit of 0 no walk is periodic and the score is the walks alone. Bad gait settings are refused.
 #include "check.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_study.hpp"
@@ -27,8 +27,8 @@ static bullet::RabbitTrainResult train(double change_limit, int gait_starts = 2)
 int main() {
   const bullet::RabbitTrainResult on = train(1), off = train(0);
   CHECK(on.evals.size() == 2 && off.evals.size() == 2);  // at 100 (the end of warm-up) and at the end
-  for (size_t i = 0; i < 1 && i < on.evals.size() && i < off.evals.size(); ++i) {
-    const bullet::RabbitEvalPoint &a = on.evals[i], &b = off.evals[i];
+  if (!on.evals.empty() && !off.evals.empty()) {         // the first selection, before any update
+    const bullet::RabbitEvalPoint &a = on.evals.front(), &b = off.evals.front();
     int walked = 0, gait = 0;
     for (int s : a.steps_walked) walked += s;
     for (int s : a.gait_steps) gait += s;
@@ -41,5 +41,12 @@ int main() {
   CHECK(train(1, 0).evals.front().gait_steps.empty());
   CHECK_THROWS(train(1, 3));  // more gait starts than selection starts
   CHECK_THROWS(train(-1));
+  // The rule itself: selection walks must be long enough to judge the changes after gait_skip crossings.
+  bullet::RabbitTrainConfig c = bullet::default_rabbit_train_config();
+  CHECK(bullet::gait_selection_error(c).empty());
+  c.eval_walk_steps = c.gait_skip + 1;
+  CHECK(bullet::gait_selection_error(c).find("too short to judge a gait walk") != std::string::npos);
+  c.gait_starts = 0;  // no gait walks: any length
+  CHECK(bullet::gait_selection_error(c).empty());
   return minnorm_test::report();
 }
