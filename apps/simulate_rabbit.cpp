@@ -2,6 +2,7 @@
 // built on the nominal (x1) or the true (x plant scale) model, one of the three laws of rabbit/controllers.hpp;
 // write summary.json, log.csv and SVG plots (paper's figure 5 panels, a stick-figure strip, an animated walk).
 // Optional seeded sensor and actuator noise (--q-noise, --qdot-noise, --u-noise; walk.hpp's noisy_controller).
+// Optional low-pass filter on what the controller sees (--obs-filter-hz; walk.hpp's filtered_controller).
 #include <cstdio>
 
 #include "minnorm/io/cli.hpp"
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   using rabbit::Q;
   return io::run_app("simulate_rabbit", [&] {
     std::string controller = "nominal", law = "min-norm", out = "out/rabbit", policy_file;
-    double residual_limit = 0;
+    double residual_limit = 0, obs_filter_hz = 0;
     double mass_scale = 1.0, torque_limit = 150.0, eps = 0.07, anim_start = 0, anim_seconds = 4;
     int steps = 100, iterations = bullet::RabbitPlantConfig{}.solver_iterations,
         substeps = bullet::RabbitPlantConfig{}.substeps;
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
         .add("qdot-noise", noise.sigma_qdot, "sensor noise std on every coordinate of qdot, rad/s (m/s)", 0.0, 100.0)
         .add("u-noise", noise.sigma_u, "actuator noise std added to the torque before the box, N m", 0.0, 1e4)
         .add("noise-seed", noise_seed, "seed of the sensor and actuator noise", 0L, std::numeric_limits<long>::max())
+        .add("obs-filter-hz", obs_filter_hz,
+             "first-order low-pass cut-off on what the controller sees, after the sensor noise, Hz (0: none); it keeps "
+             "sensor "
+             "noise out of the torque at the price of lag: 30 is the setting measured in docs/beyond_the_paper.md, 15 "
+             "falls",
+             0.0, 500.0)
         .add("iterations", iterations, "Bullet solver iterations", 1, 1000)
         .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)
         .add("animation-start", anim_start, "walk_animation.svg: sim time of its first frame, s", 0.0, 1e6)
@@ -110,8 +117,10 @@ int main(int argc, char** argv) {
     io::ProgressBar bar(steps, "walk", !quiet);
     bullet::LearnedRabbitController<float>::Workspace learned_ws;
     const rabbit::TorqueLaw control = bullet::noisy_controller(
-        [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); }, noise,
-        static_cast<std::uint64_t>(noise_seed));
+        bullet::filtered_controller(
+            [&](const Q& q, const Q& v) { return learned ? learned->act(q, v, learned_ws) : ctrl.act(q, v); },
+            obs_filter_hz),
+        noise, static_cast<std::uint64_t>(noise_seed));
     const auto r = bullet::walk(plant, control, gait, ctrl.clf(), wc, [&](const bullet::WalkSample& s) {
       if (!quiet && static_cast<long>(std::lround(s.t * 1000)) % 500 == 0) bar.update(s.step);
     });
@@ -128,7 +137,7 @@ int main(int argc, char** argv) {
     j.set("torque_limit", box).set("eps", eps).set("seed", seed).set("steps_requested", steps);
     j.set("solver_iterations", iterations).set("substeps", substeps);
     j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
-    j.set("noise_seed", noise_seed);
+    j.set("noise_seed", noise_seed).set("obs_filter_hz", obs_filter_hz);
     j.set("model", files.model_path).set("gait", files.gait_path);
     j.write(outputs.path("summary.json"));
     const int every = r.samples.size() > 20000 ? 10 : 1;  // decimate long logs to 10 ms

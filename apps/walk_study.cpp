@@ -5,6 +5,7 @@
 // first-seed + starts - 1 (1000+ by default, disjoint from training and model selection). Writes summary.json,
 // walks.csv and walks.svg. The walks run on --threads threads; every thread count gives the same numbers.
 // Optional seeded sensor and actuator noise (--q-noise, --qdot-noise, --u-noise; walk.hpp's noisy_controller).
+// Optional low-pass filter on what the controller sees (--obs-filter-hz; walk.hpp's filtered_controller).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
         .add("u-noise", noise.sigma_u, "actuator noise std added to the torque before the box, N m", 0.0, 1e4)
         .add("noise-seed", noise_seed, "seed of the noise (each start draws its own stream from it)", 0L,
              std::numeric_limits<long>::max())
+        .add("obs-filter-hz", sc.obs_filter_hz,
+             "first-order low-pass cut-off on what the controllers see, after the sensor noise, Hz (0: none); it keeps "
+             "sensor "
+             "noise out of the torque at the price of lag: 30 is the setting measured in docs/beyond_the_paper.md, 15 "
+             "falls",
+             0.0, 500.0)
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
         .add("mass-min", sc.link_mass_min,
              "robots that are not the model: with --mass-max, each start's plant has "
@@ -152,7 +159,7 @@ int main(int argc, char** argv) {
     j.set("torque_limit", torque_limit).set("threads", threads).set("wall_seconds", wall);
     j.set("q_noise", noise.sigma_q).set("qdot_noise", noise.sigma_qdot).set("u_noise", noise.sigma_u);
     j.set("link_mass_min", sc.link_mass_min).set("link_mass_max", sc.link_mass_max).set("mass_seed", mass_seed);
-    j.set("noise_seed", noise_seed);
+    j.set("noise_seed", noise_seed).set("obs_filter_hz", sc.obs_filter_hz);
     int lifted = 0;
     for (const auto& w : walks) lifted += w.controller == 0 && w.start_state.raw_swing_toe_z < 0;
     j.set("starts_with_swing_toe_below_ground", lifted);

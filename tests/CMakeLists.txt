@@ -413,10 +413,11 @@ if(MINNORM_BUILD_APPS)
   endforeach()
 endif()
 if(MINNORM_BUILD_APPS)
-  # The noise flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
+  # The noise and filter flags are refused when negative, not finite or too large (exit 2, one line, no output folder).
   set(n 0)
   foreach(case "q-noise|-0.01|-0.01 is out of range" "qdot-noise|nan|'nan' is not finite"
-               "u-noise|inf|'inf' is not finite" "q-noise|2|2 is out of range" "noise-seed|-1|-1 is out of range")
+               "u-noise|inf|'inf' is not finite" "q-noise|2|2 is out of range" "noise-seed|-1|-1 is out of range"
+               "obs-filter-hz|-1|-1 is out of range" "obs-filter-hz|501|501 is out of range")
     string(REPLACE "|" ";" case "${case}")
     list(GET case 0 flag)
     list(GET case 1 value)

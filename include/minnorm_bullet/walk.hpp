@@ -1,8 +1,9 @@
 // Closed-loop walking on the Bullet plant: a controller (any (q, qdot) -> u, evaluated every 1 ms and
 // held, as in the reference simulator rabbit/hybrid_sim.hpp) in the loop, step counting, fall and stall
 // detection, and the metrics of simulate_rabbit (speed, ||y|| rms, torque rms / peak, periodicity, step
-// times and lengths, torque smoothness), and sensor and actuator noise on a controller (noisy_controller).
-// Shared by simulate_rabbit, bench_rabbit and the learners' evaluation walks.
+// times and lengths, torque smoothness), sensor and actuator noise on a controller (noisy_controller), and a
+// low-pass filter on what it sees (filtered_controller). Shared by simulate_rabbit, bench_rabbit and the
+// learners' evaluation walks.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "minnorm/clf/res_clf.hpp"
+#include "minnorm/core/low_pass.hpp"
 #include "minnorm/core/periodicity.hpp"
 #include "minnorm/core/random.hpp"
 #include "minnorm/core/statistics.hpp"
@@ -72,6 +74,21 @@ inline rabbit::TorqueLaw noisy_controller(rabbit::TorqueLaw inner, const NoiseLe
     add_actuator_noise(n, u, *rng);
     return u;
   };
+}
+
+// A controller behind a low-pass filter on what it sees: u = inner(LP(q), LP(qdot)), first order at cutoff_hz,
+// one sample per call (walk calls it once per 1 ms period; low_pass.hpp). Put it inside noisy_controller so that it
+// filters the sensor noise: noisy_controller(filtered_controller(c, 30), n, seed). Copies of the function share
+// the filter's state, so it is one walk's. 0 Hz: inner itself. Why: a 1 kHz controller passes white sensor noise
+// straight into the torque (under 2e-2 rad/s on qdot, 40% of the learned torque's power was above 50 Hz); the
+// price is lag, and too low a cut-off falls (docs/beyond_the_paper.md has the sweep).
+inline rabbit::TorqueLaw filtered_controller(rabbit::TorqueLaw inner, double cutoff_hz, double period = 1e-3) {
+  if (cutoff_hz == 0) return inner;
+  struct Filters {
+    LowPass<7> q, qdot;
+  };
+  auto f = std::make_shared<Filters>(Filters{LowPass<7>(cutoff_hz, period), LowPass<7>(cutoff_hz, period)});
+  return [inner = std::move(inner), f](const Q& q, const Q& qdot) { return inner(f->q(q), f->qdot(qdot)); };
 }
 
 struct WalkConfig {

@@ -59,6 +59,9 @@ struct WalkStudyConfig {
   // start, and the numbers do not depend on the thread count.
   NoiseLevel noise{};
   std::uint64_t noise_seed = 0;
+  // A low-pass filter on what every controller sees, after the sensor noise (walk.hpp's filtered_controller),
+  // Hz; 0: none.
+  double obs_filter_hz = 0;
   // Robots that are not the model: with link_mass_max > 0 the walk from start seed s is on a plant whose links'
   // masses are drawn (draw_link_mass_factors, rabbit_env.hpp) in [link_mass_min, link_mass_max] x the model's
   // with derive_seed(mass_seed, s): one robot per start, the same for every controller. 0: env's plant.

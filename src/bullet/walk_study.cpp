@@ -64,6 +64,8 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
   MINNORM_REQUIRE(!cfg.start_seeds.empty() && !controllers.empty() && cfg.max_steps >= 1 && cfg.threads >= 1,
                   "run_walk_study: ", cfg.start_seeds.size(), " starts, ", controllers.size(),
                   " controllers, max_steps ", cfg.max_steps, ", threads ", cfg.threads);
+  MINNORM_REQUIRE(cfg.obs_filter_hz >= 0 && std::isfinite(cfg.obs_filter_hz), "run_walk_study: obs_filter_hz ",
+                  cfg.obs_filter_hz, ", expected >= 0 (0: no filter)");
   const int ns = static_cast<int>(cfg.start_seeds.size()), nc = static_cast<int>(controllers.size());
   const rabbit::Model plant_model = cfg.env.base_model.scaled(cfg.env.plant_mass_scale);
   std::vector<PerturbedStart> starts;
@@ -78,8 +80,9 @@ std::vector<StudyWalk> run_walk_study(const WalkStudyConfig& cfg, const std::vec
     w.controller = b / ns, w.start = b % ns;
     w.start_seed = cfg.start_seeds[static_cast<size_t>(w.start)];
     w.start_state = starts[static_cast<size_t>(w.start)];
-    const rabbit::TorqueLaw c = noisy_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.noise,
-                                                 derive_seed(cfg.noise_seed, w.start_seed));
+    const rabbit::TorqueLaw c =
+        noisy_controller(filtered_controller(controllers[static_cast<size_t>(w.controller)].make(), cfg.obs_filter_hz),
+                         cfg.noise, derive_seed(cfg.noise_seed, w.start_seed));
     RabbitEnvConfig ec = cfg.env;
     if (cfg.link_mass_max > 0) {
       Rng rng(derive_seed(cfg.mass_seed, w.start_seed));

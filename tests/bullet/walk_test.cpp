@@ -5,6 +5,8 @@
 // agree with the recorded samples. Noise (noisy_controller): zero noise is the noise-free walk bit for bit;
 // a seed gives the same noisy walk every time, another seed another; the noise reaches what the controller
 // sees and the applied torque, at the standard deviations asked for, never the recorded true state.
+// The observation filter (filtered_controller): 0 Hz is the unfiltered walk, 30 Hz keeps sensor noise out of the
+// torque.
 #include "minnorm_bullet/walk.hpp"
 
 #include <algorithm>
@@ -203,6 +205,60 @@ void noise() {
   CHECK_NEAR(std::sqrt(su / (4 * md)), 1.0, 0.05);
 }
 
+// The low-pass filter on what the controller sees (filtered_controller inside noisy_controller): 0 Hz is the
+// unfiltered walk bit for bit; at 30 Hz under sensor noise the nominal law still walks, what it sees moves far less
+// from one period to the next, and less of its torque's power is above 50 Hz.
+void filtered_observation() {
+  const auto model = rabbit::default_model(1.0);
+  const rabbit::Gait gait = rabbit::published_gait();
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = 150;
+  const rabbit::RabbitController ctrl(model, gait, cc);
+  const bullet::NoiseLevel n{0, 0.05, 0};
+  Q v_seen = Q::Zero();
+  const rabbit::TorqueLaw seeing = [&](const Q& q, const Q& v) {
+    v_seen = v;
+    return ctrl.act(q, v);
+  };
+  // Walks 4 steps with `c`; e: how far what the controller sees of qdot moved since the last period. (Its
+  // distance to the true qdot is no smaller filtered: at 30 Hz the lag, about 5 ms, costs as much as it saves.)
+  const auto run = [&](const rabbit::TorqueLaw& c, std::vector<double>* e) {
+    Q last = Q::Zero();
+    bullet::RabbitPlant plant(model);
+    plant.set_state(gait.q0, gait.dq0);
+    bullet::WalkConfig wc;
+    wc.max_steps = 4;
+    return bullet::walk(plant, c, gait, ctrl.clf(), wc, [&](const bullet::WalkSample& s) {
+      if (e && s.t > 0) e->push_back((v_seen - last).norm());
+      last = v_seen;
+    });
+  };
+  const bullet::WalkResult plain = run(bullet::noisy_controller(seeing, n, 5), nullptr);
+  const bullet::WalkResult off = run(bullet::noisy_controller(bullet::filtered_controller(seeing, 0), n, 5), nullptr);
+  CHECK(plain.samples.size() == off.samples.size());
+  bool same = plain.samples.size() == off.samples.size();
+  for (size_t k = 0; same && k < plain.samples.size(); ++k)
+    same = plain.samples[k].q == off.samples[k].q && plain.samples[k].u == off.samples[k].u;
+  CHECK(same);
+
+  std::vector<double> e0, e30;
+  const bullet::WalkResult r0 = run(bullet::noisy_controller(seeing, n, 5), &e0);
+  const bullet::WalkResult r30 = run(bullet::noisy_controller(bullet::filtered_controller(seeing, 30), n, 5), &e30);
+  const auto median = [](std::vector<double> e) {
+    std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
+    return e[e.size() / 2];
+  };
+  std::printf(
+      "qdot noise 0.05 rad/s, 4 steps: median change of the qdot seen per period: raw %.4f, 30 Hz %.4f; torque power "
+      "above "
+      "50 Hz raw %.4f, 30 Hz %.4f\n",
+      median(e0), median(e30), r0.torque_power_above, r30.torque_power_above);
+  CHECK(r0.steps_walked == 4 && r30.steps_walked == 4 && !r30.fell);
+  CHECK_MSG(median(e30) < 0.3 * median(e0), "filtered " << median(e30) << " against raw " << median(e0));
+  CHECK_MSG(r30.torque_power_above < 0.5 * r0.torque_power_above,
+            "above 50 Hz: filtered " << r30.torque_power_above << ", raw " << r0.torque_power_above);
+}
+
 // A plant that is never stepped by a controller falls and is reported as fallen.
 void falls_without_control() {
   const auto model = rabbit::default_model(1.0);
@@ -223,6 +279,7 @@ int main() {
   standing();
   short_walk();
   noise();
+  filtered_observation();
   falls_without_control();
   return minnorm_test::report();
 }
