@@ -57,10 +57,9 @@ int main(int argc, char** argv) {
         .add("u-noise", noise.sigma_u, "actuator noise std added to the torque before the box, N m", 0.0, 1e4)
         .add("noise-seed", noise_seed, "seed of the sensor and actuator noise", 0L, std::numeric_limits<long>::max())
         .add("obs-filter-hz", obs_filter_hz,
-             "first-order low-pass cut-off on what the controller sees, after the sensor noise, Hz (0: none); it keeps "
-             "sensor "
-             "noise out of the torque at the price of lag: 30 is the setting measured in docs/beyond_the_paper.md, 15 "
-             "falls",
+             "first-order low-pass cut-off on what the controller sees, after the sensor noise, Hz (0: none): it "
+             "keeps sensor noise out of the torque at the price of lag (30 is the setting measured in "
+             "docs/beyond_the_paper.md; the default policy falls at 15)",
              0.0, 500.0)
         .add("iterations", iterations, "Bullet solver iterations", 1, 1000)
         .add("substeps", substeps, "Bullet steps per 1 ms period", 1, 100)

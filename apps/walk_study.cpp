@@ -57,10 +57,9 @@ int main(int argc, char** argv) {
         .add("noise-seed", noise_seed, "seed of the noise (each start draws its own stream from it)", 0L,
              std::numeric_limits<long>::max())
         .add("obs-filter-hz", sc.obs_filter_hz,
-             "first-order low-pass cut-off on what the controllers see, after the sensor noise, Hz (0: none); it keeps "
-             "sensor "
-             "noise out of the torque at the price of lag: 30 is the setting measured in docs/beyond_the_paper.md, 15 "
-             "falls",
+             "first-order low-pass cut-off on what the controllers see, after the sensor noise, Hz (0: none): it "
+             "keeps sensor noise out of the torque at the price of lag (30 is the setting measured in "
+             "docs/beyond_the_paper.md; the default policy falls at 15)",
              0.0, 500.0)
         .add("mass-scale", mass_scale, "plant mass scale", 0.1, 10.0)
         .add("mass-min", sc.link_mass_min,
