@@ -24,6 +24,13 @@ using rabbit::Q;
 using rabbit::U;
 
 namespace {
+// The walks' controller: the nominal min-norm law (a) on the model, under the 150 N m box.
+rabbit::RabbitController boxed_nominal(const rabbit::Model& model, const rabbit::Gait& gait) {
+  rabbit::ControllerConfig cc;
+  cc.torque_limit = 150;
+  return rabbit::RabbitController(model, gait, cc);
+}
+
 // Both toes on the ground (the published pre-impact pose, hip lowered onto the lower toe), joints held
 // by a stiff PD: the structure is then rigid and must stand still, carrying m g on the two toes.
 void standing() {
@@ -60,9 +67,7 @@ void standing() {
 void short_walk() {
   const auto model = rabbit::default_model(1.0);
   const rabbit::Gait gait = rabbit::published_gait();
-  rabbit::ControllerConfig cc;
-  cc.torque_limit = 150;
-  const rabbit::RabbitController ctrl(model, gait, cc);
+  const rabbit::RabbitController ctrl = boxed_nominal(model, gait);
   bullet::RabbitPlant plant(model);
   plant.set_state(gait.q0, gait.dq0);
   bullet::WalkConfig wc;
@@ -154,9 +159,7 @@ void short_walk() {
 void noise() {
   const auto model = rabbit::default_model(1.0);
   const rabbit::Gait gait = rabbit::published_gait();
-  rabbit::ControllerConfig cc;
-  cc.torque_limit = 150;
-  const rabbit::RabbitController ctrl(model, gait, cc);
+  const rabbit::RabbitController ctrl = boxed_nominal(model, gait);
   Q q_seen = Q::Zero(), v_seen = Q::Zero();
   U u_ctrl = U::Zero();
   const auto run = [&](const bullet::NoiseLevel& n, std::uint64_t seed,
@@ -211,9 +214,7 @@ void noise() {
 void filtered_observation() {
   const auto model = rabbit::default_model(1.0);
   const rabbit::Gait gait = rabbit::published_gait();
-  rabbit::ControllerConfig cc;
-  cc.torque_limit = 150;
-  const rabbit::RabbitController ctrl(model, gait, cc);
+  const rabbit::RabbitController ctrl = boxed_nominal(model, gait);
   const bullet::NoiseLevel n{0, 0.05, 0};
   Q v_seen = Q::Zero();
   const rabbit::TorqueLaw seeing = [&](const Q& q, const Q& v) {
