@@ -82,7 +82,8 @@ inline rabbit::TorqueLaw noisy_controller(rabbit::TorqueLaw inner, const NoiseLe
 // the filter's state, so it is one walk's. 0 Hz: inner itself. Why: a 1 kHz controller passes white sensor noise
 // straight into the torque (under 2e-2 rad/s on qdot, 40% of the learned torque's power was above 50 Hz); the
 // price is lag, and too low a cut-off falls (docs/beyond_the_paper.md has the sweep).
-inline rabbit::TorqueLaw filtered_controller(rabbit::TorqueLaw inner, double cutoff_hz, double period = 1e-3) {
+inline rabbit::TorqueLaw filtered_controller(rabbit::TorqueLaw inner, double cutoff_hz,
+                                             double period = RabbitPlant::dt) {
   if (cutoff_hz == 0) return inner;
   struct Filters {
     LowPass<7> q, qdot;

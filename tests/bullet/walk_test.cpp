@@ -16,6 +16,7 @@
 
 #include "check.hpp"
 #include "minnorm/core/spectrum.hpp"
+#include "minnorm/core/statistics.hpp"
 #include "minnorm/rabbit/controllers.hpp"
 #include "minnorm/rabbit/planar_dynamics.hpp"
 
@@ -234,25 +235,19 @@ void filtered_observation() {
       last = v_seen;
     });
   };
-  const bullet::WalkResult plain = run(bullet::noisy_controller(seeing, n, 5), nullptr);
-  const bullet::WalkResult off = run(bullet::noisy_controller(bullet::filtered_controller(seeing, 0), n, 5), nullptr);
-  CHECK(plain.samples.size() == off.samples.size());
-  bool same = plain.samples.size() == off.samples.size();
-  for (size_t k = 0; same && k < plain.samples.size(); ++k)
-    same = plain.samples[k].q == off.samples[k].q && plain.samples[k].u == off.samples[k].u;
-  CHECK(same);
-
   std::vector<double> e0, e30;
   const bullet::WalkResult r0 = run(bullet::noisy_controller(seeing, n, 5), &e0);
+  const bullet::WalkResult off = run(bullet::noisy_controller(bullet::filtered_controller(seeing, 0), n, 5), nullptr);
+  CHECK(r0.samples.size() == off.samples.size());
+  bool same = r0.samples.size() == off.samples.size();
+  for (size_t k = 0; same && k < r0.samples.size(); ++k)
+    same = r0.samples[k].q == off.samples[k].q && r0.samples[k].u == off.samples[k].u;
+  CHECK(same);
+
   const bullet::WalkResult r30 = run(bullet::noisy_controller(bullet::filtered_controller(seeing, 30), n, 5), &e30);
-  const auto median = [](std::vector<double> e) {
-    std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
-    return e[e.size() / 2];
-  };
   std::printf(
-      "qdot noise 0.05 rad/s, 4 steps: median change of the qdot seen per period: raw %.4f, 30 Hz %.4f; torque power "
-      "above "
-      "50 Hz raw %.4f, 30 Hz %.4f\n",
+      "qdot noise 0.05 rad/s, 4 steps: median change of the qdot seen per period: raw %.4f, 30 Hz %.4f; "
+      "torque power above 50 Hz raw %.4f, 30 Hz %.4f\n",
       median(e0), median(e30), r0.torque_power_above, r30.torque_power_above);
   CHECK(r0.steps_walked == 4 && r30.steps_walked == 4 && !r30.fell);
   CHECK_MSG(median(e30) < 0.3 * median(e0), "filtered " << median(e30) << " against raw " << median(e0));
