@@ -1,6 +1,7 @@
 // robustness_rabbit: how many steps (cap 100) the nominal, true-model and learned RABBIT controllers walk on
-// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise. The learned residual is trained
-// once by the library's train_rabbit (its defaults) or loaded with --policy (several side by side).
+// the Bullet plant across mass scales (1 to 3) and sensor / actuator noise, optionally seen through a low-pass
+// filter (--obs-filter-hz). The learned residual is trained once by the library's train_rabbit (its defaults) or
+// loaded with --policy (several side by side).
 // Writes robustness.csv (one row per mass, noise level and seed), robustness.svg (heat maps of the mean
 // steps over seeds) and summary.json. Walks run on --threads threads with identical results for any count.
 #include <chrono>
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
     // itself: laws (b) and (c) on the same true model walked 30 of 30 at q 1e-3 and at qdot 2e-2. Noise on the
     // hip's x, z alone changes nothing (the dynamics and outputs do not depend on them).
     std::vector<double> q_levels = {3e-4, 1e-3}, qdot_levels = {5e-3, 2e-2}, u_levels = {10, 40};
-    double mass_min = 1.0, mass_max = 3.0, mass_step = 0.25, residual_limit = 0;
+    double mass_min = 1.0, mass_max = 3.0, mass_step = 0.25, residual_limit = 0, obs_filter_hz = 0;
     int seeds = 3, max_steps = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long seed = 1, train_seed = 0;
     bool quiet = false;
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
                   "nonzero std devs of the sensor noise on qdot, rad/s, comma-separated; empty: none", 1e-9, 10.0)
         .add_list("u-levels", u_levels,
                   "nonzero std devs of the actuator noise on u, N m, comma-separated; empty: none", 1e-9, 1000.0)
+        .add("obs-filter-hz", obs_filter_hz,
+             "first-order low-pass cut-off on what every controller sees, after the sensor noise, Hz (0: none; 30 is "
+             "the setting measured in docs/beyond_the_paper.md)",
+             0.0, 500.0)
         .add("seeds", seeds, "walks per noisy cell (noiseless cells are deterministic: walked once)", 1, 1000)
         .add("seed", seed, "base seed of every walk's noise (each derived from its cell)", 0L,
              std::numeric_limits<long>::max())
@@ -79,6 +84,7 @@ int main(int argc, char** argv) {
     for (double s : qdot_levels) rc.noises.push_back({0, s, 0});
     for (double s : u_levels) rc.noises.push_back({0, 0, s});
     rc.seeds = seeds, rc.seed = static_cast<std::uint64_t>(seed), rc.max_steps = max_steps, rc.threads = threads;
+    rc.obs_filter_hz = obs_filter_hz;
     bullet::RabbitTrainConfig tc = bullet::default_rabbit_train_config();
     tc.seed = static_cast<std::uint64_t>(train_seed);
     tc.threads = threads;
@@ -129,18 +135,19 @@ int main(int argc, char** argv) {
 
     const experiments::RobustnessSummary sum = experiments::summarize_robustness(rc, walks, learned_titles);
     experiments::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
-    io::write_heatmap_svg(outputs.path("robustness.svg"),
-                          experiments::robustness_heatmap(
-                              rc, sum,
-                              {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the "
-                               "controller sees,",
-                               "actuator noise added to u before the 150 N m box. Every walk starts from the "
-                               "published gait state."}));
+    std::vector<std::string> notes = {
+        "Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the controller sees,",
+        "actuator noise added to u before the 150 N m box. Every walk starts from the published gait state."};
+    if (obs_filter_hz > 0)
+      notes.push_back("Every controller sees q and qdot through a first-order low-pass at " +
+                      io::short_number(obs_filter_hz) + " Hz, after the sensor noise.");
+    io::write_heatmap_svg(outputs.path("robustness.svg"), experiments::robustness_heatmap(rc, sum, std::move(notes)));
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;
     experiments::set_robustness_json(j, rc, sum);
     j.set("seeds", seeds).set("seed", seed).set("max_steps", max_steps).set("threads", threads);
+    j.set("obs_filter_hz", obs_filter_hz);
     std::vector<std::string> used = policy_files;
     if (used.empty()) used.push_back((dir / "policy.ckpt").string());
     j.set("policies", used).set("trained_here", policy_files.empty()).set("train_seed", train_seed);

@@ -428,6 +428,11 @@ if(MINNORM_BUILD_APPS)
         PATTERN "^${app}: error: --${flag}: ${pattern}" ARGS --${flag} ${value} --out out)
     endforeach()
   endforeach()
+  foreach(value -1 501)
+    minnorm_app_test(NAME robustness_rabbit_obs_filter_${value} APP robustness_rabbit EXPECTED 2 ABSENT out
+      MAX_SECONDS 10 PATTERN "^robustness_rabbit: error: --obs-filter-hz: ${value} is out of range"
+      ARGS --obs-filter-hz ${value} --out out)
+  endforeach()
   # A residual bound with nothing learned to walk would be ignored: refused.
   minnorm_app_test(NAME simulate_rabbit_residual_limit_unused APP simulate_rabbit EXPECTED 2 ABSENT out
     PATTERN "--residual-limit needs --controller learned" ARGS --residual-limit 80 --out out)

@@ -4,13 +4,14 @@
 // Noise (walk.hpp's NoiseLevel and noisy_controller), i.i.d. normal each 1 ms period: sensor noise on what the
 // controller sees, q + N(0, sigma_q^2) on every coordinate of q (m for x, z; rad for angles) and qdot +
 // N(0, sigma_qdot^2); actuator noise on what the plant gets, u + N(0, sigma_u^2) before the 150 N m box.
-// Every walk starts from the published gait state.
-// Determinism: a walk's noise comes from a seed derived from its grid cell (mass, noise level, seed index),
-// never from a shared generator, and results are stored by job index, so any thread count gives the same
-// results; the three controllers of a cell see the same noise sequence. A noiseless cell is deterministic:
-// it is walked once and that result is given to every seed index.
+// Every walk starts from the published gait state; optionally every controller sees q and qdot through a low-pass
+// filter after the noise (obs_filter_hz). Determinism: a walk's noise comes from a seed derived from its grid cell
+// (mass, noise level, seed index), never from a shared generator, and results are stored by job index, so any
+// thread count gives the same results; the three controllers of a cell see the same noise sequence. A noiseless
+// cell is deterministic: it is walked once and that result is given to every seed index.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -42,6 +43,9 @@ struct RobustnessConfig {
   std::vector<RobustController> controllers = {RobustController::nominal, RobustController::true_model,
                                                RobustController::learned};
   bullet::RabbitEnvConfig env{};  // torque box, plant settings (its mass scale is set per cell); S is each policy's
+  // A low-pass filter on what every controller sees, after the sensor noise (walk.hpp's filtered_controller), Hz;
+  // 0: none (the noise reaches the controller as drawn).
+  double obs_filter_hz = 0;
 };
 
 struct RobustnessWalk {
@@ -87,7 +91,8 @@ inline RobustnessWalk robustness_walk(const RobustnessConfig& c, const bullet::R
         std::make_shared<const rabbit::RabbitController>(ec.base_model.scaled(model_scale), gait, cc));
   }
   const rabbit::TorqueLaw control =
-      bullet::noisy_controller(std::move(inner), w.noise, robustness_walk_seed(c, mass_index, noise_index, seed_index));
+      bullet::noisy_controller(bullet::filtered_controller(std::move(inner), c.obs_filter_hz), w.noise,
+                               robustness_walk_seed(c, mass_index, noise_index, seed_index));
   const bullet::WalkResult r = bullet::rabbit_walk(ec, control, gait.q0, gait.dq0, c.max_steps, false);
   w.steps_walked = r.steps_walked, w.fell = r.fell, w.sim_seconds = r.sim_seconds, w.torque_rms = r.torque_rms;
   return w;
@@ -120,6 +125,8 @@ inline std::vector<RobustnessWalk> run_robustness(const RobustnessConfig& c, con
                   c.seeds, ", max_steps ", c.max_steps, ", threads ", c.threads, ", ", c.controllers.size(),
                   " controllers");
   for (double m : c.mass_scales) MINNORM_REQUIRE(m > 0, "run_robustness: mass scale ", m, ", expected > 0");
+  MINNORM_REQUIRE(c.obs_filter_hz >= 0 && std::isfinite(c.obs_filter_hz), "run_robustness: obs_filter_hz ",
+                  c.obs_filter_hz, ", expected >= 0 (0: no filter)");
   for (const bullet::NoiseLevel& n : c.noises)
     MINNORM_REQUIRE(n.sigma_q >= 0 && n.sigma_qdot >= 0 && n.sigma_u >= 0, "run_robustness: noise (", n.sigma_q, ", ",
                     n.sigma_qdot, ", ", n.sigma_u, "), expected >= 0");

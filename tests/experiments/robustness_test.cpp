@@ -1,5 +1,6 @@
 // The robustness study (minnorm_experiments/robustness.hpp) on a tiny grid: --threads 1 and 2 give identical
-// walks, noiseless cells are copied to every seed, noise changes a walk, and bad grids are refused.
+// walks, noiseless cells are copied to every seed, noise changes a walk, a filter on what the controllers see
+// takes noise out of the torque, and bad grids are refused.
 #include "minnorm_experiments/robustness.hpp"
 #include "check.hpp"
 
@@ -64,8 +65,31 @@ int main() {
   CHECK(robustness_walk_seed(c, 0, 1, 0) != robustness_walk_seed(c, 0, 1, 1));
   CHECK(robustness_walk_seed(c, 0, 2, 0) != robustness_walk_seed(c, 1, 2, 0));
 
+  // A 30 Hz filter on what the controllers see, after the noise: through 1e-3 rad on q at x2 the true-model
+  // controller's torque carries less of the noise (rms over the same 2 steps 40.2 against 43.1 N m when written; a
+  // filter before the noise would pass the noise on), and every walk changes.
+  RobustnessConfig f = c;
+  f.threads = 2;
+  f.obs_filter_hz = 30;
+  const std::vector<RobustnessWalk> filtered = run_robustness(f, &actor);
+  CHECK(filtered.size() == one.size());
+  int filter_changes = 0;
+  for (size_t i = 0; i < one.size() && i < filtered.size(); ++i) filter_changes += !same(one[i], filtered[i]);
+  CHECK_MSG(filter_changes == static_cast<int>(one.size()),
+            filter_changes << " of " << one.size() << " walks changed by the filter");
+  // Index of (mass x2, noise q 1e-3, seed 0, true-model): (1 * 3 + 1) * 2 * 3 + 1.
+  const size_t tq = (1 * 3 + 1) * 2 * 3 + 1;
+  CHECK(one[tq].controller == RobustController::true_model && one[tq].mass_index == 1 && one[tq].noise_index == 1);
+  CHECK(one[tq].steps_walked == 2 && filtered[tq].steps_walked == 2);
+  CHECK_MSG(filtered[tq].torque_rms < 0.95 * one[tq].torque_rms,
+            "true-model torque rms through q noise: " << filtered[tq].torque_rms << " filtered, " << one[tq].torque_rms
+                                                      << " unfiltered");
+
   // Bad grids.
   RobustnessConfig bad = c;
+  bad.obs_filter_hz = -1;
+  CHECK_THROWS(run_robustness(bad, &actor));
+  bad = c;
   bad.seeds = 0;
   CHECK_THROWS(run_robustness(bad, &actor));
   bad = c;
