@@ -78,7 +78,8 @@ void write_robustness_csv(io::OutputSet& out, const std::string& name, const Rob
 io::Heatmap robustness_heatmap(const RobustnessConfig& c, const RobustnessSummary& s, std::vector<std::string> notes) {
   io::Heatmap hm;
   hm.title = "RABBIT on Bullet: steps walked (mean of " + std::to_string(c.seeds) + " seeds, cap " +
-             std::to_string(c.max_steps) + ")";
+             std::to_string(c.max_steps) +
+             (c.obs_filter_hz > 0 ? "; " + io::short_number(c.obs_filter_hz) + " Hz filter on what they see)" : ")");
   hm.xlabel = "plant mass scale";
   hm.colorbar_label = "steps";
   hm.vmin = 0, hm.vmax = c.max_steps;

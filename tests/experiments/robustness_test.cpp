@@ -3,6 +3,7 @@
 // takes noise out of the torque, and bad grids are refused.
 #include "minnorm_experiments/robustness.hpp"
 #include "check.hpp"
+#include "minnorm_experiments/robustness_report.hpp"
 
 using namespace minnorm;
 using namespace minnorm::bullet;
@@ -77,6 +78,12 @@ int main() {
   for (size_t i = 0; i < one.size() && i < filtered.size(); ++i) filter_changes += !same(one[i], filtered[i]);
   CHECK_MSG(filter_changes == static_cast<int>(one.size()),
             filter_changes << " of " << one.size() << " walks changed by the filter");
+  // The heat map says so in its title (a figure read apart from its command).
+  const std::string plain = robustness_heatmap(c, summarize_robustness(c, one, {"learned"}), {}).title;
+  const std::string behind = robustness_heatmap(f, summarize_robustness(f, filtered, {"learned"}), {}).title;
+  CHECK_MSG(
+      plain.find("filter") == std::string::npos && behind.find("; 30 Hz filter on what they see)") != std::string::npos,
+      "titles: '" << plain << "', '" << behind << "'");
   // Index of (mass x2, noise q 1e-3, seed 0, true-model): (1 * 3 + 1) * 2 * 3 + 1.
   const size_t tq = (1 * 3 + 1) * 2 * 3 + 1;
   CHECK(one[tq].controller == RobustController::true_model && one[tq].mass_index == 1 && one[tq].noise_index == 1);
