@@ -135,13 +135,12 @@ int main(int argc, char** argv) {
 
     const experiments::RobustnessSummary sum = experiments::summarize_robustness(rc, walks, learned_titles);
     experiments::write_robustness_csv(outputs, "robustness.csv", rc, walks, sum);
-    std::vector<std::string> notes = {
-        "Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the controller sees,",
-        "actuator noise added to u before the 150 N m box. Every walk starts from the published gait state."};
-    if (obs_filter_hz > 0)
-      notes.push_back("Every controller sees q and qdot through a first-order low-pass at " +
-                      io::short_number(obs_filter_hz) + " Hz, after the sensor noise.");
-    io::write_heatmap_svg(outputs.path("robustness.svg"), experiments::robustness_heatmap(rc, sum, std::move(notes)));
+    io::write_heatmap_svg(
+        outputs.path("robustness.svg"),
+        experiments::robustness_heatmap(
+            rc, sum,
+            {"Noise: i.i.d. normal each 1 ms period, one kind at a time; sensor noise on what the controller sees,",
+             "actuator noise added to u before the 150 N m box. Every walk starts from the published gait state."}));
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     io::Json j;

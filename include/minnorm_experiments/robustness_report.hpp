@@ -31,7 +31,8 @@ RobustnessSummary summarize_robustness(const RobustnessConfig& c, const std::vec
 void write_robustness_csv(io::OutputSet& out, const std::string& name, const RobustnessConfig& c,
                           const std::vector<RobustnessWalk>& walks, const RobustnessSummary& s);
 
-// The heat map: one panel per controller, rows the noise levels, columns the mass scales, 0 to the cap.
+// The heat map: one panel per controller, rows the noise levels, columns the mass scales, 0 to the cap; `notes`
+// under it, and a filter on what the controllers see (c.obs_filter_hz) named in the title and a last note.
 io::Heatmap robustness_heatmap(const RobustnessConfig& c, const RobustnessSummary& s, std::vector<std::string> notes);
 
 // The grid and, under each controller's key, mean_steps, fraction_at_cap and the mean per noise level.

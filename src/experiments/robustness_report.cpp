@@ -87,6 +87,9 @@ io::Heatmap robustness_heatmap(const RobustnessConfig& c, const RobustnessSummar
   for (const auto& n : c.noises) hm.row_labels.push_back(noise_level_label(n));
   for (size_t k = 0; k < s.titles.size(); ++k) hm.panels.push_back({s.titles[k], s.mean_steps[k]});
   hm.notes = std::move(notes);
+  if (c.obs_filter_hz > 0)
+    hm.notes.push_back("Every controller sees q and qdot through a first-order low-pass at " +
+                       io::short_number(c.obs_filter_hz) + " Hz, after the sensor noise.");
   return hm;
 }
 

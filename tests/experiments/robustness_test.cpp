@@ -79,11 +79,13 @@ int main() {
   CHECK_MSG(filter_changes == static_cast<int>(one.size()),
             filter_changes << " of " << one.size() << " walks changed by the filter");
   // The heat map says so in its title (a figure read apart from its command).
-  const std::string plain = robustness_heatmap(c, summarize_robustness(c, one, {"learned"}), {}).title;
-  const std::string behind = robustness_heatmap(f, summarize_robustness(f, filtered, {"learned"}), {}).title;
-  CHECK_MSG(
-      plain.find("filter") == std::string::npos && behind.find("; 30 Hz filter on what they see)") != std::string::npos,
-      "titles: '" << plain << "', '" << behind << "'");
+  const io::Heatmap plain = robustness_heatmap(c, summarize_robustness(c, one, {"learned"}), {"a note"});
+  const io::Heatmap behind = robustness_heatmap(f, summarize_robustness(f, filtered, {"learned"}), {"a note"});
+  CHECK_MSG(plain.title.find("filter") == std::string::npos &&
+                behind.title.find("; 30 Hz filter on what they see)") != std::string::npos,
+            "titles: '" << plain.title << "', '" << behind.title << "'");
+  CHECK(plain.notes.size() == 1 && behind.notes.size() == 2 && behind.notes[0] == "a note" &&
+        behind.notes[1].find("low-pass at 30 Hz") != std::string::npos);
   // Index of (mass x2, noise q 1e-3, seed 0, true-model): (1 * 3 + 1) * 2 * 3 + 1.
   const size_t tq = (1 * 3 + 1) * 2 * 3 + 1;
   CHECK(one[tq].controller == RobustController::true_model && one[tq].mass_index == 1 && one[tq].noise_index == 1);
