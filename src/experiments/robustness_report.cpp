@@ -86,6 +86,7 @@ io::Heatmap robustness_heatmap(const RobustnessConfig& c, const RobustnessSummar
   for (double m : c.mass_scales) hm.col_labels.push_back(io::short_number(m));
   for (const auto& n : c.noises) hm.row_labels.push_back(noise_level_label(n));
   for (size_t k = 0; k < s.titles.size(); ++k) hm.panels.push_back({s.titles[k], s.mean_steps[k]});
+  hm.panels_per_row = 2;  // four panels in one row are a strip too thin to read at page width
   hm.notes = std::move(notes);
   if (c.obs_filter_hz > 0)
     hm.notes.push_back("Every controller sees q and qdot through a first-order low-pass at " +

@@ -1,5 +1,5 @@
 // Heat-map SVG (io/heatmap_svg.hpp): one rect and one label per cell, the colour scale's ends, NaN cells,
-// and mismatched shapes refused.
+// panels wrapped into rows, and mismatched shapes refused.
 #include <cmath>
 #include <string>
 
@@ -32,6 +32,25 @@ int main() {
   CHECK(detail::rgb_hex(detail::heat_colour(1)) == "#66bd63");                    // high end: green
   CHECK(detail::rgb_hex(detail::heat_colour(2)) == "#66bd63");                    // clamped
   CHECK(count(svg, "fill='#d73027'") >= 1 && count(svg, "fill='#66bd63'") >= 2);  // the 0 and the two 100s
+  // Panels in rows: 3 panels, 2 per row, make a narrower and taller figure with the same cells, and the row
+  // labels once per row of panels; 0 (one row) is the figure of before.
+  const auto size_of = [](const std::string& svg, const std::string& key) {
+    const size_t p = svg.find(key + "='");
+    return p == std::string::npos ? -1.0 : std::stod(svg.substr(p + key.size() + 2));
+  };
+  Heatmap three = h;
+  three.panels.push_back({"third", {{7, 8, 9}, {10, 11, 12}}});
+  const std::string one_row = render_heatmap_svg(three);
+  three.panels_per_row = 2;
+  const std::string two_rows = render_heatmap_svg(three);
+  CHECK(count(one_row, "stroke='white'") == 18 && count(two_rows, "stroke='white'") == 18);
+  CHECK(size_of(two_rows, "width") < size_of(one_row, "width") &&
+        size_of(two_rows, "height") > size_of(one_row, "height"));
+  CHECK(count(one_row, ">a</text>") == 1 && count(two_rows, ">a</text>") == 2);
+  three.panels_per_row = 3;
+  CHECK(render_heatmap_svg(three) == one_row);
+  three.panels_per_row = -1;
+  CHECK_THROWS(render_heatmap_svg(three));
   Heatmap bad = h;
   bad.panels[1].values.pop_back();
   CHECK_THROWS(render_heatmap_svg(bad));

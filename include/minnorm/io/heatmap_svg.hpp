@@ -1,5 +1,5 @@
-// Heat maps as self-contained SVG (on io/svg.hpp's canvas): one or more panels side by side sharing row and
-// column labels and one colour scale (light red to green, with a colour bar), each cell coloured by its value and
+// Heat maps as self-contained SVG (on io/svg.hpp's canvas): one or more panels side by side (or in rows of a few)
+// sharing row and column labels and one colour scale (light red to green, with a colour bar), each cell coloured by its value and
 // labelled with it. NaN cells are grey and show a dash.
 #pragma once
 
@@ -29,6 +29,9 @@ struct Heatmap {
   int decimals = 0;           // of the cell labels
   double cell_w = 44, cell_h = 28;
   std::vector<std::string> notes{};  // lines under the figure
+  // Panels side by side per row of the figure (0: all in one row). Four 9-column panels in one row make a strip
+  // about 8 times as wide as high, whose labels are unreadable at page width; two per row are not.
+  int panels_per_row = 0;
 };
 
 namespace detail {
@@ -67,19 +70,26 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
   const double ml = 30 + 6.5 * static_cast<double>(label_chars), gap = 24, bar_w = 90;
   const double top = h.title.empty() ? 30 : 56, pw = h.cell_w * static_cast<double>(cols),
                ph = h.cell_h * static_cast<double>(rows);
-  const double np = static_cast<double>(h.panels.size());
+  if (h.panels_per_row < 0) throw std::invalid_argument("heatmap: panels_per_row " + std::to_string(h.panels_per_row));
+  const size_t n = h.panels.size();
+  const size_t per =
+      std::max<size_t>(1, h.panels_per_row == 0 ? n : std::min(n, static_cast<size_t>(h.panels_per_row)));
+  const size_t bands = std::max<size_t>(1, (n + per - 1) / per);
+  // One band per row of panels: the panel titles above (26), the cells, the column labels and x label below (52).
+  const double band = 26 + ph + 52, np = static_cast<double>(per);
   const double width = ml + np * pw + (np - 1) * gap + bar_w, bottom = 52 + 16 * static_cast<double>(h.notes.size());
-  SvgCanvas c(width, top + ph + bottom);
+  const double last_top = top + band * static_cast<double>(bands - 1);
+  SvgCanvas c(width, last_top + ph + bottom);
   if (!h.title.empty()) c.text(width / 2, 24, h.title, 15, "middle");
   auto colour = [&](double v) { return detail::heat_colour((v - h.vmin) / (h.vmax - h.vmin)); };
   for (size_t p = 0; p < h.panels.size(); ++p) {
     const HeatmapPanel& pan = h.panels[p];
-    const double x0 = ml + static_cast<double>(p) * (pw + gap);
-    c.text(x0 + pw / 2, top - 10, pan.title, 13, "middle");
+    const double x0 = ml + static_cast<double>(p % per) * (pw + gap), y0 = top + band * static_cast<double>(p / per);
+    c.text(x0 + pw / 2, y0 - 10, pan.title, 13, "middle");
     for (size_t r = 0; r < rows; ++r)
       for (size_t k = 0; k < cols; ++k) {
         const double v = pan.values[r][k], x = x0 + h.cell_w * static_cast<double>(k),
-                     y = top + h.cell_h * static_cast<double>(r);
+                     y = y0 + h.cell_h * static_cast<double>(r);
         if (!std::isfinite(v)) {
           c.rect(x, y, h.cell_w, h.cell_h, "#cccccc", "white");
           c.text(x + h.cell_w / 2, y + h.cell_h / 2 + 4, "-", 11, "middle");
@@ -92,12 +102,15 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
         c.text(x + h.cell_w / 2, y + h.cell_h / 2 + 4, b, 10, "middle");
       }
     for (size_t k = 0; k < cols; ++k)
-      c.text(x0 + h.cell_w * (static_cast<double>(k) + 0.5), top + ph + 14, h.col_labels[k], 10, "middle");
-    c.text(x0 + pw / 2, top + ph + 32, h.xlabel, 11, "middle");
+      c.text(x0 + h.cell_w * (static_cast<double>(k) + 0.5), y0 + ph + 14, h.col_labels[k], 10, "middle");
+    c.text(x0 + pw / 2, y0 + ph + 32, h.xlabel, 11, "middle");
   }
-  for (size_t r = 0; r < rows; ++r)
-    c.text(ml - 6, top + h.cell_h * (static_cast<double>(r) + 0.5) + 4, h.row_labels[r], 10, "end");
-  if (!h.ylabel.empty()) c.text(12, top + ph / 2, h.ylabel, 11, "middle", -90);
+  for (size_t b = 0; b < bands; ++b) {
+    const double y0 = top + band * static_cast<double>(b);
+    for (size_t r = 0; r < rows; ++r)
+      c.text(ml - 6, y0 + h.cell_h * (static_cast<double>(r) + 0.5) + 4, h.row_labels[r], 10, "end");
+    if (!h.ylabel.empty()) c.text(12, y0 + ph / 2, h.ylabel, 11, "middle", -90);
+  }
   // Colour bar.
   const double bx = width - bar_w + 16, bw = 14;
   const int nseg = 40;
@@ -113,7 +126,8 @@ inline std::string render_heatmap_svg(const Heatmap& h) {
     c.text(bx + bw + 6, y + 3, short_number(t), 10);
   }
   if (!h.colorbar_label.empty()) c.text(bx + bw / 2, top - 10, h.colorbar_label, 11, "middle");
-  for (size_t i = 0; i < h.notes.size(); ++i) c.text(ml, top + ph + 52 + 16 * static_cast<double>(i), h.notes[i], 10);
+  for (size_t i = 0; i < h.notes.size(); ++i)
+    c.text(ml, last_top + ph + 52 + 16 * static_cast<double>(i), h.notes[i], 10);
   return c.str();
 }
 
