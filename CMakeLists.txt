@@ -91,7 +91,7 @@ endif()
 # (minnorm/rabbit/ -> minnorm::rabbit, minnorm_bullet/ -> minnorm::bullet, minnorm_experiments/ ->
 # minnorm::experiments, and its RABBIT reports -> minnorm::experiments_rabbit, which needs Bullet: the pendulum apps
 # do not); when such a part is not built, the target is left out of the build and its test skipped.
-set(MINNORM_RABBIT_REPORTS_REGEX "minnorm_experiments/(rabbit_report|walk_report|robustness|robustness_report)\\.hpp")
+set(MINNORM_RABBIT_REPORTS_REGEX "minnorm_experiments/(rabbit_report|rabbit_restarts|walk_report|robustness|robustness_report)\\.hpp")
 # It gets -march=native with MINNORM_NATIVE only when it links no compiled part (which decide for themselves).
 function(minnorm_link_for_source target source)
   target_link_libraries(${target} PRIVATE minnorm::minnorm minnorm_project_flags)

@@ -3,12 +3,14 @@
 // policy, the nominal and the true-model controllers from the evaluation starts (rabbit_report.hpp). Writes
 // summary.json, policy.ckpt, CSV and SVG. --threads runs the walks on threads (same numbers for any count).
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "minnorm/io/cli.hpp"
 #include "minnorm/io/progress.hpp"
 #include "minnorm/rabbit/model_files.hpp"
 #include "minnorm_experiments/rabbit_report.hpp"
+#include "minnorm_experiments/rabbit_restarts.hpp"
 
 int main(int argc, char** argv) {
   using namespace minnorm;
@@ -19,7 +21,8 @@ int main(int argc, char** argv) {
     long env_steps = static_cast<long>(tc.env_steps), seed = 0, eval_interval = static_cast<long>(tc.eval_interval);
     long eval_start_seed = static_cast<long>(evc.first_start_seed), warmup = sc.warmup_steps;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    int selection_starts = static_cast<int>(tc.eval_start_seeds.size());
+    int selection_starts = static_cast<int>(tc.eval_start_seeds.size()), restarts = 1;
+    experiments::RabbitScreenConfig screen;
     std::string out = "out/rabbit_train", snapshot_dir;
     bool quiet = false;
     rabbit::RabbitModelFiles files;
@@ -84,6 +87,13 @@ int main(int argc, char** argv) {
         .add("eval-start-seed", eval_start_seed,
              "perturbed_start seed of the first evaluation start (0.025 rad, 0.1 rad/s)", 0L,
              std::numeric_limits<long>::max())
+        .add("restarts", restarts,
+             "training runs, seeds --seed, --seed + 1, ...: the run whose kept policy walks best from the screening "
+             "starts (seeds 2000, 2001, ...) on the x2 plant is evaluated and saved (more walks to the cap, then more "
+             "of period one, then less torque); K times the env steps and the wall time",
+             1, 100)
+        .add("screen-starts", screen.starts, "with --restarts: perturbed starts of the screening walks", 1, 1000)
+        .add("screen-steps", screen.max_steps, "with --restarts: step cap of a screening walk", 1, 10000)
         .add("snapshots", snapshot_dir, "directory for every selection snapshot as policy_<env step>.ckpt")
         .add("threads", threads, "threads for the walks (selection beside training, final evaluation); same numbers", 1,
              256)
@@ -100,6 +110,10 @@ int main(int argc, char** argv) {
     tc.eval_start_seeds = bullet::start_seed_range(bullet::selection_start_seed, selection_starts);
     if (const std::string e = bullet::gait_selection_error(tc); !e.empty())
       throw io::UsageError("--gait-starts, --eval-walk, --selection-starts: " + e);
+    if (restarts == 1 && (cli.given("screen-starts") || cli.given("screen-steps")))
+      throw io::UsageError("--screen-starts and --screen-steps need --restarts above 1");
+    if (restarts > 1 && !snapshot_dir.empty())
+      throw io::UsageError("--snapshots keeps the snapshots of one run, not of --restarts " + std::to_string(restarts));
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");
     const auto dir = io::prepare_out_dir(out);
     // Every output, the best-so-far policy.ckpt included, is written into a staging folder and published
@@ -114,20 +128,46 @@ int main(int argc, char** argv) {
     evc.first_start_seed = static_cast<std::uint64_t>(eval_start_seed);
     evc.threads = threads;
     sc.warmup_steps = warmup;
-    io::ProgressBar bar(env_steps, "train", !quiet);
-    const experiments::RabbitRun run =
-        experiments::run_rabbit_experiment(tc, sc, evc, end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
-                                             if (!i.progress_due) return;
-                                             char info[160];
-                                             std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d",
-                                                           i.sac.episodes, i.mean_reward_recent, i.last_eval_walk);
-                                             bar.update(static_cast<long>(i.sac.env_step), info);
-                                           }));
-    bar.finish();
-    const experiments::RabbitRunInfo info{seed, threads, run.wall_seconds, run.sac, files.model_path, files.gait_path};
-    experiments::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
-    outputs.publish();
-    experiments::print_rabbit_report(run.train, run.evaluation, info);
+    io::ProgressBar bar(env_steps * restarts, "train", !quiet);
+    long bar_offset = 0;
+    auto progress = end_step_callback([&](auto&, const bullet::RabbitTrainStep& i) {
+      if (!i.progress_due) return;
+      char info[160];
+      std::snprintf(info, sizeof info, "ep %ld  mean r %.3f  walk %d", i.sac.episodes, i.mean_reward_recent,
+                    i.last_eval_walk);
+      bar.update(bar_offset + static_cast<long>(i.sac.env_step), info);
+    });
+    if (restarts == 1) {
+      const experiments::RabbitRun run = experiments::run_rabbit_experiment(tc, sc, evc, progress);
+      bar.finish();
+      const experiments::RabbitRunInfo info{seed,    threads,          run.wall_seconds,
+                                            run.sac, files.model_path, files.gait_path};
+      experiments::write_rabbit_report(outputs, tc, run.train, run.evaluation, info);
+      outputs.publish();
+      experiments::print_rabbit_report(run.train, run.evaluation, info);
+    } else {
+      // Every run's kept policy is kept beside the report, as restarts/policy_seed<S>.ckpt.
+      const auto policy_path = [&](std::uint64_t s) {
+        return outputs.path("restarts/policy_seed" + std::to_string(s) + ".ckpt");
+      };
+      const experiments::RabbitRestarts r = experiments::run_rabbit_restarts_with(
+          tc, sc, evc, restarts, screen, policy_path, [&](int k, std::uint64_t) { bar_offset = k * env_steps; },
+          bullet::rabbit_train_hook(progress));
+      bar.finish();
+      const long kept_seed = static_cast<long>(r.screens[static_cast<size_t>(r.kept)].seed);
+      std::filesystem::copy_file(policy_path(static_cast<std::uint64_t>(kept_seed)), outputs.path("policy.ckpt"),
+                                 std::filesystem::copy_options::overwrite_existing);
+      const experiments::RabbitRunInfo info{kept_seed, threads,          r.run.wall_seconds,
+                                            r.run.sac, files.model_path, files.gait_path};
+      bullet::RabbitTrainConfig kept_tc = tc;
+      kept_tc.seed = static_cast<std::uint64_t>(kept_seed);
+      const io::Json rj = experiments::restarts_json(r, screen);
+      experiments::write_rabbit_report(outputs, kept_tc, r.run.train, r.run.evaluation, info, &rj);
+      experiments::write_restarts_csv(outputs.path("restarts.csv"), r);
+      outputs.publish();
+      experiments::print_restarts(r, screen);
+      experiments::print_rabbit_report(r.run.train, r.run.evaluation, info);
+    }
     std::printf("wrote %s\n", out.c_str());
     return 0;
   });

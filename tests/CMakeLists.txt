@@ -441,6 +441,14 @@ if(MINNORM_BUILD_APPS)
     --residual-limit 80 --out out)
   minnorm_app_test(NAME train_rabbit_gait_starts_too_many APP train_rabbit EXPECTED 2 ABSENT out
     PATTERN "gait_starts 9 exceeds the 8 selection starts" ARGS --gait-starts 9 --out out)
+  # --restarts: the screening flags need it, one run's snapshots do not go with it, and at least one run.
+  minnorm_app_test(NAME train_rabbit_screen_without_restarts APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--screen-starts and --screen-steps need --restarts above 1" ARGS --screen-steps 50 --out out)
+  minnorm_app_test(NAME train_rabbit_restarts_snapshots APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--snapshots keeps the snapshots of one run, not of --restarts 3" ARGS --restarts 3 --snapshots snaps
+    --out out)
+  minnorm_app_test(NAME train_rabbit_restarts_zero APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "^train_rabbit: error: --restarts: 0 is out of range" ARGS --restarts 0 --out out)
   minnorm_app_test(NAME train_rabbit_eval_walk_too_short_for_gait APP train_rabbit EXPECTED 2 ABSENT out
     PATTERN "selection walks of 5 steps are too short to judge a gait walk" ARGS --eval-walk 5 --out out)
   minnorm_app_test(NAME walk_study_u_noise_negative APP walk_study EXPECTED 2 ABSENT out

@@ -23,9 +23,11 @@ namespace minnorm::bullet {
 
 // Seeds of the starts, kept apart so that training, model selection and evaluation never share a start: training
 // episodes draw 64-bit seeds with the top bit set (RabbitEnv::reset); model selection during training uses
-// selection_start_seed + i; the final evaluation and the study use evaluation_start_seed + i.
+// selection_start_seed + i; the final evaluation and the study use evaluation_start_seed + i; the screening that
+// picks the best of several training runs (train_rabbit --restarts) uses screening_start_seed + i.
 inline constexpr std::uint64_t selection_start_seed = 100;
 inline constexpr std::uint64_t evaluation_start_seed = 1000;
+inline constexpr std::uint64_t screening_start_seed = 2000;
 std::vector<std::uint64_t> start_seed_range(std::uint64_t first, int count);
 
 // A controller of the study: its name and a factory that gives each walk its own instance.

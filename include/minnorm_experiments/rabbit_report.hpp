@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "minnorm/io/atomic_file.hpp"
+#include "minnorm/io/json.hpp"
 #include "minnorm_bullet/rabbit_training.hpp"
 #include "minnorm_bullet/walk_study.hpp"
 
@@ -77,9 +78,10 @@ struct RabbitRunInfo {
 };
 
 // Writes every file; summary.json keeps the keys of earlier versions (the first start's walk per controller
-// under "learned", "nominal", "true") and adds the distributions, the start seeds and the selection settings.
+// under "learned", "nominal", "true") and adds the distributions, the start seeds and the selection settings, and
+// `restarts` (rabbit_restarts.hpp's restarts_json) under "restarts" when given.
 void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc, const bullet::RabbitTrainResult& tr,
-                         const RabbitEvaluation& ev, const RabbitRunInfo& info);
+                         const RabbitEvaluation& ev, const RabbitRunInfo& info, const io::Json* restarts = nullptr);
 
 // The console summary: training, one distribution line per controller, where the time went.
 void print_rabbit_report(const bullet::RabbitTrainResult& tr, const RabbitEvaluation& ev, const RabbitRunInfo& info);

@@ -4,6 +4,7 @@
 minnorm_compiled_library(experiments pendulum_learners.cpp pendulum_evaluation.cpp pendulum_controller_conversion.cpp
   pendulum_training.cpp pendulum_controller_file.cpp learner_comparison.cpp)
 if(TARGET minnorm_bullet)
-  minnorm_compiled_library(experiments_rabbit rabbit_report.cpp walk_report.cpp robustness_report.cpp)
+  minnorm_compiled_library(experiments_rabbit rabbit_report.cpp rabbit_restarts.cpp walk_report.cpp
+    robustness_report.cpp)
   target_link_libraries(minnorm_experiments_rabbit PUBLIC minnorm::experiments minnorm::bullet)
 endif()

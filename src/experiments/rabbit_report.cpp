@@ -165,7 +165,7 @@ RabbitRun run_rabbit_experiment_with(bullet::RabbitTrainConfig train, SacConfig 
 }
 
 void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc, const bullet::RabbitTrainResult& tr,
-                         const RabbitEvaluation& ev, const RabbitRunInfo& info) {
+                         const RabbitEvaluation& ev, const RabbitRunInfo& info, const io::Json* restarts) {
   const bullet::RabbitEnvConfig& ec = tc.env;
   io::Json j;
   j.set("env_steps", tr.env_steps)
@@ -222,6 +222,7 @@ void write_rabbit_report(io::OutputSet& out, const bullet::RabbitTrainConfig& tc
       .set("final_evaluation", ev.seconds)
       .set("reference_walks", ev.reference_seconds);
   j.set("time_seconds", time);
+  if (restarts) j.set("restarts", *restarts);
   io::Json dist;
   for (size_t k = 0; k < ev.controllers.size(); ++k) {
     io::Json m = walk_outcome(ev.first_walk(static_cast<int>(k)), ev.distributions[k].design);
