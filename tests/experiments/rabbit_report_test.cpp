@@ -5,28 +5,17 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "check.hpp"
 #include "minnorm_bullet/rabbit_policy_file.hpp"
+#include "tiny_rabbit_training.hpp"
 
 using namespace minnorm;
 using namespace minnorm::experiments;
 
 namespace {
-SacConfig tiny_sac() {
-  SacConfig c = bullet::rabbit_sac_config(2);
-  c.warmup_steps = 100, c.batch_size = 32, c.hidden = {16, 16};
-  return c;
-}
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+SacConfig tiny_sac() { return minnorm_test::tiny_rabbit_sac(2); }
+std::string read(const std::filesystem::path& p) { return minnorm_test::file_bytes(p); }
 }  // namespace
 
 int main() {
