@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "check.hpp"
+#include "experiments/tiny_rabbit_training.hpp"
 #include "minnorm_bullet/rabbit_policy_file.hpp"
-#include "tiny_rabbit_training.hpp"
 
 using namespace minnorm;
 using namespace minnorm::experiments;
