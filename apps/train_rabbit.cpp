@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
       throw io::UsageError("--gait-starts, --eval-walk, --selection-starts: " + e);
     if (restarts == 1 && (cli.given("screen-starts") || cli.given("screen-steps")))
       throw io::UsageError("--screen-starts and --screen-steps need --restarts above 1");
+    if (seed > std::numeric_limits<long>::max() - (restarts - 1))
+      throw io::UsageError("--seed " + std::to_string(seed) + " with --restarts " + std::to_string(restarts) +
+                           ": the last run's seed would pass " + std::to_string(std::numeric_limits<long>::max()));
     if (restarts > 1 && !snapshot_dir.empty())
       throw io::UsageError("--snapshots keeps the snapshots of one run, not of --restarts " + std::to_string(restarts));
     if (!snapshot_dir.empty()) io::prepare_out_dir(snapshot_dir, "snapshots");

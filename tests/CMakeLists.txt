@@ -447,6 +447,9 @@ if(MINNORM_BUILD_APPS)
   minnorm_app_test(NAME train_rabbit_restarts_snapshots APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
     PATTERN "--snapshots keeps the snapshots of one run, not of --restarts 3" ARGS --restarts 3 --snapshots snaps
     --out out)
+  minnorm_app_test(NAME train_rabbit_restarts_seed_overflow APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
+    PATTERN "--seed 9223372036854775807 with --restarts 2: the last run's seed would pass" ARGS --seed
+    9223372036854775807 --restarts 2 --out out)
   minnorm_app_test(NAME train_rabbit_restarts_zero APP train_rabbit EXPECTED 2 ABSENT out MAX_SECONDS 10
     PATTERN "^train_rabbit: error: --restarts: 0 is out of range" ARGS --restarts 0 --out out)
   minnorm_app_test(NAME train_rabbit_eval_walk_too_short_for_gait APP train_rabbit EXPECTED 2 ABSENT out
